@@ -1,0 +1,192 @@
+//! `els`: the native command line of the playground. Runs the schemes of a
+//! scenario, writes traces and metrics, prints the Table-1 comparison and draws the
+//! paper's figures.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use clap::{Args, Parser, Subcommand};
+use els_playground::{plot, report, simulate, Run, Scenario, Scheme};
+
+#[derive(Parser)]
+#[command(
+    name = "els",
+    version,
+    about = "Neuroadaptive control of a two-link arm: the paper's five schemes"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run schemes and write <scheme>.csv, metrics.json and the comparison table.
+    Run {
+        #[command(flatten)]
+        setup: Setup,
+        /// Scheme to run (repeatable): direct, indirect, smc, damwooc, iamwooc [default: all].
+        #[arg(long = "scheme", value_name = "NAME")]
+        schemes: Vec<String>,
+        /// Output folder.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
+    /// Run all five schemes and draw the paper's Figures 1-6 as SVG.
+    Figures {
+        #[command(flatten)]
+        setup: Setup,
+        /// Output folder.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
+    /// Print the full default scenario as JSON (the shape a config file takes).
+    Scenario,
+}
+
+/// The scenario and the overrides every command that simulates accepts.
+#[derive(Args)]
+struct Setup {
+    /// Scenario JSON; omitted fields keep the paper's values [default: paper-printed].
+    #[arg(long, value_name = "FILE.json")]
+    config: Option<PathBuf>,
+    /// Horizon t_f in s.
+    #[arg(long, value_name = "S")]
+    tf: Option<f64>,
+    /// Integrator step dt in s.
+    #[arg(long, value_name = "S")]
+    dt: Option<f64>,
+    /// Seed of the noise generator.
+    #[arg(long, value_name = "N")]
+    seed: Option<u64>,
+    /// Switch the filtered noise off (v = 0); τ_det stays.
+    #[arg(long)]
+    no_noise: bool,
+}
+
+impl Setup {
+    fn scenario(&self) -> Result<Scenario, String> {
+        let mut s = match &self.config {
+            Some(path) => {
+                let text = std::fs::read_to_string(path)
+                    .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+                Scenario::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))?
+            }
+            None => Scenario::default(),
+        };
+        if let Some(tf) = self.tf {
+            s.sim.t_f = tf;
+        }
+        if let Some(dt) = self.dt {
+            s.sim.dt = dt;
+        }
+        if let Some(seed) = self.seed {
+            s.disturbance.seed = seed;
+        }
+        if self.no_noise {
+            s.disturbance.v = [0.0, 0.0];
+        }
+        s.validate().map_err(|e| e.to_string())?;
+        Ok(s)
+    }
+}
+
+/// Runs the schemes on their own threads; results come back in the order asked.
+fn run_all(scenario: &Scenario, schemes: &[Scheme]) -> Result<Vec<Run>, String> {
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = schemes
+            .iter()
+            .map(|&s| scope.spawn(move || simulate(scenario, s)))
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| {
+                h.join()
+                    .map_err(|_| "a simulation thread panicked".to_string())?
+                    .map_err(|e| e.to_string())
+            })
+            .collect()
+    })
+}
+
+fn write(path: &Path, contents: &str) -> Result<(), String> {
+    std::fs::write(path, contents).map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
+fn execute(command: Command) -> Result<(), String> {
+    match command {
+        Command::Scenario => println!("{}", Scenario::default().to_json()),
+        Command::Run {
+            setup,
+            schemes,
+            out,
+        } => {
+            let scenario = setup.scenario()?;
+            let schemes: Vec<Scheme> = if schemes.is_empty() {
+                Scheme::ALL.to_vec()
+            } else {
+                schemes
+                    .iter()
+                    .map(|n| Scheme::from_name(n).ok_or_else(|| format!("--scheme {n}: unknown scheme; choose from direct, indirect, smc, damwooc, iamwooc")))
+                    .collect::<Result<_, _>>()?
+            };
+            std::fs::create_dir_all(&out)
+                .map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+            let start = Instant::now();
+            let runs = run_all(&scenario, &schemes)?;
+            let wall = start.elapsed();
+            for run in &runs {
+                write(
+                    &out.join(format!("{}.csv", run.scheme.name())),
+                    &run.trace.to_csv(),
+                )?;
+            }
+            write(&out.join("metrics.json"), &report::metrics_json(&runs))?;
+            if !scenario.title.is_empty() {
+                println!("{}", scenario.title);
+            }
+            print!("{}", report::comparison_table(&runs));
+            println!(
+                "simulated {} scheme(s) in {:.3} s wall time; wrote {}",
+                runs.len(),
+                wall.as_secs_f64(),
+                out.display()
+            );
+        }
+        Command::Figures { setup, out } => {
+            let scenario = setup.scenario()?;
+            std::fs::create_dir_all(&out)
+                .map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+            let runs = run_all(&scenario, &Scheme::ALL)?;
+            for figure in plot::Figure::ALL {
+                let path = out.join(format!("{}.svg", figure.file_stem()));
+                write(&path, &plot::figure_svg(figure, &scenario, &runs)?)?;
+                println!("wrote {}", path.display());
+            }
+        }
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            let _ = e.print(); // --help, --version
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            let text = e.render().to_string();
+            eprintln!("{}", text.lines().next().unwrap_or("invalid arguments"));
+            return ExitCode::from(2);
+        }
+    };
+    match execute(cli.command) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::from(2)
+        }
+    }
+}

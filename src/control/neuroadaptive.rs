@@ -1,0 +1,176 @@
+//! The direct and indirect neuroadaptive schemes, control laws (30)-(33) and
+//! (41)-(44), with and without the output constraint (DAMWOOC / IAMWOOC, Fig. 6).
+//!
+//! The four schemes are one law. Direct and indirect differ only in how many RBF
+//! networks enter ς (n for direct, one for indirect: every network has the same
+//! nodes, so ||β(x)|| = √n ||β_1(x)||); the variants without output constraint
+//! differ only in how χ and the e2 term of ς are built ([`ErrorShaping`]).
+
+use serde::{Deserialize, Serialize};
+
+use super::nussbaum::Nussbaum;
+use super::rbf::Rbf;
+use super::{terms, Command, Context, Controller};
+use crate::model::JointVector;
+
+/// Gains of the virtual-parameter learning law.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LearningGains {
+    /// k (direct) or k1 (indirect) > 0.
+    pub k: f64,
+    /// ρ or ρ̄ > 0.
+    pub rho: f64,
+    /// σ or σ̄ > 0.
+    pub sigma: f64,
+    /// Θ̂(0) or θ̂(0).
+    pub theta0: f64,
+}
+
+/// Gains of the direct scheme, control law (30)-(33).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DirectGains {
+    /// k (16).
+    pub k: f64,
+    /// ρ (2).
+    pub rho: f64,
+    /// σ (0.01).
+    pub sigma: f64,
+    /// Θ̂(0) (0).
+    pub theta0: f64,
+}
+
+impl Default for DirectGains {
+    fn default() -> Self {
+        Self {
+            k: 16.0,
+            rho: 2.0,
+            sigma: 0.01,
+            theta0: 0.0,
+        }
+    }
+}
+
+/// Gains of the indirect scheme, control law (41)-(44).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct IndirectGains {
+    /// k1 (16).
+    pub k1: f64,
+    /// ρ̄ (2).
+    pub rho_bar: f64,
+    /// σ̄ (0.01).
+    pub sigma_bar: f64,
+    /// θ̂(0) (0).
+    pub theta0: f64,
+}
+
+impl Default for IndirectGains {
+    fn default() -> Self {
+        Self {
+            k1: 16.0,
+            rho_bar: 2.0,
+            sigma_bar: 0.01,
+            theta0: 0.0,
+        }
+    }
+}
+
+impl From<&DirectGains> for LearningGains {
+    fn from(g: &DirectGains) -> Self {
+        Self {
+            k: g.k,
+            rho: g.rho,
+            sigma: g.sigma,
+            theta0: g.theta0,
+        }
+    }
+}
+
+impl From<&IndirectGains> for LearningGains {
+    fn from(g: &IndirectGains) -> Self {
+        Self {
+            k: g.k1,
+            rho: g.rho_bar,
+            sigma: g.sigma_bar,
+            theta0: g.theta0,
+        }
+    }
+}
+
+/// How the tracking errors are combined into χ and the e2 term of ς.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ErrorShaping {
+    /// χ = e2 + ψ(e1) e1 and ||ψ̆(e1) e2||, eqs. (19), (23), (26): keeps |e1,i| < κ_i.
+    Constrained {
+        delta: JointVector,
+        kappa: JointVector,
+    },
+    /// χ = e2 + δ e1 and ||δ e2||: the comparison of paper Fig. 6.
+    Unconstrained { delta: JointVector },
+}
+
+impl ErrorShaping {
+    /// (χ, the e2 term of ς).
+    fn shape(&self, e1: &JointVector, e2: &JointVector) -> (JointVector, f64) {
+        match self {
+            ErrorShaping::Constrained { delta, kappa } => (
+                terms::chi(e1, e2, delta, kappa),
+                terms::psi_breve(e1, delta, kappa).component_mul(e2).norm(),
+            ),
+            ErrorShaping::Unconstrained { delta } => {
+                (e2 + delta.component_mul(e1), delta.component_mul(e2).norm())
+            }
+        }
+    }
+}
+
+/// One neuroadaptive scheme. State: [ζ, Θ̂].
+#[derive(Clone, Debug)]
+pub struct Neuroadaptive {
+    pub gains: LearningGains,
+    pub shaping: ErrorShaping,
+    /// Number of RBF networks whose bases enter ς: n (direct) or 1 (indirect).
+    pub networks: usize,
+    pub rbf: Rbf,
+    pub nussbaum: Nussbaum,
+    pub zeta0: f64,
+}
+
+impl Controller for Neuroadaptive {
+    fn state_len(&self) -> usize {
+        2
+    }
+
+    fn initial_state(&self, z: &mut [f64]) {
+        z[0] = self.zeta0;
+        z[1] = self.gains.theta0;
+    }
+
+    fn error_bound(&self) -> Option<JointVector> {
+        match &self.shaping {
+            ErrorShaping::Constrained { kappa, .. } => Some(*kappa),
+            ErrorShaping::Unconstrained { .. } => None,
+        }
+    }
+
+    fn command(&mut self, ctx: &Context, z: &[f64], dz: &mut [f64]) -> Command {
+        let (zeta, theta) = (z[0], z[1]);
+        let (chi, e2_term) = self.shaping.shape(&ctx.e1, &ctx.e2);
+        let x = [ctx.q[0], ctx.q[1], ctx.dq[0], ctx.dq[1]];
+        // ς(Z) of (26) / ς̄(Z) of (39).
+        let varsigma = libm::sqrt(self.networks as f64) * self.rbf.norm(&x) + e2_term + 1.0;
+        let varsigma2 = varsigma * varsigma;
+        let eta = self.gains.k + theta * varsigma2; // (32) / (43)
+        let n_zeta = self.nussbaum.value(zeta);
+        let chi2 = chi.norm_squared();
+        dz[0] = chi2 * eta; // (31) / (42)
+        dz[1] = self.gains.rho * chi2 * varsigma2 - self.gains.sigma * theta; // (33) / (44)
+        Command {
+            tau_c: n_zeta * eta * chi, // (30) / (41)
+            chi,
+            estimate: theta,
+            nussbaum: Some((zeta, n_zeta)),
+        }
+    }
+}

@@ -1,0 +1,20 @@
+//! Simulation core of the ELS neuroadaptive-control playground: the paper's
+//! two-link arm under five control schemes, with traces and Table 1 metrics.
+//!
+//! Data flows one way: a [`Scenario`] builds the plant, disturbance and actuator
+//! ([`model`]) and one scheme's controller ([`control`]); [`sim`] closes the loop
+//! into one ODE, integrates it and returns a [`Run`]; [`report`] and [`plot`] turn
+//! runs into tables, CSV and charts. Nothing here touches files or JS except the
+//! boundary module `wasm`.
+
+pub mod control;
+pub mod model;
+pub mod plot;
+pub mod report;
+pub mod scenario;
+pub mod scheme;
+pub mod sim;
+
+pub use scenario::{Scenario, ScenarioError};
+pub use scheme::Scheme;
+pub use sim::{simulate, Run, Status};

@@ -1,0 +1,56 @@
+//! The actuator between command and plant: hard saturation, eq. (2), or its smooth
+//! Gaussian-error-function model, eq. (3).
+
+use serde::{Deserialize, Serialize};
+
+use super::JointVector;
+
+/// Which actuator model turns the command τ_c into the applied torque τ.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ActuatorModel {
+    /// τ_i = clamp(τ_c,i, -τ_m,i, τ_m,i), eq. (2) as read in model spec §7.
+    #[default]
+    Saturation,
+    /// ξ_i = τ_m,i erf(√π τ_c,i / (2 τ_m,i)), eq. (3).
+    Erf,
+}
+
+/// Actuator settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Actuator {
+    /// Torque limits τ_m,i in N·m ([25, 25]).
+    pub tau_m: [f64; 2],
+    /// The actuator model (`saturation`).
+    pub model: ActuatorModel,
+}
+
+impl Default for Actuator {
+    fn default() -> Self {
+        Self {
+            tau_m: [25.0, 25.0],
+            model: ActuatorModel::Saturation,
+        }
+    }
+}
+
+impl Actuator {
+    /// The torque the plant receives for the command `tau_c`.
+    pub fn apply(&self, tau_c: &JointVector) -> JointVector {
+        JointVector::from_fn(|i, _| {
+            let (c, m) = (tau_c[i], self.tau_m[i]);
+            match self.model {
+                ActuatorModel::Saturation => c.clamp(-m, m),
+                ActuatorModel::Erf => {
+                    m * libm::erf(libm::sqrt(core::f64::consts::PI) * c / (2.0 * m))
+                }
+            }
+        })
+    }
+
+    /// Whether the command to joint `i` is at or beyond its limit.
+    pub fn saturated(&self, tau_c: &JointVector, i: usize) -> bool {
+        tau_c[i].abs() >= self.tau_m[i]
+    }
+}

@@ -1,0 +1,150 @@
+//! The paper's two-link planar manipulator, eqs. (47)-(50) as read in model spec §1, §7.
+
+use serde::{Deserialize, Serialize};
+
+use super::{JointMatrix, JointVector, Plant};
+
+/// Physical parameters of the two-link arm (paper Section IV).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TwoLinkArm {
+    /// Mass of link 1 in kg (1.6).
+    pub m1: f64,
+    /// Mass of link 2 in kg (0.8).
+    pub m2: f64,
+    /// Length of link 1 in m (0.4).
+    #[serde(rename = "L1")]
+    pub big_l1: f64,
+    /// Length of link 2 in m (0.3); it only draws the arm.
+    #[serde(rename = "L2")]
+    pub big_l2: f64,
+    /// Distance from joint 1 to the centre of mass of link 1 in m (0.25).
+    pub l1: f64,
+    /// Distance from joint 2 to the centre of mass of link 2 in m (0.15).
+    pub l2: f64,
+    /// Moment of inertia of link 1 in kg·m² (0.0853).
+    pub mu1: f64,
+    /// Moment of inertia of link 2 in kg·m² (0.024).
+    pub mu2: f64,
+    /// Gravitational acceleration in m/s² (9.81).
+    pub g: f64,
+}
+
+impl Default for TwoLinkArm {
+    fn default() -> Self {
+        Self {
+            m1: 1.6,
+            m2: 0.8,
+            big_l1: 0.4,
+            big_l2: 0.3,
+            l1: 0.25,
+            l2: 0.15,
+            mu1: 0.0853,
+            mu2: 0.024,
+            g: 9.81,
+        }
+    }
+}
+
+/// The trigonometric terms of q that every part of the dynamics uses, computed once.
+struct Angles {
+    c1: f64,
+    c2: f64,
+    s2: f64,
+    c12: f64,
+}
+
+impl Angles {
+    fn of(q: &JointVector) -> Self {
+        Self {
+            c1: libm::cos(q[0]),
+            c2: libm::cos(q[1]),
+            s2: libm::sin(q[1]),
+            c12: libm::cos(q[0] + q[1]),
+        }
+    }
+}
+
+impl TwoLinkArm {
+    fn mass(&self, a: &Angles) -> JointMatrix {
+        let (m2, l2) = (self.m2, self.l2);
+        let m11 = self.m1 * self.l1 * self.l1
+            + m2 * (self.big_l1 * self.big_l1 + l2 * l2 + 2.0 * self.big_l1 * l2 * a.c2)
+            + self.mu1
+            + self.mu2;
+        let m12 = m2 * (l2 * l2 + self.big_l1 * l2 * a.c2) + self.mu2;
+        let m22 = m2 * l2 * l2 + self.mu2;
+        JointMatrix::new(m11, m12, m12, m22)
+    }
+
+    fn coriolis_of(&self, a: &Angles, dq: &JointVector) -> JointMatrix {
+        let h = self.m2 * self.big_l1 * self.l2 * a.s2;
+        JointMatrix::new(-h * dq[1], -h * (dq[0] + dq[1]), h * dq[0], 0.0)
+    }
+
+    fn gravity_of(&self, a: &Angles) -> JointVector {
+        let g2 = self.m2 * self.l2 * self.g * a.c12;
+        JointVector::new(
+            (self.m1 * self.l1 + self.m2 * self.big_l1) * self.g * a.c1 + g2,
+            g2,
+        )
+    }
+
+    fn friction_of(a: &Angles, dq: &JointVector) -> JointVector {
+        JointVector::new(0.5 * libm::tanh(dq[0]), 0.5 * libm::tanh(dq[1]) * a.c12)
+    }
+
+    /// Total kinetic energy ½ q̇ᵀ M(q) q̇ in J.
+    pub fn kinetic_energy(&self, q: &JointVector, dq: &JointVector) -> f64 {
+        0.5 * dq.dot(&(self.mass_matrix(q) * dq))
+    }
+
+    /// Cartesian positions of the elbow and the tip in m, for drawing the arm.
+    pub fn joint_positions(&self, q: &JointVector) -> [(f64, f64); 2] {
+        let elbow = (self.big_l1 * libm::cos(q[0]), self.big_l1 * libm::sin(q[0]));
+        let tip = (
+            elbow.0 + self.big_l2 * libm::cos(q[0] + q[1]),
+            elbow.1 + self.big_l2 * libm::sin(q[0] + q[1]),
+        );
+        [elbow, tip]
+    }
+}
+
+impl Plant for TwoLinkArm {
+    fn mass_matrix(&self, q: &JointVector) -> JointMatrix {
+        self.mass(&Angles::of(q))
+    }
+
+    fn coriolis(&self, q: &JointVector, dq: &JointVector) -> JointMatrix {
+        self.coriolis_of(&Angles::of(q), dq)
+    }
+
+    fn gravity(&self, q: &JointVector) -> JointVector {
+        self.gravity_of(&Angles::of(q))
+    }
+
+    fn friction(&self, q: &JointVector, dq: &JointVector) -> JointVector {
+        Self::friction_of(&Angles::of(q), dq)
+    }
+
+    fn acceleration(
+        &self,
+        q: &JointVector,
+        dq: &JointVector,
+        force: &JointVector,
+    ) -> Option<JointVector> {
+        let a = Angles::of(q);
+        let rhs =
+            force - self.coriolis_of(&a, dq) * dq - self.gravity_of(&a) - Self::friction_of(&a, dq);
+        // M is symmetric 2x2: solve by Cramer's rule.
+        let m = self.mass(&a);
+        let det = m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)];
+        if det.is_nan() || det <= 0.0 {
+            return None;
+        }
+        Some(JointVector::new(
+            (m[(1, 1)] * rhs[0] - m[(0, 1)] * rhs[1]) / det,
+            (m[(0, 0)] * rhs[1] - m[(1, 0)] * rhs[0]) / det,
+        ))
+    }
+}

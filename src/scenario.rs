@@ -1,0 +1,832 @@
+//! The configuration of a run: one serde type holding every parameter of the model
+//! spec, whose defaults are the paper's Section IV as printed (the `paper-printed`
+//! preset). The same JSON shape is read by the CLI, the WASM bindings and the page;
+//! any field left out keeps its default. [`Scenario::from_json`] and
+//! [`Scenario::validate`] turn bad input into a [`ScenarioError`] naming the field.
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::control::neuroadaptive::{DirectGains, IndirectGains};
+use crate::control::nussbaum::NussbaumParams;
+use crate::control::rbf::RbfParams;
+use crate::control::smc::SmcGains;
+use crate::control::Reference;
+use crate::model::actuator::Actuator;
+use crate::model::disturbance::DisturbanceParams;
+use crate::model::TwoLinkArm;
+
+/// Most integrator steps one run may take.
+pub const MAX_STEPS: f64 = 1e7;
+/// Most points one trace may hold.
+pub const MAX_OUTPUT_POINTS: f64 = 1e6;
+/// Longest title and description, in characters.
+pub const MAX_TEXT: usize = 2000;
+
+/// Task and output constraint (model spec §2) and the design constant δ.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Task {
+    /// Initial joint angles q(0) in rad ([0.2, 1.1]).
+    pub q0: [f64; 2],
+    /// Initial joint rates q̇(0) in rad/s ([0, 0]).
+    pub dq0: [f64; 2],
+    /// Output bound κ_c: |q_i| < κ_c,i, in rad ([1.22, 1.22]).
+    pub kappa_c: [f64; 2],
+    /// Bound κ_d on |q_d,i| in rad ([1, 1]); the error bound is κ = κ_c - κ_d, eq. (21).
+    pub kappa_d: [f64; 2],
+    /// Design constants δ_i of eq. (20) ([0.3, 0.3]).
+    pub delta: [f64; 2],
+}
+
+impl Default for Task {
+    fn default() -> Self {
+        Self {
+            q0: [0.2, 1.1],
+            dq0: [0.0, 0.0],
+            kappa_c: [1.22, 1.22],
+            kappa_d: [1.0, 1.0],
+            delta: [0.3, 0.3],
+        }
+    }
+}
+
+impl Task {
+    /// The error bound κ_i = κ_c,i - κ_d,i, eq. (21).
+    pub fn kappa(&self) -> [f64; 2] {
+        [
+            self.kappa_c[0] - self.kappa_d[0],
+            self.kappa_c[1] - self.kappa_d[1],
+        ]
+    }
+}
+
+/// The integration method.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Integrator {
+    /// Classic fourth-order Runge-Kutta at the fixed step dt.
+    #[default]
+    Rk4,
+}
+
+/// Horizon, step and output grid.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimParams {
+    /// The integration method (`rk4`).
+    pub integrator: Integrator,
+    /// Integrator step in s (1e-4).
+    pub dt: f64,
+    /// Horizon t_f in s (40, one period of q_d).
+    pub t_f: f64,
+    /// Output grid step in s, a multiple of dt (0.01).
+    pub out_dt: f64,
+}
+
+impl Default for SimParams {
+    fn default() -> Self {
+        Self {
+            integrator: Integrator::Rk4,
+            dt: 1e-4,
+            t_f: 40.0,
+            out_dt: 0.01,
+        }
+    }
+}
+
+impl SimParams {
+    /// Number of integrator steps from 0 to t_f.
+    pub fn steps(&self) -> u64 {
+        (self.t_f / self.dt).round() as u64
+    }
+
+    /// Integrator steps between two output points.
+    pub fn output_every(&self) -> u64 {
+        ((self.out_dt / self.dt).round() as u64).max(1)
+    }
+}
+
+/// Everything a run depends on.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    /// A short name for the scenario.
+    pub title: String,
+    /// What the scenario is for, in a paragraph.
+    pub description: String,
+    pub plant: TwoLinkArm,
+    pub actuator: Actuator,
+    pub disturbance: DisturbanceParams,
+    pub task: Task,
+    pub network: RbfParams,
+    pub nussbaum: NussbaumParams,
+    pub direct: DirectGains,
+    pub indirect: IndirectGains,
+    pub smc: SmcGains,
+    pub sim: SimParams,
+}
+
+/// Why a scenario was refused.
+#[derive(Clone, Debug, Error, PartialEq)]
+pub enum ScenarioError {
+    /// The input could not be read as a scenario (wrong type, unknown key, bad JSON).
+    #[error("{field}: {message}")]
+    Parse { field: String, message: String },
+    /// A value is outside what the model allows.
+    #[error("{field} = {value} is not allowed: {allowed}")]
+    Invalid {
+        field: String,
+        value: String,
+        allowed: String,
+    },
+}
+
+impl ScenarioError {
+    /// The field the error is about, as a dotted path (`plant.m1`, `task.q0[1]`).
+    pub fn field(&self) -> &str {
+        match self {
+            ScenarioError::Parse { field, .. } | ScenarioError::Invalid { field, .. } => field,
+        }
+    }
+
+    fn invalid(field: impl Into<String>, value: f64, allowed: impl Into<String>) -> Self {
+        ScenarioError::Invalid {
+            field: field.into(),
+            value: format_value(value),
+            allowed: allowed.into(),
+        }
+    }
+}
+
+fn format_value(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v}")
+    } else {
+        format!("{v} (not a finite number)")
+    }
+}
+
+/// One end of an allowed range.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", content = "value", rename_all = "snake_case")]
+pub enum Limit {
+    /// The value may equal the limit.
+    Inclusive(f64),
+    /// The value must stay strictly beyond the limit.
+    Exclusive(f64),
+}
+
+/// What kind of value a field holds.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FieldKind {
+    Number,
+    Integer,
+    Bool,
+    /// One of the listed names.
+    Choice(&'static [&'static str]),
+}
+
+/// Description of one scenario field, for validation and for building controls.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct FieldSpec {
+    /// Dotted path in the JSON (`plant.m1`); array fields hold one value per joint.
+    pub path: &'static str,
+    /// The group of controls it belongs to.
+    pub group: &'static str,
+    /// The paper's symbol and meaning.
+    pub label: &'static str,
+    /// SI unit, empty when dimensionless.
+    pub unit: &'static str,
+    pub kind: FieldKind,
+    /// Lowest allowed value (numbers only).
+    pub min: Option<Limit>,
+    /// Highest allowed value (numbers only).
+    pub max: Option<Limit>,
+    /// Whether the field is a per-joint pair.
+    pub per_joint: bool,
+}
+
+const fn num(
+    path: &'static str,
+    group: &'static str,
+    label: &'static str,
+    unit: &'static str,
+    min: Limit,
+    max: Limit,
+    per_joint: bool,
+) -> FieldSpec {
+    FieldSpec {
+        path,
+        group,
+        label,
+        unit,
+        kind: FieldKind::Number,
+        min: Some(min),
+        max: Some(max),
+        per_joint,
+    }
+}
+
+use Limit::{Exclusive as Gt, Inclusive as Ge};
+
+const PLANT: &str = "Plant and actuator";
+const TASK: &str = "Task and constraint";
+const GAINS: &str = "Direct and indirect gains";
+const NETWORK: &str = "RBF network";
+const NUSSBAUM: &str = "Nussbaum gain";
+const SMC: &str = "Sliding-mode gains";
+const DISTURBANCE: &str = "Disturbance and seed";
+const SIM: &str = "Horizon, step and integrator";
+
+/// Every field of the scenario with its allowed range, in display order.
+pub const FIELDS: &[FieldSpec] = &[
+    num(
+        "plant.m1",
+        PLANT,
+        "m1, mass of link 1",
+        "kg",
+        Gt(0.0),
+        Ge(100.0),
+        false,
+    ),
+    num(
+        "plant.m2",
+        PLANT,
+        "m2, mass of link 2",
+        "kg",
+        Gt(0.0),
+        Ge(100.0),
+        false,
+    ),
+    num(
+        "plant.L1",
+        PLANT,
+        "L1, length of link 1",
+        "m",
+        Gt(0.0),
+        Ge(10.0),
+        false,
+    ),
+    num(
+        "plant.L2",
+        PLANT,
+        "L2, length of link 2 (drawing only)",
+        "m",
+        Gt(0.0),
+        Ge(10.0),
+        false,
+    ),
+    num(
+        "plant.l1",
+        PLANT,
+        "l1, joint 1 to centre of mass of link 1",
+        "m",
+        Gt(0.0),
+        Ge(10.0),
+        false,
+    ),
+    num(
+        "plant.l2",
+        PLANT,
+        "l2, joint 2 to centre of mass of link 2",
+        "m",
+        Gt(0.0),
+        Ge(10.0),
+        false,
+    ),
+    num(
+        "plant.mu1",
+        PLANT,
+        "μ1, inertia of link 1",
+        "kg·m²",
+        Gt(0.0),
+        Ge(100.0),
+        false,
+    ),
+    num(
+        "plant.mu2",
+        PLANT,
+        "μ2, inertia of link 2",
+        "kg·m²",
+        Gt(0.0),
+        Ge(100.0),
+        false,
+    ),
+    num(
+        "plant.g",
+        PLANT,
+        "g, gravitational acceleration",
+        "m/s²",
+        Ge(0.0),
+        Ge(100.0),
+        false,
+    ),
+    num(
+        "actuator.tau_m",
+        PLANT,
+        "τ_m, torque limit",
+        "N·m",
+        Gt(0.0),
+        Ge(1e4),
+        true,
+    ),
+    FieldSpec {
+        path: "actuator.model",
+        group: PLANT,
+        label: "actuator model",
+        unit: "",
+        kind: FieldKind::Choice(&["saturation", "erf"]),
+        min: None,
+        max: None,
+        per_joint: false,
+    },
+    num(
+        "task.q0",
+        TASK,
+        "q(0), initial angle",
+        "rad",
+        Ge(-3.2),
+        Ge(3.2),
+        true,
+    ),
+    num(
+        "task.dq0",
+        TASK,
+        "q̇(0), initial rate",
+        "rad/s",
+        Ge(-100.0),
+        Ge(100.0),
+        true,
+    ),
+    num(
+        "task.kappa_c",
+        TASK,
+        "κ_c, output bound |q| < κ_c",
+        "rad",
+        Gt(0.0),
+        Ge(3.2),
+        true,
+    ),
+    num(
+        "task.kappa_d",
+        TASK,
+        "κ_d, bound on |q_d|",
+        "rad",
+        Ge(0.0),
+        Ge(3.2),
+        true,
+    ),
+    num(
+        "task.delta",
+        TASK,
+        "δ, error-shaping constant",
+        "",
+        Gt(0.0),
+        Ge(100.0),
+        true,
+    ),
+    num(
+        "direct.k",
+        GAINS,
+        "k, direct gain",
+        "",
+        Gt(0.0),
+        Ge(1e6),
+        false,
+    ),
+    num(
+        "direct.rho",
+        GAINS,
+        "ρ, direct learning rate",
+        "",
+        Gt(0.0),
+        Ge(1e6),
+        false,
+    ),
+    num(
+        "direct.sigma",
+        GAINS,
+        "σ, direct leakage",
+        "1/s",
+        Gt(0.0),
+        Ge(1e3),
+        false,
+    ),
+    num(
+        "direct.theta0",
+        GAINS,
+        "Θ̂(0), direct initial estimate",
+        "",
+        Ge(0.0),
+        Ge(1e6),
+        false,
+    ),
+    num(
+        "indirect.k1",
+        GAINS,
+        "k1, indirect gain",
+        "",
+        Gt(0.0),
+        Ge(1e6),
+        false,
+    ),
+    num(
+        "indirect.rho_bar",
+        GAINS,
+        "ρ̄, indirect learning rate",
+        "",
+        Gt(0.0),
+        Ge(1e6),
+        false,
+    ),
+    num(
+        "indirect.sigma_bar",
+        GAINS,
+        "σ̄, indirect leakage",
+        "1/s",
+        Gt(0.0),
+        Ge(1e3),
+        false,
+    ),
+    num(
+        "indirect.theta0",
+        GAINS,
+        "θ̂(0), indirect initial estimate",
+        "",
+        Ge(0.0),
+        Ge(1e6),
+        false,
+    ),
+    FieldSpec {
+        path: "network.ell",
+        group: NETWORK,
+        label: "ℓ, nodes per network",
+        unit: "",
+        kind: FieldKind::Integer,
+        min: Some(Ge(2.0)),
+        max: Some(Ge(1000.0)),
+        per_joint: false,
+    },
+    num(
+        "network.width",
+        NETWORK,
+        "b, node width",
+        "",
+        Gt(0.0),
+        Ge(100.0),
+        false,
+    ),
+    num(
+        "network.center_min",
+        NETWORK,
+        "a_1, first centre coordinate",
+        "",
+        Ge(-100.0),
+        Ge(100.0),
+        false,
+    ),
+    num(
+        "network.center_max",
+        NETWORK,
+        "a_ℓ, last centre coordinate",
+        "",
+        Ge(-100.0),
+        Ge(100.0),
+        false,
+    ),
+    FieldSpec {
+        path: "nussbaum.function",
+        group: NUSSBAUM,
+        label: "N(ζ), Nussbaum function",
+        unit: "",
+        kind: FieldKind::Choice(&["zeta2_cos", "zeta2_sin", "exp_cos"]),
+        min: None,
+        max: None,
+        per_joint: false,
+    },
+    num(
+        "nussbaum.zeta0",
+        NUSSBAUM,
+        "ζ(0), initial Nussbaum variable",
+        "",
+        Ge(-1e3),
+        Ge(1e3),
+        false,
+    ),
+    num(
+        "smc.lambda",
+        SMC,
+        "λ, sliding-surface gain",
+        "",
+        Gt(0.0),
+        Ge(1e3),
+        false,
+    ),
+    num(
+        "smc.gamma",
+        SMC,
+        "γ, sliding-surface exponent",
+        "",
+        Gt(0.0),
+        Gt(1.0),
+        false,
+    ),
+    num(
+        "smc.A",
+        SMC,
+        "A, reaching gain",
+        "N·m",
+        Ge(0.0),
+        Ge(1e4),
+        false,
+    ),
+    num(
+        "smc.h",
+        SMC,
+        "h, reaching exponent",
+        "",
+        Gt(0.0),
+        Gt(1.0),
+        false,
+    ),
+    num(
+        "smc.Phi",
+        SMC,
+        "Φ, weight learning rate",
+        "",
+        Ge(0.0),
+        Ge(1e4),
+        false,
+    ),
+    num(
+        "smc.b_delta",
+        SMC,
+        "b_δ, robust gain",
+        "N·m",
+        Ge(0.0),
+        Ge(1e4),
+        false,
+    ),
+    FieldSpec {
+        path: "disturbance.deterministic",
+        group: DISTURBANCE,
+        label: "τ_det, deterministic disturbance on",
+        unit: "",
+        kind: FieldKind::Bool,
+        min: None,
+        max: None,
+        per_joint: false,
+    },
+    num(
+        "disturbance.v",
+        DISTURBANCE,
+        "v, noise amplitude",
+        "N·m",
+        Ge(0.0),
+        Ge(100.0),
+        true,
+    ),
+    num(
+        "disturbance.h_w",
+        DISTURBANCE,
+        "h_w, noise grid period",
+        "s",
+        Ge(1e-5),
+        Ge(1.0),
+        false,
+    ),
+    FieldSpec {
+        path: "disturbance.seed",
+        group: DISTURBANCE,
+        label: "seed of the noise generator",
+        unit: "",
+        kind: FieldKind::Integer,
+        min: Some(Ge(0.0)),
+        max: Some(Ge(9007199254740991.0)),
+        per_joint: false,
+    },
+    FieldSpec {
+        path: "sim.integrator",
+        group: SIM,
+        label: "integrator",
+        unit: "",
+        kind: FieldKind::Choice(&["rk4"]),
+        min: None,
+        max: None,
+        per_joint: false,
+    },
+    num(
+        "sim.dt",
+        SIM,
+        "dt, integrator step",
+        "s",
+        Ge(1e-7),
+        Ge(0.1),
+        false,
+    ),
+    num("sim.t_f", SIM, "t_f, horizon", "s", Gt(0.0), Ge(1e5), false),
+    num(
+        "sim.out_dt",
+        SIM,
+        "output step",
+        "s",
+        Gt(0.0),
+        Ge(1e3),
+        false,
+    ),
+];
+
+fn describe_range(spec: &FieldSpec) -> String {
+    let lo = match spec.min {
+        Some(Ge(v)) => format!("≥ {v}"),
+        Some(Gt(v)) => format!("> {v}"),
+        None => String::new(),
+    };
+    let hi = match spec.max {
+        Some(Ge(v)) => format!("≤ {v}"),
+        Some(Gt(v)) => format!("< {v}"),
+        None => String::new(),
+    };
+    let unit = if spec.unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {}", spec.unit)
+    };
+    let whole = if spec.kind == FieldKind::Integer {
+        "a whole number "
+    } else {
+        ""
+    };
+    format!("must be {whole}{lo} and {hi}{unit}")
+}
+
+fn in_range(spec: &FieldSpec, v: f64) -> bool {
+    let lo = match spec.min {
+        Some(Ge(m)) => v >= m,
+        Some(Gt(m)) => v > m,
+        None => true,
+    };
+    let hi = match spec.max {
+        Some(Ge(m)) => v <= m,
+        Some(Gt(m)) => v < m,
+        None => true,
+    };
+    let whole = spec.kind != FieldKind::Integer || v.fract() == 0.0;
+    v.is_finite() && lo && hi && whole
+}
+
+/// Whether `x` is a whole multiple of `step`, to rounding.
+fn is_multiple(x: f64, step: f64) -> bool {
+    let n = (x / step).round();
+    n >= 1.0 && (n * step - x).abs() <= 1e-9 * x.abs().max(step)
+}
+
+impl Scenario {
+    /// Reads a scenario from JSON; omitted fields keep their defaults. The result is
+    /// validated.
+    pub fn from_json(text: &str) -> Result<Self, ScenarioError> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let scenario: Scenario = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            ScenarioError::Parse {
+                field: if path == "." { "scenario".into() } else { path },
+                message: e.into_inner().to_string(),
+            }
+        })?;
+        scenario.validate()?;
+        Ok(scenario)
+    }
+
+    /// The scenario as pretty JSON, every field written out.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a scenario always serialises")
+    }
+
+    /// Checks every field against [`FIELDS`] and the rules that tie fields together.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        for (name, text) in [("title", &self.title), ("description", &self.description)] {
+            let len = text.chars().count();
+            if len > MAX_TEXT {
+                return Err(ScenarioError::Invalid {
+                    field: name.into(),
+                    value: format!("a text of {len} characters"),
+                    allowed: format!("must be at most {MAX_TEXT} characters"),
+                });
+            }
+        }
+        let tree = serde_json::to_value(self).expect("a scenario always serialises");
+        for spec in FIELDS.iter().filter(|s| s.min.is_some() || s.max.is_some()) {
+            let pointer = format!("/{}", spec.path.replace('.', "/"));
+            let values: Vec<f64> = match tree.pointer(&pointer) {
+                Some(serde_json::Value::Array(items)) => items.iter().map(number).collect(),
+                Some(v) => vec![number(v)],
+                None => continue,
+            };
+            for (i, &v) in values.iter().enumerate() {
+                if !in_range(spec, v) {
+                    let field = if spec.per_joint {
+                        format!("{}[{i}]", spec.path)
+                    } else {
+                        spec.path.to_string()
+                    };
+                    return Err(ScenarioError::invalid(field, v, describe_range(spec)));
+                }
+            }
+        }
+        self.validate_relations()
+    }
+
+    fn validate_relations(&self) -> Result<(), ScenarioError> {
+        let t = &self.task;
+        for i in 0..2 {
+            if t.kappa_c[i] <= t.kappa_d[i] {
+                return Err(ScenarioError::invalid(
+                    format!("task.kappa_c[{i}]"),
+                    t.kappa_c[i],
+                    format!("must be > task.kappa_d[{i}] = {} (the error bound κ = κ_c - κ_d must be positive)", t.kappa_d[i]),
+                ));
+            }
+        }
+        let n = &self.network;
+        if n.center_max <= n.center_min {
+            return Err(ScenarioError::invalid(
+                "network.center_max",
+                n.center_max,
+                format!("must be > network.center_min = {}", n.center_min),
+            ));
+        }
+        let s = &self.sim;
+        if s.dt > s.t_f {
+            return Err(ScenarioError::invalid(
+                "sim.dt",
+                s.dt,
+                format!("must be ≤ the horizon sim.t_f = {} s", s.t_f),
+            ));
+        }
+        let steps = s.t_f / s.dt;
+        if steps > MAX_STEPS {
+            return Err(ScenarioError::invalid(
+                "sim.t_f",
+                s.t_f,
+                format!(
+                    "t_f / dt = {steps:.0} steps is more than the limit of {MAX_STEPS:.0}: shorten t_f to ≤ {} s or raise dt",
+                    MAX_STEPS * s.dt
+                ),
+            ));
+        }
+        if !is_multiple(s.t_f, s.dt) {
+            return Err(ScenarioError::invalid(
+                "sim.t_f",
+                s.t_f,
+                format!("must be a whole multiple of sim.dt = {} s", s.dt),
+            ));
+        }
+        if !is_multiple(s.out_dt, s.dt) {
+            return Err(ScenarioError::invalid(
+                "sim.out_dt",
+                s.out_dt,
+                format!("must be a whole multiple of sim.dt = {} s", s.dt),
+            ));
+        }
+        let points = s.t_f / s.out_dt;
+        if points > MAX_OUTPUT_POINTS {
+            return Err(ScenarioError::invalid(
+                "sim.out_dt",
+                s.out_dt,
+                format!(
+                    "t_f / out_dt = {points:.0} output points is more than the limit of {MAX_OUTPUT_POINTS:.0}: raise out_dt to ≥ {} s",
+                    s.t_f / MAX_OUTPUT_POINTS
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Checks Assumption 3 / Lemma 7 for a constrained scheme: |e1,i(0)| < κ_i.
+    pub fn validate_initial_error(&self, scheme_name: &str) -> Result<(), ScenarioError> {
+        let qd0 = Reference::at(0.0).q;
+        let kappa = self.task.kappa();
+        for i in 0..2 {
+            let e = self.task.q0[i] - qd0[i];
+            if e.abs() >= kappa[i] {
+                return Err(ScenarioError::invalid(
+                    format!("task.q0[{i}]"),
+                    self.task.q0[i],
+                    format!(
+                        "the initial error |q0 - q_d(0)| = {:.4} rad must be < κ = κ_c - κ_d = {:.4} rad for the constrained scheme {scheme_name}",
+                        e.abs(),
+                        kappa[i]
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn number(v: &serde_json::Value) -> f64 {
+    // serde_json writes NaN and ±∞ as null.
+    v.as_f64().unwrap_or(f64::NAN)
+}

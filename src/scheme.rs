@@ -1,0 +1,137 @@
+//! The five schemes the playground compares, as values: each builds its controller
+//! from a scenario, and the simulator never asks which one it runs.
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::neuroadaptive::{ErrorShaping, LearningGains, Neuroadaptive};
+use crate::control::rbf::Rbf;
+use crate::control::smc::Smc;
+use crate::control::Controller;
+use crate::model::{JointVector, N};
+use crate::scenario::{Scenario, ScenarioError};
+
+/// One of the compared schemes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Scheme {
+    /// Direct neuroadaptive law (30)-(33).
+    Direct,
+    /// Indirect neuroadaptive law (41)-(44).
+    Indirect,
+    /// Direct law without the output constraint (paper Fig. 6).
+    Damwooc,
+    /// Indirect law without the output constraint (paper Fig. 6).
+    Iamwooc,
+    /// Terminal sliding-mode baseline, eqs. (52)-(54).
+    Smc,
+}
+
+/// A row of the paper's Table 1: IAE of e1,i and MIAC of τ_i as reported.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct PaperMetrics {
+    pub iae: [f64; 2],
+    pub miac: [f64; 2],
+}
+
+impl Scheme {
+    /// Every scheme, in the order tables and legends list them.
+    pub const ALL: [Scheme; 5] = [
+        Scheme::Direct,
+        Scheme::Indirect,
+        Scheme::Smc,
+        Scheme::Damwooc,
+        Scheme::Iamwooc,
+    ];
+
+    /// The name used in files, URLs and the CLI.
+    pub fn name(self) -> &'static str {
+        match self {
+            Scheme::Direct => "direct",
+            Scheme::Indirect => "indirect",
+            Scheme::Damwooc => "damwooc",
+            Scheme::Iamwooc => "iamwooc",
+            Scheme::Smc => "smc",
+        }
+    }
+
+    /// A label for legends.
+    pub fn label(self) -> &'static str {
+        match self {
+            Scheme::Direct => "Direct (30)",
+            Scheme::Indirect => "Indirect (41)",
+            Scheme::Damwooc => "DAMWOOC",
+            Scheme::Iamwooc => "IAMWOOC",
+            Scheme::Smc => "SMC [20]",
+        }
+    }
+
+    /// The scheme called `name`.
+    pub fn from_name(name: &str) -> Option<Scheme> {
+        Scheme::ALL.into_iter().find(|s| s.name() == name)
+    }
+
+    /// Whether the scheme is designed to keep |e1,i| < κ_i.
+    pub fn constrained(self) -> bool {
+        matches!(self, Scheme::Direct | Scheme::Indirect)
+    }
+
+    /// Whether the scheme has a Nussbaum gain (ζ, N(ζ)).
+    pub fn has_nussbaum(self) -> bool {
+        self != Scheme::Smc
+    }
+
+    /// What the paper's Table 1 reports for the scheme, if anything.
+    pub fn paper_metrics(self) -> Option<PaperMetrics> {
+        match self {
+            Scheme::Direct => Some(PaperMetrics {
+                iae: [0.782, 0.2697],
+                miac: [6.54, 6.552],
+            }),
+            Scheme::Indirect => Some(PaperMetrics {
+                iae: [0.7948, 0.2704],
+                miac: [1.163, 1.634],
+            }),
+            _ => None,
+        }
+    }
+
+    /// The scheme's controller for `scenario`, after checking the scheme's own
+    /// precondition (Assumption 3 for a constrained scheme).
+    pub fn controller(self, scenario: &Scenario) -> Result<Box<dyn Controller>, ScenarioError> {
+        if self.constrained() {
+            scenario.validate_initial_error(self.name())?;
+        }
+        let rbf = Rbf::new(&scenario.network);
+        let task = &scenario.task;
+        let delta = JointVector::from(task.delta);
+        let kappa = JointVector::from(task.kappa());
+        let neuro =
+            |gains: LearningGains, networks: usize, constrained: bool| -> Box<dyn Controller> {
+                Box::new(Neuroadaptive {
+                    gains,
+                    shaping: if constrained {
+                        ErrorShaping::Constrained { delta, kappa }
+                    } else {
+                        ErrorShaping::Unconstrained { delta }
+                    },
+                    networks,
+                    rbf: rbf.clone(),
+                    nussbaum: scenario.nussbaum.function,
+                    zeta0: scenario.nussbaum.zeta0,
+                })
+            };
+        Ok(match self {
+            Scheme::Direct => neuro((&scenario.direct).into(), N, true),
+            Scheme::Indirect => neuro((&scenario.indirect).into(), 1, true),
+            Scheme::Damwooc => neuro((&scenario.direct).into(), N, false),
+            Scheme::Iamwooc => neuro((&scenario.indirect).into(), 1, false),
+            Scheme::Smc => Box::new(Smc::new(scenario.smc.clone(), rbf)),
+        })
+    }
+}
+
+impl std::fmt::Display for Scheme {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}

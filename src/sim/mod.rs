@@ -1,0 +1,266 @@
+//! The closed loop as one ODE (plant state plus the scheme's own state), the run
+//! loop with its early stop (model spec §5), and the run's result.
+
+pub mod integrator;
+pub mod metrics;
+pub mod trace;
+
+use serde::Serialize;
+
+use crate::control::{Command, Context, Controller, Reference};
+use crate::model::{Actuator, Disturbance, JointVector, Plant, TwoLinkArm};
+use crate::scenario::{Integrator, Scenario, ScenarioError};
+use crate::scheme::Scheme;
+use integrator::{Breach, Rk4, System};
+pub use metrics::Metrics;
+pub use trace::Trace;
+
+/// Plant state entries at the front of the closed-loop state: [q1, q2, q̇1, q̇2].
+const PLANT_STATES: usize = 4;
+
+/// Everything one evaluation of the closed loop knows about an instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    pub t: f64,
+    pub q: JointVector,
+    pub qd: JointVector,
+    pub e1: JointVector,
+    pub e2: JointVector,
+    /// Applied torque τ in N·m.
+    pub tau: JointVector,
+    /// Disturbance τ_d in N·m.
+    pub taud: JointVector,
+    pub command: Command,
+}
+
+/// Plant, actuator, disturbance and one controller, closed into x' = f(t, x).
+pub struct ClosedLoop {
+    plant: TwoLinkArm,
+    actuator: Actuator,
+    disturbance: Disturbance,
+    controller: Box<dyn Controller>,
+    bound: Option<JointVector>,
+}
+
+impl ClosedLoop {
+    pub fn new(scenario: &Scenario, controller: Box<dyn Controller>) -> Self {
+        let bound = controller.error_bound();
+        Self {
+            plant: scenario.plant.clone(),
+            actuator: scenario.actuator.clone(),
+            disturbance: Disturbance::new(&scenario.disturbance),
+            controller,
+            bound,
+        }
+    }
+
+    /// The initial closed-loop state.
+    pub fn initial_state(&self, scenario: &Scenario) -> Vec<f64> {
+        let mut x = vec![0.0; self.dim()];
+        x[..2].copy_from_slice(&scenario.task.q0);
+        x[2..4].copy_from_slice(&scenario.task.dq0);
+        self.controller.initial_state(&mut x[PLANT_STATES..]);
+        x
+    }
+
+    /// Moves the disturbance's noise cursor along with accepted steps.
+    pub fn advance_to(&mut self, t: f64) {
+        self.disturbance.advance_to(t);
+    }
+
+    fn errors(&self, t: f64, x: &[f64]) -> Result<(Reference, JointVector, JointVector), Breach> {
+        if x.iter().any(|v| !v.is_finite()) {
+            return Err(Breach::NonFinite);
+        }
+        let r = Reference::at(t);
+        let e1 = JointVector::new(x[0], x[1]) - r.q;
+        let e2 = JointVector::new(x[2], x[3]) - r.dq;
+        if let Some(kappa) = &self.bound {
+            if let Some(joint) = (0..2).find(|&i| !(e1[i].abs() < kappa[i])) {
+                return Err(Breach::Barrier { joint });
+            }
+        }
+        Ok((r, e1, e2))
+    }
+}
+
+impl System for ClosedLoop {
+    type Sample = Sample;
+
+    fn dim(&self) -> usize {
+        PLANT_STATES + self.controller.state_len()
+    }
+
+    fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<Sample, Breach> {
+        let (r, e1, e2) = self.errors(t, x)?;
+        let q = JointVector::new(x[0], x[1]);
+        let dq = JointVector::new(x[2], x[3]);
+        let ctx = Context { t, q, dq, e1, e2 };
+        let command = self
+            .controller
+            .command(&ctx, &x[PLANT_STATES..], &mut dx[PLANT_STATES..]);
+        let tau = self.actuator.apply(&command.tau_c);
+        let taud = self.disturbance.torque(t);
+        let ddq = self
+            .plant
+            .acceleration(&q, &dq, &(tau + taud))
+            .ok_or(Breach::NonFinite)?;
+        dx[..2].copy_from_slice(dq.as_slice());
+        dx[2..4].copy_from_slice(ddq.as_slice());
+        if dx.iter().any(|v| !v.is_finite()) || !command.tau_c.iter().all(|v| v.is_finite()) {
+            return Err(Breach::NonFinite);
+        }
+        Ok(Sample {
+            t,
+            q,
+            qd: r.q,
+            e1,
+            e2,
+            tau,
+            taud,
+            command,
+        })
+    }
+
+    fn admissible(&self, t: f64, x: &[f64]) -> Result<(), Breach> {
+        self.errors(t, x).map(|_| ())
+    }
+}
+
+/// How a run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(tag = "status", rename_all = "snake_case")]
+pub enum Status {
+    /// The run reached t_f.
+    Ok,
+    /// |e1,joint| of a constrained scheme reached κ during the step that began at `t`
+    /// (joint counted from 1).
+    Barrier { t: f64, joint: usize },
+    /// The state turned non-finite during the step that began at `t`.
+    Diverged { t: f64 },
+}
+
+impl Status {
+    /// The status name written to metrics.json: `ok`, `barrier` or `diverged`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Status::Ok => "ok",
+            Status::Barrier { .. } => "barrier",
+            Status::Diverged { .. } => "diverged",
+        }
+    }
+
+    /// The status in words, for tables and the page.
+    pub fn describe(&self) -> String {
+        match self {
+            Status::Ok => "ran to the horizon".into(),
+            Status::Barrier { t, joint } => {
+                format!("stopped at t = {t:.4} s: joint {joint} reached the error bound κ")
+            }
+            Status::Diverged { t } => {
+                format!("stopped at t = {t:.4} s: the state diverged (non-finite)")
+            }
+        }
+    }
+}
+
+/// Work done by a run.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Stats {
+    pub integrator: Integrator,
+    pub dt: f64,
+    /// Accepted integrator steps.
+    pub steps: u64,
+    /// Evaluations of the closed-loop right-hand side.
+    pub rhs_evals: u64,
+}
+
+/// The result of simulating one scheme.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Run {
+    pub scheme: Scheme,
+    pub status: Status,
+    pub trace: Trace,
+    pub metrics: Metrics,
+    pub stats: Stats,
+}
+
+impl Run {
+    /// Time of the last step point the run reached.
+    pub fn t_end(&self) -> f64 {
+        self.trace.last_time().unwrap_or(0.0)
+    }
+}
+
+/// Simulates `scheme` on `scenario`: a pure function of its arguments.
+pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Result<Run, ScenarioError> {
+    scenario.validate()?;
+    let controller = scheme.controller(scenario)?;
+    let mut sys = ClosedLoop::new(scenario, controller);
+    let mut x = sys.initial_state(scenario);
+    let dim = sys.dim();
+    let mut k1 = vec![0.0; dim];
+    let mut stepper = match scenario.sim.integrator {
+        Integrator::Rk4 => Rk4::new(dim),
+    };
+    let sim = &scenario.sim;
+    let (steps, every) = (sim.steps(), sim.output_every());
+    let mut trace = Trace::with_capacity((steps / every + 2) as usize);
+    let mut acc = metrics::Accumulator::new(scenario.task.kappa_c, scenario.actuator.tau_m);
+    let mut status = Status::Ok;
+    let mut rhs_evals = 0;
+    let mut taken = 0;
+    let mut last: Option<(Sample, bool)> = None; // last step point, and whether it is in the trace
+    for n in 0..=steps {
+        let t = n as f64 * sim.dt;
+        sys.advance_to(t);
+        rhs_evals += 1;
+        let sample = match sys.derivatives(t, &x, &mut k1) {
+            Ok(s) => s,
+            Err(breach) => {
+                status = stop(t, breach);
+                break;
+            }
+        };
+        acc.add(&sample);
+        let record = n % every == 0 || n == steps;
+        if record {
+            trace.push(&sample);
+        }
+        last = Some((sample, record));
+        if n == steps {
+            break;
+        }
+        rhs_evals += Rk4::STAGES - 1;
+        if let Err(breach) = stepper.step(&mut sys, t, sim.dt, &mut x, &k1) {
+            status = stop(t, breach);
+            break;
+        }
+        taken += 1;
+    }
+    if let Some((sample, false)) = last {
+        trace.push(&sample);
+    }
+    Ok(Run {
+        scheme,
+        status,
+        trace,
+        metrics: acc.finish(),
+        stats: Stats {
+            integrator: sim.integrator,
+            dt: sim.dt,
+            steps: taken,
+            rhs_evals,
+        },
+    })
+}
+
+fn stop(t: f64, breach: Breach) -> Status {
+    match breach {
+        Breach::Barrier { joint } => Status::Barrier {
+            t,
+            joint: joint + 1,
+        },
+        Breach::NonFinite => Status::Diverged { t },
+    }
+}
