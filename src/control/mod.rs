@@ -57,8 +57,21 @@ pub struct Command {
     pub chi: JointVector,
     /// The learned scalar: Θ̂ or θ̂; ||Ŵ|| (Frobenius) for the sliding-mode law.
     pub estimate: f64,
-    /// The Nussbaum variable ζ and gain N(ζ), for schemes that have them.
-    pub nussbaum: Option<(f64, f64)>,
+    /// The terms of a Nussbaum-gain law, for schemes that have one.
+    pub nussbaum: Option<NussbaumTerms>,
+}
+
+/// The scalar terms of a neuroadaptive law at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct NussbaumTerms {
+    /// The Nussbaum variable ζ.
+    pub zeta: f64,
+    /// The gain N(ζ).
+    pub n_zeta: f64,
+    /// η = k + Θ̂ ς², eq. (32) / (43).
+    pub eta: f64,
+    /// ς(Z), eq. (26) / ς̄(Z), eq. (39).
+    pub varsigma: f64,
 }
 
 /// A control scheme: gains plus its own adaptive state, which lives in the

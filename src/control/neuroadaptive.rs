@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use super::nussbaum::Nussbaum;
 use super::rbf::Rbf;
-use super::{terms, Command, Context, Controller};
+use super::{terms, Command, Context, Controller, NussbaumTerms};
 use crate::model::JointVector;
 
 /// Gains of the virtual-parameter learning law.
@@ -170,7 +170,12 @@ impl Controller for Neuroadaptive {
             tau_c: n_zeta * eta * chi, // (30) / (41)
             chi,
             estimate: theta,
-            nussbaum: Some((zeta, n_zeta)),
+            nussbaum: Some(NussbaumTerms {
+                zeta,
+                n_zeta,
+                eta,
+                varsigma,
+            }),
         }
     }
 }

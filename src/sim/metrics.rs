@@ -102,8 +102,8 @@ impl Accumulator {
             }
         }
         self.theta_peak = self.theta_peak.max(s.command.estimate);
-        if let Some((_, n)) = s.command.nussbaum {
-            self.n_peak = Some(self.n_peak.unwrap_or(0.0).max(n.abs()));
+        if let Some(n) = s.command.nussbaum {
+            self.n_peak = Some(self.n_peak.unwrap_or(0.0).max(n.n_zeta.abs()));
         }
         self.prev = Some(*s);
     }
@@ -147,7 +147,7 @@ impl Accumulator {
             theta_hat_peak: theta.then_some(estimate_peak),
             weight_norm_final: (!theta).then_some(estimate_final),
             weight_norm_peak: (!theta).then_some(estimate_peak),
-            zeta_final: last.and_then(|p| p.command.nussbaum.map(|(z, _)| z)),
+            zeta_final: last.and_then(|p| p.command.nussbaum.map(|n| n.zeta)),
             n_zeta_peak: self.n_peak,
         }
     }

@@ -23,6 +23,10 @@ pub struct Trace {
     pub zeta: Vec<f64>,
     /// N(ζ); empty for a scheme without a Nussbaum gain.
     pub n_zeta: Vec<f64>,
+    /// η of the neuroadaptive law; empty without a Nussbaum gain.
+    pub eta: Vec<f64>,
+    /// ς of the neuroadaptive law; empty without a Nussbaum gain.
+    pub varsigma: Vec<f64>,
 }
 
 impl Trace {
@@ -43,6 +47,8 @@ impl Trace {
             theta_hat: v(),
             zeta: v(),
             n_zeta: v(),
+            eta: v(),
+            varsigma: v(),
         }
     }
 
@@ -72,9 +78,11 @@ impl Trace {
             self.taud[i].push(s.taud[i]);
         }
         self.theta_hat.push(s.command.estimate);
-        if let Some((zeta, n)) = s.command.nussbaum {
-            self.zeta.push(zeta);
-            self.n_zeta.push(n);
+        if let Some(n) = s.command.nussbaum {
+            self.zeta.push(n.zeta);
+            self.n_zeta.push(n.n_zeta);
+            self.eta.push(n.eta);
+            self.varsigma.push(n.varsigma);
         }
     }
 
@@ -102,6 +110,8 @@ impl Trace {
             ("theta_hat", &self.theta_hat),
             ("zeta", &self.zeta),
             ("n_zeta", &self.n_zeta),
+            ("eta", &self.eta),
+            ("varsigma", &self.varsigma),
         ]
     }
 

@@ -1,0 +1,247 @@
+//! The paper's claims (Section IV) asserted on our own runs. Where our runs
+//! disagree with the paper, the test asserts what we observe and says so; the
+//! study (docs/reproduction.md) reports the numbers.
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use els_playground::{simulate, Run, Scenario, Scheme, Status};
+
+fn preset(name: &str) -> Scenario {
+    let text = match name {
+        "paper-printed" => include_str!("../scenarios/paper-printed.json"),
+        "kappa-c" => include_str!("../scenarios/kappa-c.json"),
+        "gentle-start" => include_str!("../scenarios/gentle-start.json"),
+        _ => unreachable!(),
+    };
+    Scenario::from_json(text).unwrap()
+}
+
+fn run(s: &Scenario, scheme: Scheme) -> Run {
+    simulate(s, scheme).unwrap()
+}
+
+fn finite(run: &Run) -> bool {
+    run.trace
+        .columns()
+        .iter()
+        .all(|(_, c)| c.iter().all(|v| v.is_finite()))
+}
+
+#[test]
+fn kappa_c_all_five_run_keep_the_output_constraint_and_stay_bounded() {
+    let s = preset("kappa-c");
+    let runs: Vec<Run> = Scheme::ALL.iter().map(|&k| run(&s, k)).collect();
+    for r in &runs {
+        assert_eq!(r.status, Status::Ok, "{}", r.scheme);
+        assert!(finite(r), "{}", r.scheme);
+        assert!((r.t_end() - 40.0).abs() < 1e-9);
+        assert!(
+            r.metrics.constraint_held,
+            "{} keeps |q_i| < κ_c,i",
+            r.scheme
+        );
+        for i in 0..2 {
+            assert!(r.metrics.max_abs_q[i] < s.task.kappa_c[i]);
+        }
+        if r.scheme.has_nussbaum() {
+            // Θ̂ and ζ stay bounded over the 40 s, and ζ has not yet reached 3π/2,
+            // where N(ζ) = ζ² cos ζ changes sign again.
+            let m = &r.metrics;
+            assert!(
+                m.theta_hat_peak.unwrap() < 5.0,
+                "{}: Θ̂ peak {:?}",
+                r.scheme,
+                m.theta_hat_peak
+            );
+            let zeta = m.zeta_final.unwrap();
+            assert!(
+                zeta > std::f64::consts::FRAC_PI_2 && zeta < 1.5 * std::f64::consts::PI,
+                "{}: ζ = {zeta}",
+                r.scheme
+            );
+            assert!(m.n_zeta_peak.unwrap() < 20.0);
+        }
+    }
+    let by = |k: Scheme| runs.iter().find(|r| r.scheme == k).unwrap();
+    // The paper: SMC chatters severely. Ours: its chattering index is more than ten
+    // times that of every neuroadaptive scheme, on both joints, at equal dt.
+    for k in [
+        Scheme::Direct,
+        Scheme::Indirect,
+        Scheme::Damwooc,
+        Scheme::Iamwooc,
+    ] {
+        for i in 0..2 {
+            assert!(
+                by(Scheme::Smc).metrics.chattering[i] > 10.0 * by(k).metrics.chattering[i],
+                "{k} joint {i}"
+            );
+        }
+    }
+    // The paper: SMC's tracking accuracy is poorer than the proposed schemes'.
+    // Ours disagrees: with these gains SMC's IAE is over 50 times smaller.
+    for k in [Scheme::Direct, Scheme::Indirect] {
+        assert!(
+            by(Scheme::Smc).metrics.iae[0] * 50.0 < by(k).metrics.iae[0],
+            "{k}"
+        );
+    }
+    // The paper: direct and indirect reach basically the same accuracy (Table 1).
+    // Ours agrees within 30 % on IAE and 1 % on MIAC.
+    let (d, i) = (by(Scheme::Direct), by(Scheme::Indirect));
+    for j in 0..2 {
+        assert!(
+            (d.metrics.iae[j] / i.metrics.iae[j] - 1.0).abs() < 0.3,
+            "IAE joint {j}"
+        );
+        assert!(
+            (d.metrics.miac[j] / i.metrics.miac[j] - 1.0).abs() < 0.01,
+            "MIAC joint {j}"
+        );
+    }
+    // The paper: DAMWOOC / IAMWOOC violate the output constraint (Fig. 6). Ours,
+    // in this reading: they do not; they keep a wider margin than the constrained laws.
+    for (u, c) in [
+        (Scheme::Damwooc, Scheme::Direct),
+        (Scheme::Iamwooc, Scheme::Indirect),
+    ] {
+        assert!(by(u).metrics.constraint_held);
+        assert!(by(u).metrics.margin[0] > by(c).metrics.margin[0]);
+    }
+}
+
+#[test]
+fn paper_printed_direct_and_indirect_stop_at_the_barrier_and_keep_their_traces() {
+    let s = preset("paper-printed");
+    for scheme in [Scheme::Direct, Scheme::Indirect] {
+        let r = run(&s, scheme);
+        let Status::Barrier { t, joint } = r.status else {
+            panic!("{scheme}: {:?}", r.status)
+        };
+        // Model spec §2: |e1,i| reaches κ_i between about 0.06 s and 0.21 s.
+        assert!(t > 0.05 && t < 0.25, "{scheme} stopped at {t}");
+        assert!(joint == 1 || joint == 2);
+        // The trace runs up to the start of the discarded step and no further.
+        assert!(
+            (r.t_end() - t).abs() < 1e-12,
+            "{scheme}: trace ends at {} for a stop at {t}",
+            r.t_end()
+        );
+        assert!(r.trace.len() > (t / s.sim.out_dt) as usize);
+        assert!(finite(&r));
+        let kappa = s.task.kappa();
+        for i in 0..2 {
+            assert!(
+                r.trace.e1[i].iter().all(|e| e.abs() < kappa[i]),
+                "every recorded state is inside the bound"
+            );
+        }
+        // Θ̂ and ζ ran away before the stop (spec §2: dΘ̂/dt ≈ 3.9e5 s⁻¹ at t = 0).
+        assert!(r.metrics.theta_hat_final.unwrap() > 1e6);
+        assert!(r.metrics.zeta_final.unwrap() > 1e3);
+        // The saturated arm got ±τ_m nearly all the time.
+        assert!(r.metrics.saturation_fraction[0] > 0.9);
+        // Metrics are taken over [0, t_end].
+        assert!(r.metrics.miac[0] <= s.actuator.tau_m[0] + 1e-9);
+    }
+    // Without the barrier, the unconstrained variants and SMC run the full 40 s.
+    for scheme in [Scheme::Damwooc, Scheme::Iamwooc, Scheme::Smc] {
+        let r = run(&s, scheme);
+        assert_eq!(r.status, Status::Ok, "{scheme}");
+        assert!(
+            r.metrics.constraint_held,
+            "{scheme}: in our runs the printed scenario's bound holds"
+        );
+    }
+}
+
+#[test]
+fn paper_printed_initial_terms_are_as_the_spec_reports() {
+    let s = Scenario {
+        sim: els_playground::scenario::SimParams {
+            t_f: 0.01,
+            ..Default::default()
+        },
+        ..preset("paper-printed")
+    };
+    let r = run(&s, Scheme::Direct);
+    let (chi1, chi2) = (r.trace.chi[0][0], r.trace.chi[1][0]);
+    let (eta, varsigma) = (r.trace.eta[0], r.trace.varsigma[0]);
+    let chi2sum = chi1 * chi1 + chi2 * chi2;
+    // Model spec §2: χ(0) ≈ [6.99, 0.78], ς(0) ≈ 63, ζ̇ ≈ 790 s⁻¹, dΘ̂/dt ≈ 3.9e5 s⁻¹.
+    assert!((chi1 - 6.99).abs() < 0.01 && (chi2 - 0.78).abs() < 0.01);
+    assert!((varsigma - 63.0).abs() < 0.5);
+    assert!((chi2sum * eta - 790.0).abs() < 5.0);
+    assert!((s.direct.rho * chi2sum * varsigma * varsigma / 3.9e5 - 1.0).abs() < 0.02);
+}
+
+#[test]
+fn a_bound_tight_enough_for_the_unconstrained_variants_to_break() {
+    // κ_c = 1.03 with the printed κ_d = 1 (κ = 0.03) and a small initial error.
+    let s = Scenario::from_json(r#"{"task": {"kappa_c": [1.03, 1.03], "q0": [0.005, 1.005]}}"#)
+        .unwrap();
+    for scheme in [Scheme::Damwooc, Scheme::Iamwooc] {
+        let r = run(&s, scheme);
+        assert_eq!(r.status, Status::Ok);
+        assert!(
+            !r.metrics.constraint_held,
+            "{scheme} leaves |q| < 1.03 (paper Fig. 6)"
+        );
+        assert!(r.metrics.margin.iter().any(|&m| m < 0.0));
+    }
+    // The constrained laws never leave the bound, but here they do not keep
+    // running either: they stop at the barrier within a tenth of a second.
+    for scheme in [Scheme::Direct, Scheme::Indirect] {
+        let r = run(&s, scheme);
+        assert!(
+            matches!(r.status, Status::Barrier { t, .. } if t < 0.1),
+            "{scheme}: {:?}",
+            r.status
+        );
+        assert!(r.metrics.constraint_held);
+    }
+}
+
+#[test]
+fn gentle_start_direct_and_indirect_settle_fast() {
+    let s = preset("gentle-start");
+    for scheme in [Scheme::Direct, Scheme::Indirect] {
+        let r = run(&s, scheme);
+        assert_eq!(r.status, Status::Ok, "{scheme}");
+        for i in 0..2 {
+            let settle = r.metrics.settling_time[i].unwrap();
+            // Model spec §2: they settle in about 0.12 s.
+            assert!(
+                settle > 0.05 && settle < 0.2,
+                "{scheme} joint {i} settles at {settle}"
+            );
+        }
+        assert!(r.metrics.constraint_held);
+        assert!(r.metrics.theta_hat_peak.unwrap() < 10.0);
+    }
+}
+
+#[test]
+fn a_diverging_run_stops_with_its_time_and_keeps_a_finite_trace() {
+    // With N(ζ) = exp(ζ²) cos(πζ/2) and too large a step, ζ runs away and exp(ζ²)
+    // overflows: the state turns non-finite after a while.
+    let s = Scenario::from_json(
+        r#"{"nussbaum": {"function": "exp_cos"}, "sim": {"dt": 0.001, "t_f": 5}}"#,
+    )
+    .unwrap();
+    let r = run(&s, Scheme::Damwooc);
+    let Status::Diverged { t } = r.status else {
+        panic!("{:?}", r.status)
+    };
+    assert!(t > 0.05 && t < 1.0, "stopped at {t}");
+    assert!((r.t_end() - t).abs() < 1e-12);
+    assert!(r.trace.len() as f64 > t / s.sim.out_dt);
+    assert!(finite(&r));
+    assert!(r
+        .metrics
+        .iae
+        .iter()
+        .chain(&r.metrics.miac)
+        .all(|v| v.is_finite()));
+}

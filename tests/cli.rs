@@ -1,0 +1,251 @@
+//! The `els` command line, run as a user would.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::process::Command;
+
+fn els(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_els"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap()
+}
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("els-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+#[test]
+fn run_writes_five_csvs_metrics_and_the_table() {
+    let dir = temp_dir("run");
+    let out = els(&[
+        "run",
+        "--config",
+        "scenarios/kappa-c.json",
+        "--tf",
+        "1",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let table = String::from_utf8(out.stdout).unwrap();
+    for word in [
+        "IAE e1,1",
+        "MIAC τ2",
+        "paper 0.782",
+        "chattering",
+        "settling",
+        "constraint held",
+        "smc",
+        "iamwooc",
+    ] {
+        assert!(table.contains(word), "table lacks {word}:\n{table}");
+    }
+    let header = "t,q1,q2,qd1,qd2,e1_1,e1_2,e2_1,e2_2,chi1,chi2,tau_c1,tau_c2,tau1,tau2,taud1,taud2,theta_hat,zeta,n_zeta";
+    for scheme in ["direct", "indirect", "smc", "damwooc", "iamwooc"] {
+        let csv = std::fs::read_to_string(dir.join(format!("{scheme}.csv"))).unwrap();
+        assert!(
+            csv.starts_with(header),
+            "{scheme}: {}",
+            csv.lines().next().unwrap()
+        );
+        assert_eq!(
+            csv.lines().count(),
+            1 + 101,
+            "{scheme}: header + t = 0, 0.01, …, 1"
+        );
+        let last = csv.lines().last().unwrap();
+        let fields: Vec<&str> = last.split(',').collect();
+        assert_eq!(fields[0], "1");
+        if scheme == "smc" {
+            assert!(
+                fields[18].is_empty() && fields[19].is_empty(),
+                "SMC leaves ζ and N(ζ) empty"
+            );
+        } else {
+            assert!(fields[18].parse::<f64>().is_ok());
+        }
+    }
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("metrics.json")).unwrap()).unwrap();
+    for scheme in ["direct", "indirect", "smc", "damwooc", "iamwooc"] {
+        let m = &metrics[scheme];
+        assert_eq!(m["status"], "ok");
+        assert_eq!(m["t_end"], 1.0);
+        for key in [
+            "iae",
+            "miac",
+            "max_abs_e",
+            "max_abs_q",
+            "margin",
+            "settling_time",
+            "chattering",
+            "saturation_fraction",
+        ] {
+            assert_eq!(m[key].as_array().map(Vec::len), Some(2), "{scheme}.{key}");
+        }
+        assert!(m["constraint_held"].is_boolean());
+        for key in [
+            "theta_hat_final",
+            "theta_hat_peak",
+            "zeta_final",
+            "n_zeta_peak",
+        ] {
+            assert_eq!(m[key].is_null(), scheme == "smc", "{scheme}.{key}");
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn run_without_config_is_paper_printed_and_reports_the_barrier() {
+    let dir = temp_dir("pp");
+    let out = els(&[
+        "run",
+        "--scheme",
+        "direct",
+        "--scheme",
+        "smc",
+        "--tf",
+        "0.5",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("metrics.json")).unwrap()).unwrap();
+    assert_eq!(metrics.as_object().unwrap().len(), 2);
+    assert_eq!(metrics["direct"]["status"], "barrier");
+    assert!(metrics["direct"]["stop_t"].as_f64().unwrap() < 0.25);
+    assert_eq!(metrics["smc"]["status"], "ok");
+    assert!(String::from_utf8(out.stdout)
+        .unwrap()
+        .contains("reached the error bound"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn overrides_change_the_run() {
+    let dir = temp_dir("ovr");
+    let d = dir.to_str().unwrap();
+    let read = || std::fs::read_to_string(dir.join("smc.csv")).unwrap();
+    assert!(els(&["run", "--scheme", "smc", "--tf", "0.2", "--out", d])
+        .status
+        .success());
+    let base = read();
+    assert!(
+        els(&["run", "--scheme", "smc", "--tf", "0.2", "--seed", "9", "--out", d])
+            .status
+            .success()
+    );
+    assert_ne!(read(), base, "--seed changes the noise");
+    assert!(els(&[
+        "run",
+        "--scheme",
+        "smc",
+        "--tf",
+        "0.2",
+        "--no-noise",
+        "--out",
+        d
+    ])
+    .status
+    .success());
+    assert_ne!(read(), base, "--no-noise removes the noise");
+    assert!(
+        els(&["run", "--scheme", "smc", "--tf", "0.2", "--dt", "0.001", "--out", d])
+            .status
+            .success()
+    );
+    assert!(els(&["run", "--scheme", "smc", "--tf", "0.2", "--out", d])
+        .status
+        .success());
+    assert_eq!(read(), base, "the same arguments give the same bytes");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_arguments_and_configs_give_one_line_and_exit_code_2() {
+    let dir = temp_dir("bad");
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.json");
+    std::fs::write(&bad, r#"{"plant": {"m1": -1}}"#).unwrap();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["run", "--out", "x", "--bogus"], "--bogus"),
+        (vec!["run", "--scheme", "pid", "--out", "x"], "pid"),
+        (vec!["run", "--tf", "abc", "--out", "x"], "abc"),
+        (vec!["run", "--dt", "0", "--out", "x"], "sim.dt"),
+        (
+            vec!["run", "--config", bad.to_str().unwrap(), "--out", "x"],
+            "plant.m1",
+        ),
+        (
+            vec!["run", "--config", "no/such/file.json", "--out", "x"],
+            "no/such/file.json",
+        ),
+        (vec!["frobnicate"], "frobnicate"),
+    ];
+    for (args, needle) in cases {
+        let out = els(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn scenario_prints_the_defaults_as_json() {
+    let out = els(&["scenario"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let parsed = els_playground::Scenario::from_json(&text).unwrap();
+    assert_eq!(parsed, els_playground::Scenario::default());
+}
+
+#[test]
+fn figures_writes_six_svgs() {
+    let dir = temp_dir("fig");
+    let out = els(&[
+        "figures",
+        "--config",
+        "scenarios/kappa-c.json",
+        "--tf",
+        "2",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let names = [
+        "fig1-tracking",
+        "fig2-errors",
+        "fig3-torques",
+        "fig4-estimates",
+        "fig5-nussbaum",
+        "fig6-constraint",
+    ];
+    for name in names {
+        let svg = std::fs::read_to_string(dir.join(format!("{name}.svg"))).unwrap();
+        assert!(
+            svg.starts_with("<svg") && svg.contains("<polyline"),
+            "{name}"
+        );
+    }
+    // Each scheme's colour is drawn in the tracking figure.
+    let svg = std::fs::read_to_string(dir.join("fig1-tracking.svg")).unwrap();
+    for c in ["#1F77B4", "#D62728", "#2CA02C", "#9467BD", "#FF7F0E"] {
+        assert!(svg.to_uppercase().contains(c), "colour {c}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
