@@ -80,9 +80,7 @@ type Row = (&'static str, Box<dyn Fn(&Run) -> String>);
 /// the paper's Table 1 numbers beside ours where it reports them.
 pub fn comparison_table(runs: &[Run]) -> String {
     let paper = |r: &Run, f: fn(&PaperMetrics) -> f64| {
-        r.scheme
-            .paper_metrics()
-            .map(|p| format!(" (paper {})", f(&p)))
+        r.scheme.paper_metrics().map(|p| format!(" (paper {})", f(&p)))
     };
     let joint_rows = |name: &'static str, get: fn(&Metrics, usize) -> String| -> [Row; 2] {
         [0usize, 1].map(|i| -> Row {
@@ -97,36 +95,26 @@ pub fn comparison_table(runs: &[Run]) -> String {
         ("t_end [s]", Box::new(|r: &Run| num(r.t_end()))),
         (
             "IAE e1,1 [rad·s]",
-            Box::new(move |r: &Run| {
-                num(r.metrics.iae[0]) + &paper(r, |p| p.iae[0]).unwrap_or_default()
-            }),
+            Box::new(move |r: &Run| num(r.metrics.iae[0]) + &paper(r, |p| p.iae[0]).unwrap_or_default()),
         ),
         (
             "IAE e1,2 [rad·s]",
-            Box::new(move |r: &Run| {
-                num(r.metrics.iae[1]) + &paper(r, |p| p.iae[1]).unwrap_or_default()
-            }),
+            Box::new(move |r: &Run| num(r.metrics.iae[1]) + &paper(r, |p| p.iae[1]).unwrap_or_default()),
         ),
         (
             "MIAC τ1 [N·m]",
-            Box::new(move |r: &Run| {
-                num(r.metrics.miac[0]) + &paper(r, |p| p.miac[0]).unwrap_or_default()
-            }),
+            Box::new(move |r: &Run| num(r.metrics.miac[0]) + &paper(r, |p| p.miac[0]).unwrap_or_default()),
         ),
         (
             "MIAC τ2 [N·m]",
-            Box::new(move |r: &Run| {
-                num(r.metrics.miac[1]) + &paper(r, |p| p.miac[1]).unwrap_or_default()
-            }),
+            Box::new(move |r: &Run| num(r.metrics.miac[1]) + &paper(r, |p| p.miac[1]).unwrap_or_default()),
         ),
     ];
     rows.extend(joint_rows("max |e1| [rad]", |m, i| num(m.max_abs_e[i])));
     rows.extend(joint_rows("max |q| [rad]", |m, i| num(m.max_abs_q[i])));
     rows.extend(joint_rows("margin κc-max|q|", |m, i| num(m.margin[i])));
     rows.extend(joint_rows("settling [s]", |m, i| opt(m.settling_time[i])));
-    rows.extend(joint_rows("chattering [N·m/s]", |m, i| {
-        num(m.chattering[i])
-    }));
+    rows.extend(joint_rows("chattering [N·m/s]", |m, i| num(m.chattering[i])));
     rows.extend(joint_rows("saturated [frac]", |m, i| {
         num(m.saturation_fraction[i])
     }));
@@ -148,10 +136,7 @@ pub fn comparison_table(runs: &[Run]) -> String {
         ),
     ));
     rows.push(("ζ final", Box::new(|r: &Run| opt(r.metrics.zeta_final))));
-    rows.push((
-        "peak |N(ζ)|",
-        Box::new(|r: &Run| opt(r.metrics.n_zeta_peak)),
-    ));
+    rows.push(("peak |N(ζ)|", Box::new(|r: &Run| opt(r.metrics.n_zeta_peak))));
     rows.push(("dt [s]", Box::new(|r: &Run| num(r.stats.dt))));
 
     let mut cells: Vec<Vec<String>> = vec![std::iter::once("metric".to_string())
@@ -160,18 +145,12 @@ pub fn comparison_table(runs: &[Run]) -> String {
     for (label, get) in &rows {
         cells.push(
             std::iter::once(label.to_string())
-                .chain(runs.iter().map(|r| get(r)))
+                .chain(runs.iter().map(get))
                 .collect(),
         );
     }
     let widths: Vec<usize> = (0..=runs.len())
-        .map(|c| {
-            cells
-                .iter()
-                .map(|row| row[c].chars().count())
-                .max()
-                .unwrap_or(0)
-        })
+        .map(|c| cells.iter().map(|row| row[c].chars().count()).max().unwrap_or(0))
         .collect();
     let mut out = String::new();
     for (k, row) in cells.iter().enumerate() {

@@ -387,15 +387,7 @@ pub const FIELDS: &[FieldSpec] = &[
         Ge(100.0),
         true,
     ),
-    num(
-        "direct.k",
-        GAINS,
-        "k, direct gain",
-        "",
-        Gt(0.0),
-        Ge(1e6),
-        false,
-    ),
+    num("direct.k", GAINS, "k, direct gain", "", Gt(0.0), Ge(1e6), false),
     num(
         "direct.rho",
         GAINS,
@@ -533,24 +525,8 @@ pub const FIELDS: &[FieldSpec] = &[
         Gt(1.0),
         false,
     ),
-    num(
-        "smc.A",
-        SMC,
-        "A, reaching gain",
-        "N·m",
-        Ge(0.0),
-        Ge(1e4),
-        false,
-    ),
-    num(
-        "smc.h",
-        SMC,
-        "h, reaching exponent",
-        "",
-        Gt(0.0),
-        Gt(1.0),
-        false,
-    ),
+    num("smc.A", SMC, "A, reaching gain", "N·m", Ge(0.0), Ge(1e4), false),
+    num("smc.h", SMC, "h, reaching exponent", "", Gt(0.0), Gt(1.0), false),
     num(
         "smc.Phi",
         SMC,
@@ -627,15 +603,7 @@ pub const FIELDS: &[FieldSpec] = &[
         false,
     ),
     num("sim.t_f", SIM, "t_f, horizon", "s", Gt(0.0), Ge(1e5), false),
-    num(
-        "sim.out_dt",
-        SIM,
-        "output step",
-        "s",
-        Gt(0.0),
-        Ge(1e3),
-        false,
-    ),
+    num("sim.out_dt", SIM, "output step", "s", Gt(0.0), Ge(1e3), false),
 ];
 
 fn describe_range(spec: &FieldSpec) -> String {
@@ -745,7 +713,10 @@ impl Scenario {
                 return Err(ScenarioError::invalid(
                     format!("task.kappa_c[{i}]"),
                     t.kappa_c[i],
-                    format!("must be > task.kappa_d[{i}] = {} (the error bound κ = κ_c - κ_d must be positive)", t.kappa_d[i]),
+                    format!(
+                        "must be > task.kappa_d[{i}] = {} (the error bound κ = κ_c - κ_d must be positive)",
+                        t.kappa_d[i]
+                    ),
                 ));
             }
         }

@@ -105,21 +105,20 @@ impl Scheme {
         let task = &scenario.task;
         let delta = JointVector::from(task.delta);
         let kappa = JointVector::from(task.kappa());
-        let neuro =
-            |gains: LearningGains, networks: usize, constrained: bool| -> Box<dyn Controller> {
-                Box::new(Neuroadaptive {
-                    gains,
-                    shaping: if constrained {
-                        ErrorShaping::Constrained { delta, kappa }
-                    } else {
-                        ErrorShaping::Unconstrained { delta }
-                    },
-                    networks,
-                    rbf: rbf.clone(),
-                    nussbaum: scenario.nussbaum.function,
-                    zeta0: scenario.nussbaum.zeta0,
-                })
-            };
+        let neuro = |gains: LearningGains, networks: usize, constrained: bool| -> Box<dyn Controller> {
+            Box::new(Neuroadaptive {
+                gains,
+                shaping: if constrained {
+                    ErrorShaping::Constrained { delta, kappa }
+                } else {
+                    ErrorShaping::Unconstrained { delta }
+                },
+                networks,
+                rbf: rbf.clone(),
+                nussbaum: scenario.nussbaum.function,
+                zeta0: scenario.nussbaum.zeta0,
+            })
+        };
         Ok(match self {
             Scheme::Direct => neuro((&scenario.direct).into(), N, true),
             Scheme::Indirect => neuro((&scenario.indirect).into(), 1, true),

@@ -36,11 +36,7 @@ fn kappa_c_all_five_run_keep_the_output_constraint_and_stay_bounded() {
         assert_eq!(r.status, Status::Ok, "{}", r.scheme);
         assert!(finite(r), "{}", r.scheme);
         assert!((r.t_end() - 40.0).abs() < 1e-9);
-        assert!(
-            r.metrics.constraint_held,
-            "{} keeps |q_i| < κ_c,i",
-            r.scheme
-        );
+        assert!(r.metrics.constraint_held, "{} keeps |q_i| < κ_c,i", r.scheme);
         for i in 0..2 {
             assert!(r.metrics.max_abs_q[i] < s.task.kappa_c[i]);
         }
@@ -66,12 +62,7 @@ fn kappa_c_all_five_run_keep_the_output_constraint_and_stay_bounded() {
     let by = |k: Scheme| runs.iter().find(|r| r.scheme == k).unwrap();
     // The paper: SMC chatters severely. Ours: its chattering index is more than ten
     // times that of every neuroadaptive scheme, on both joints, at equal dt.
-    for k in [
-        Scheme::Direct,
-        Scheme::Indirect,
-        Scheme::Damwooc,
-        Scheme::Iamwooc,
-    ] {
+    for k in [Scheme::Direct, Scheme::Indirect, Scheme::Damwooc, Scheme::Iamwooc] {
         for i in 0..2 {
             assert!(
                 by(Scheme::Smc).metrics.chattering[i] > 10.0 * by(k).metrics.chattering[i],
@@ -131,9 +122,9 @@ fn paper_printed_direct_and_indirect_stop_at_the_barrier_and_keep_their_traces()
         assert!(r.trace.len() > (t / s.sim.out_dt) as usize);
         assert!(finite(&r));
         let kappa = s.task.kappa();
-        for i in 0..2 {
+        for (e1, k) in r.trace.e1.iter().zip(kappa) {
             assert!(
-                r.trace.e1[i].iter().all(|e| e.abs() < kappa[i]),
+                e1.iter().all(|e| e.abs() < k),
                 "every recorded state is inside the bound"
             );
         }
@@ -179,8 +170,7 @@ fn paper_printed_initial_terms_are_as_the_spec_reports() {
 #[test]
 fn a_bound_tight_enough_for_the_unconstrained_variants_to_break() {
     // κ_c = 1.03 with the printed κ_d = 1 (κ = 0.03) and a small initial error.
-    let s = Scenario::from_json(r#"{"task": {"kappa_c": [1.03, 1.03], "q0": [0.005, 1.005]}}"#)
-        .unwrap();
+    let s = Scenario::from_json(r#"{"task": {"kappa_c": [1.03, 1.03], "q0": [0.005, 1.005]}}"#).unwrap();
     for scheme in [Scheme::Damwooc, Scheme::Iamwooc] {
         let r = run(&s, scheme);
         assert_eq!(r.status, Status::Ok);
@@ -226,10 +216,8 @@ fn gentle_start_direct_and_indirect_settle_fast() {
 fn a_diverging_run_stops_with_its_time_and_keeps_a_finite_trace() {
     // With N(ζ) = exp(ζ²) cos(πζ/2) and too large a step, ζ runs away and exp(ζ²)
     // overflows: the state turns non-finite after a while.
-    let s = Scenario::from_json(
-        r#"{"nussbaum": {"function": "exp_cos"}, "sim": {"dt": 0.001, "t_f": 5}}"#,
-    )
-    .unwrap();
+    let s = Scenario::from_json(r#"{"nussbaum": {"function": "exp_cos"}, "sim": {"dt": 0.001, "t_f": 5}}"#)
+        .unwrap();
     let r = run(&s, Scheme::Damwooc);
     let Status::Diverged { t } = r.status else {
         panic!("{:?}", r.status)
@@ -238,10 +226,5 @@ fn a_diverging_run_stops_with_its_time_and_keeps_a_finite_trace() {
     assert!((r.t_end() - t).abs() < 1e-12);
     assert!(r.trace.len() as f64 > t / s.sim.out_dt);
     assert!(finite(&r));
-    assert!(r
-        .metrics
-        .iae
-        .iter()
-        .chain(&r.metrics.miac)
-        .all(|v| v.is_finite()));
+    assert!(r.metrics.iae.iter().chain(&r.metrics.miac).all(|v| v.is_finite()));
 }

@@ -29,11 +29,7 @@ fn run_writes_five_csvs_metrics_and_the_table() {
         "--out",
         dir.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let table = String::from_utf8(out.stdout).unwrap();
     for word in [
         "IAE e1,1",
@@ -91,12 +87,7 @@ fn run_writes_five_csvs_metrics_and_the_table() {
             assert_eq!(m[key].as_array().map(Vec::len), Some(2), "{scheme}.{key}");
         }
         assert!(m["constraint_held"].is_boolean());
-        for key in [
-            "theta_hat_final",
-            "theta_hat_peak",
-            "zeta_final",
-            "n_zeta_peak",
-        ] {
+        for key in ["theta_hat_final", "theta_hat_peak", "zeta_final", "n_zeta_peak"] {
             assert_eq!(m[key].is_null(), scheme == "smc", "{scheme}.{key}");
         }
     }
@@ -145,18 +136,11 @@ fn overrides_change_the_run() {
             .success()
     );
     assert_ne!(read(), base, "--seed changes the noise");
-    assert!(els(&[
-        "run",
-        "--scheme",
-        "smc",
-        "--tf",
-        "0.2",
-        "--no-noise",
-        "--out",
-        d
-    ])
-    .status
-    .success());
+    assert!(
+        els(&["run", "--scheme", "smc", "--tf", "0.2", "--no-noise", "--out", d])
+            .status
+            .success()
+    );
     assert_ne!(read(), base, "--no-noise removes the noise");
     assert!(
         els(&["run", "--scheme", "smc", "--tf", "0.2", "--dt", "0.001", "--out", d])
@@ -222,11 +206,7 @@ fn figures_writes_six_svgs() {
         "--out",
         dir.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let names = [
         "fig1-tracking",
         "fig2-errors",
@@ -237,10 +217,7 @@ fn figures_writes_six_svgs() {
     ];
     for name in names {
         let svg = std::fs::read_to_string(dir.join(format!("{name}.svg"))).unwrap();
-        assert!(
-            svg.starts_with("<svg") && svg.contains("<polyline"),
-            "{name}"
-        );
+        assert!(svg.starts_with("<svg") && svg.contains("<polyline"), "{name}");
     }
     // Each scheme's colour is drawn in the tracking figure.
     let svg = std::fs::read_to_string(dir.join("fig1-tracking.svg")).unwrap();

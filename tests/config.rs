@@ -11,10 +11,7 @@ fn rejects(json: &str, field: &str) -> ScenarioError {
         Ok(_) => panic!("{json} was accepted"),
         Err(e) => {
             assert_eq!(e.field(), field, "{json}: {e}");
-            assert!(
-                e.to_string().contains(field),
-                "message names the field: {e}"
-            );
+            assert!(e.to_string().contains(field), "message names the field: {e}");
             e
         }
     }
@@ -41,10 +38,7 @@ fn empty_json_gives_the_spec_defaults() {
         ([0.2, 1.1], [1.22, 1.22], [1.0, 1.0], [0.3, 0.3])
     );
     assert_eq!((s.network.ell, s.network.width), (20, 2.0));
-    assert_eq!(
-        (s.direct.k, s.direct.rho, s.direct.sigma),
-        (16.0, 2.0, 0.01)
-    );
+    assert_eq!((s.direct.k, s.direct.rho, s.direct.sigma), (16.0, 2.0, 0.01));
     assert_eq!(
         (s.indirect.k1, s.indirect.rho_bar, s.indirect.sigma_bar),
         (16.0, 2.0, 0.01)
@@ -118,8 +112,7 @@ fn field_names_are_the_spec_symbols() {
     // Every field the metadata lists exists in the JSON, and every number is in range.
     for f in FIELDS {
         assert!(
-            v.pointer(&format!("/{}", f.path.replace('.', "/")))
-                .is_some(),
+            v.pointer(&format!("/{}", f.path.replace('.', "/"))).is_some(),
             "{} missing",
             f.path
         );
@@ -129,26 +122,19 @@ fn field_names_are_the_spec_symbols() {
 #[test]
 fn presets_hold_only_what_differs_and_load() {
     for name in ["paper-printed", "kappa-c", "gentle-start"] {
-        let text = std::fs::read_to_string(format!(
-            "{}/scenarios/{name}.json",
-            env!("CARGO_MANIFEST_DIR")
-        ))
-        .unwrap();
+        let text =
+            std::fs::read_to_string(format!("{}/scenarios/{name}.json", env!("CARGO_MANIFEST_DIR"))).unwrap();
         let s = Scenario::from_json(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(
             !s.title.is_empty() && s.description.len() > 80,
             "{name} has a title and a paragraph"
         );
         let raw: serde_json::Value = serde_json::from_str(&text).unwrap();
-        let default: serde_json::Value =
-            serde_json::from_str(&Scenario::default().to_json()).unwrap();
+        let default: serde_json::Value = serde_json::from_str(&Scenario::default().to_json()).unwrap();
         for (group, fields) in raw.as_object().unwrap() {
             if let Some(fields) = fields.as_object() {
                 for (k, v) in fields {
-                    assert_ne!(
-                        &default[group][k], v,
-                        "{name}: {group}.{k} equals the default"
-                    );
+                    assert_ne!(&default[group][k], v, "{name}: {group}.{k} equals the default");
                 }
             }
         }
@@ -167,10 +153,7 @@ fn wrong_types_name_the_field() {
     rejects(r#"{"plant": {"m1": "heavy"}}"#, "plant.m1");
     rejects(r#"{"task": {"q0": [0.1]}}"#, "task.q0");
     rejects(r#"{"network": {"ell": 2.5}}"#, "network.ell");
-    rejects(
-        r#"{"nussbaum": {"function": "zeta3"}}"#,
-        "nussbaum.function",
-    );
+    rejects(r#"{"nussbaum": {"function": "zeta3"}}"#, "nussbaum.function");
     rejects(r#"{"sim": {"dt": 1e999}}"#, "sim.dt");
 }
 
@@ -208,10 +191,7 @@ fn physical_quantities_must_be_positive() {
 fn relations_between_fields_are_checked() {
     let e = rejects(r#"{"task": {"kappa_c": [1.22, 1.0]}}"#, "task.kappa_c[1]");
     assert!(e.to_string().contains("kappa_d"), "{e}");
-    rejects(
-        r#"{"sim": {"dt": 0.1, "t_f": 0.05, "out_dt": 0.1}}"#,
-        "sim.dt",
-    );
+    rejects(r#"{"sim": {"dt": 0.1, "t_f": 0.05, "out_dt": 0.1}}"#, "sim.dt");
     let e = rejects(r#"{"sim": {"dt": 0.003, "t_f": 0.03}}"#, "sim.out_dt");
     assert!(e.to_string().contains("multiple"), "{e}");
     rejects(r#"{"sim": {"t_f": 40.00005}}"#, "sim.t_f");

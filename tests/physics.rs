@@ -63,12 +63,7 @@ impl System for FreeArm {
     fn derivatives(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), Breach> {
         let (q, dq) = (JointVector::new(x[0], x[1]), JointVector::new(x[2], x[3]));
         let rhs = -self.0.coriolis(&q, &dq) * dq - self.0.gravity(&q);
-        let ddq = self
-            .0
-            .mass_matrix(&q)
-            .try_inverse()
-            .ok_or(Breach::NonFinite)?
-            * rhs;
+        let ddq = self.0.mass_matrix(&q).try_inverse().ok_or(Breach::NonFinite)? * rhs;
         dx.copy_from_slice(&[dq[0], dq[1], ddq[0], ddq[1]]);
         Ok(())
     }
@@ -85,9 +80,7 @@ fn kinetic_energy_is_conserved_without_torque_friction_or_gravity() {
     };
     let mut sys = FreeArm(arm.clone());
     let mut x = vec![0.3, -0.8, 2.0, -3.0];
-    let energy = |x: &[f64]| {
-        arm.kinetic_energy(&JointVector::new(x[0], x[1]), &JointVector::new(x[2], x[3]))
-    };
+    let energy = |x: &[f64]| arm.kinetic_energy(&JointVector::new(x[0], x[1]), &JointVector::new(x[2], x[3]));
     let e0 = energy(&x);
     let (mut rk4, mut k1, dt) = (Rk4::new(4), vec![0.0; 4], 1e-3);
     let mut worst: f64 = 0.0;
@@ -118,12 +111,7 @@ fn com_positions(arm: &TwoLinkArm, q: &JointVector) -> [(f64, f64); 2] {
 /// centres of mass differentiated by hand from [`com_positions`]: no use of the
 /// plant's formulas.
 fn lagrangian_mass(arm: &TwoLinkArm, q: &JointVector) -> JointMatrix {
-    let (s1, c1, s12, c12) = (
-        q[0].sin(),
-        q[0].cos(),
-        (q[0] + q[1]).sin(),
-        (q[0] + q[1]).cos(),
-    );
+    let (s1, c1, s12, c12) = (q[0].sin(), q[0].cos(), (q[0] + q[1]).sin(), (q[0] + q[1]).cos());
     let j1 = nalgebra::Matrix2::new(-arm.l1 * s1, 0.0, arm.l1 * c1, 0.0);
     let j2 = nalgebra::Matrix2::new(
         -arm.big_l1 * s1 - arm.l2 * s12,
@@ -152,8 +140,7 @@ fn dynamics_match_an_independent_lagrangian_derivation() {
         let m = lagrangian_mass(&arm, &q);
         assert!((m - arm.mass_matrix(&q)).abs().max() < 1e-8, "M at {q:?}");
         // Euler-Lagrange: C(q, q̇) q̇ = Ṁ q̇ - ½ ∂(q̇ᵀ M q̇)/∂q.
-        let m_dot = (lagrangian_mass(&arm, &(q + h * dq)) - lagrangian_mass(&arm, &(q - h * dq)))
-            / (2.0 * h);
+        let m_dot = (lagrangian_mass(&arm, &(q + h * dq)) - lagrangian_mass(&arm, &(q - h * dq))) / (2.0 * h);
         let dt_dq = JointVector::from_fn(|j, _| {
             let mut e = JointVector::zeros();
             e[j] = h;
@@ -193,10 +180,8 @@ fn acceleration_solves_the_equation_of_motion() {
         JointVector::new(5.0, -2.0),
     );
     let ddq = arm.acceleration(&q, &dq, &force).unwrap();
-    let residual = arm.mass_matrix(&q) * ddq
-        + arm.coriolis(&q, &dq) * dq
-        + arm.gravity(&q)
-        + arm.friction(&q, &dq)
-        - force;
+    let residual =
+        arm.mass_matrix(&q) * ddq + arm.coriolis(&q, &dq) * dq + arm.gravity(&q) + arm.friction(&q, &dq)
+            - force;
     assert!(residual.abs().max() < 1e-12, "{residual}");
 }

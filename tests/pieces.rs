@@ -28,14 +28,8 @@ fn psi_psi_breve_and_chi_match_hand_values() {
     );
     // ψ̆1 = 0.3 · 0.0884 / 0.0084², ψ̆2 = 0.3 · 0.0584 / 0.0384²
     let pb = terms::psi_breve(&e1, &delta, &kappa);
-    assert!(
-        close(pb[0], 0.3 * 0.0884 / (0.0084 * 0.0084), 1e-12),
-        "{pb}"
-    );
-    assert!(
-        close(pb[1], 0.3 * 0.0584 / (0.0384 * 0.0384), 1e-12),
-        "{pb}"
-    );
+    assert!(close(pb[0], 0.3 * 0.0884 / (0.0084 * 0.0084), 1e-12), "{pb}");
+    assert!(close(pb[1], 0.3 * 0.0584 / (0.0384 * 0.0384), 1e-12), "{pb}");
     // χ = e2 + ψ e1 = [1 + 7.142857..., 2 - 0.78125]
     let chi = terms::chi(&e1, &e2, &delta, &kappa);
     assert!(
@@ -115,7 +109,7 @@ fn rbf_fast_path_matches_the_direct_formula() {
 #[test]
 fn rbf_centres_and_a_hand_value() {
     let rbf = Rbf::new(&RbfParams::default());
-    assert_eq!(rbf.len(), 20);
+    assert_eq!(rbf.nodes(), 20);
     assert_eq!(rbf.center(0), -2.0);
     assert!((rbf.center(19) - 2.0).abs() < 1e-15);
     let mut b = vec![0.0; 20];
@@ -142,10 +136,7 @@ fn nussbaum_functions() {
     let mean = |s: f64| {
         let steps = 200_000;
         let h = s / steps as f64;
-        (0..steps)
-            .map(|k| n.value((k as f64 + 0.5) * h) * h)
-            .sum::<f64>()
-            / s
+        (0..steps).map(|k| n.value((k as f64 + 0.5) * h) * h).sum::<f64>() / s
     };
     let pi = std::f64::consts::PI;
     assert!((mean(20.5 * pi) - 64.3716).abs() < 1e-3 && (mean(21.5 * pi) + 67.5146).abs() < 1e-3);
@@ -161,8 +152,7 @@ fn saturation_clamps_and_erf_is_smooth_and_bounded() {
     assert_eq!((t[0], t[1]), (25.0, -3.0));
     assert_eq!(sat.apply(&JointVector::new(-40.0, 10.0))[0], -25.0);
     assert!(
-        sat.saturated(&JointVector::new(25.0, 0.0), 0)
-            && !sat.saturated(&JointVector::new(24.9, 0.0), 0)
+        sat.saturated(&JointVector::new(25.0, 0.0), 0) && !sat.saturated(&JointVector::new(24.9, 0.0), 0)
     );
     let erf = Actuator {
         tau_m: [25.0, 10.0],
@@ -191,11 +181,7 @@ fn deterministic_disturbance_is_eq_51() {
     let t = 3.7f64;
     let d = deterministic(t);
     let pi = std::f64::consts::PI;
-    assert!(close(
-        d[0],
-        0.25 * (0.1 * pi * t).cos() * (0.5 * t).sin(),
-        1e-14
-    ));
+    assert!(close(d[0], 0.25 * (0.1 * pi * t).cos() * (0.5 * t).sin(), 1e-14));
     assert!(close(
         d[1],
         0.125 * (0.15 * t).sin() * (t / 3.0).sin() * (0.02 * t).cos(),
@@ -208,10 +194,7 @@ fn noise_is_seeded_and_deterministic() {
     let p = DisturbanceParams::default();
     let a = Disturbance::new(&p);
     let b = Disturbance::new(&p);
-    let other = Disturbance::new(&DisturbanceParams {
-        seed: 2,
-        ..p.clone()
-    });
+    let other = Disturbance::new(&DisturbanceParams { seed: 2, ..p.clone() });
     assert_eq!(a.noise(0.5234).as_slice(), b.noise(0.5234).as_slice());
     assert_ne!(a.noise(0.5234).as_slice(), other.noise(0.5234).as_slice());
     assert_eq!(a.noise(0.0).as_slice(), &[0.0, 0.0], "τ_w(0) = 0");

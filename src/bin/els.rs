@@ -117,11 +117,7 @@ fn write(path: &Path, contents: &str) -> Result<(), String> {
 fn execute(command: Command) -> Result<(), String> {
     match command {
         Command::Scenario => println!("{}", Scenario::default().to_json()),
-        Command::Run {
-            setup,
-            schemes,
-            out,
-        } => {
+        Command::Run { setup, schemes, out } => {
             let scenario = setup.scenario()?;
             let schemes: Vec<Scheme> = if schemes.is_empty() {
                 Scheme::ALL.to_vec()
@@ -131,8 +127,7 @@ fn execute(command: Command) -> Result<(), String> {
                     .map(|n| Scheme::from_name(n).ok_or_else(|| format!("--scheme {n}: unknown scheme; choose from direct, indirect, smc, damwooc, iamwooc")))
                     .collect::<Result<_, _>>()?
             };
-            std::fs::create_dir_all(&out)
-                .map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+            std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
             let start = Instant::now();
             let runs = run_all(&scenario, &schemes)?;
             let wall = start.elapsed();
@@ -156,8 +151,7 @@ fn execute(command: Command) -> Result<(), String> {
         }
         Command::Figures { setup, out } => {
             let scenario = setup.scenario()?;
-            std::fs::create_dir_all(&out)
-                .map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+            std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
             let runs = run_all(&scenario, &Scheme::ALL)?;
             for figure in plot::Figure::ALL {
                 let path = out.join(format!("{}.svg", figure.file_stem()));

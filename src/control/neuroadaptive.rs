@@ -102,10 +102,7 @@ impl From<&IndirectGains> for LearningGains {
 #[derive(Clone, Debug, PartialEq)]
 pub enum ErrorShaping {
     /// χ = e2 + ψ(e1) e1 and ||ψ̆(e1) e2||, eqs. (19), (23), (26): keeps |e1,i| < κ_i.
-    Constrained {
-        delta: JointVector,
-        kappa: JointVector,
-    },
+    Constrained { delta: JointVector, kappa: JointVector },
     /// χ = e2 + δ e1 and ||δ e2||: the comparison of paper Fig. 6.
     Unconstrained { delta: JointVector },
 }

@@ -24,9 +24,7 @@ impl Nussbaum {
         match self {
             Nussbaum::Zeta2Cos => zeta * zeta * libm::cos(zeta),
             Nussbaum::Zeta2Sin => zeta * zeta * libm::sin(zeta),
-            Nussbaum::ExpCos => {
-                libm::exp(zeta * zeta) * libm::cos(core::f64::consts::FRAC_PI_2 * zeta)
-            }
+            Nussbaum::ExpCos => libm::exp(zeta * zeta) * libm::cos(core::f64::consts::FRAC_PI_2 * zeta),
         }
     }
 

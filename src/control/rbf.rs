@@ -61,7 +61,7 @@ impl Rbf {
     }
 
     /// Number of nodes ℓ.
-    pub fn len(&self) -> usize {
+    pub fn nodes(&self) -> usize {
         self.ell
     }
 

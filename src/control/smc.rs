@@ -63,14 +63,14 @@ pub struct Smc {
 
 impl Smc {
     pub fn new(gains: SmcGains, rbf: Rbf) -> Self {
-        let beta = vec![0.0; rbf.len()];
+        let beta = vec![0.0; rbf.nodes()];
         Self { gains, rbf, beta }
     }
 }
 
 impl Controller for Smc {
     fn state_len(&self) -> usize {
-        self.rbf.len() * N
+        self.rbf.nodes() * N
     }
 
     fn initial_state(&self, z: &mut [f64]) {

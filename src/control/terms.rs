@@ -17,11 +17,6 @@ pub fn psi_breve(e1: &JointVector, delta: &JointVector, kappa: &JointVector) -> 
 }
 
 /// χ = e2 + ψ(e1) e1, eq. (19).
-pub fn chi(
-    e1: &JointVector,
-    e2: &JointVector,
-    delta: &JointVector,
-    kappa: &JointVector,
-) -> JointVector {
+pub fn chi(e1: &JointVector, e2: &JointVector, delta: &JointVector, kappa: &JointVector) -> JointVector {
     e2 + psi(e1, delta, kappa).component_mul(e1)
 }

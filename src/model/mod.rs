@@ -33,12 +33,7 @@ pub trait Plant {
 
     /// Joint accelerations q̈ for the total generalised force `force = τ + τ_d`;
     /// `None` when M(q) is singular.
-    fn acceleration(
-        &self,
-        q: &JointVector,
-        dq: &JointVector,
-        force: &JointVector,
-    ) -> Option<JointVector> {
+    fn acceleration(&self, q: &JointVector, dq: &JointVector, force: &JointVector) -> Option<JointVector> {
         let rhs = force - self.coriolis(q, dq) * dq - self.gravity(q) - self.friction(q, dq);
         self.mass_matrix(q).try_inverse().map(|m_inv| m_inv * rhs)
     }

@@ -127,15 +127,9 @@ impl Plant for TwoLinkArm {
         Self::friction_of(&Angles::of(q), dq)
     }
 
-    fn acceleration(
-        &self,
-        q: &JointVector,
-        dq: &JointVector,
-        force: &JointVector,
-    ) -> Option<JointVector> {
+    fn acceleration(&self, q: &JointVector, dq: &JointVector, force: &JointVector) -> Option<JointVector> {
         let a = Angles::of(q);
-        let rhs =
-            force - self.coriolis_of(&a, dq) * dq - self.gravity_of(&a) - Self::friction_of(&a, dq);
+        let rhs = force - self.coriolis_of(&a, dq) * dq - self.gravity_of(&a) - Self::friction_of(&a, dq);
         // M is symmetric 2x2: solve by Cramer's rule.
         let m = self.mass(&a);
         let det = m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)];

@@ -155,11 +155,7 @@ pub fn draw_panels<DB: DrawingBackend>(
     t_range: (f64, f64),
 ) -> DrawResult<DB> {
     root.fill(&WHITE)?;
-    for (area, panel) in root
-        .split_evenly((panels.len().max(1), 1))
-        .iter()
-        .zip(panels)
-    {
+    for (area, panel) in root.split_evenly((panels.len().max(1), 1)).iter().zip(panels) {
         draw_panel(area, panel, t_range)?;
     }
     Ok(())
@@ -319,10 +315,7 @@ pub fn figure_panels<'a>(figure: Figure, scenario: &Scenario, runs: &'a [Run]) -
                 bounds: vec![],
             },
             Panel {
-                title: format!(
-                    "Nussbaum gain N(ζ) = {}",
-                    scenario.nussbaum.function.formula()
-                ),
+                title: format!("Nussbaum gain N(ζ) = {}", scenario.nussbaum.function.formula()),
                 y_label: "N(ζ)".into(),
                 lines: scheme_lines(runs, |r| Some(&r.trace.n_zeta)),
                 bounds: vec![],

@@ -59,22 +59,21 @@ impl Rk4 {
         x: &mut [f64],
         k1: &[f64],
     ) -> Result<(), Breach> {
+        fn axpy(out: &mut [f64], x: &[f64], h: f64, k: &[f64]) {
+            for ((o, x), k) in out.iter_mut().zip(x).zip(k) {
+                *o = x + h * k;
+            }
+        }
         let half = 0.5 * dt;
-        for i in 0..x.len() {
-            self.stage[i] = x[i] + half * k1[i];
-        }
+        axpy(&mut self.stage, x, half, k1);
         sys.derivatives(t + half, &self.stage, &mut self.k2)?;
-        for i in 0..x.len() {
-            self.stage[i] = x[i] + half * self.k2[i];
-        }
+        axpy(&mut self.stage, x, half, &self.k2);
         sys.derivatives(t + half, &self.stage, &mut self.k3)?;
-        for i in 0..x.len() {
-            self.stage[i] = x[i] + dt * self.k3[i];
-        }
+        axpy(&mut self.stage, x, dt, &self.k3);
         sys.derivatives(t + dt, &self.stage, &mut self.k4)?;
         let sixth = dt / 6.0;
-        for i in 0..x.len() {
-            self.next[i] = x[i] + sixth * (k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
+        for (i, next) in self.next.iter_mut().enumerate() {
+            *next = x[i] + sixth * (k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
         }
         sys.admissible(t + dt, &self.next)?;
         x.copy_from_slice(&self.next);

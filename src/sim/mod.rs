@@ -76,6 +76,8 @@ impl ClosedLoop {
         let e1 = JointVector::new(x[0], x[1]) - r.q;
         let e2 = JointVector::new(x[2], x[3]) - r.dq;
         if let Some(kappa) = &self.bound {
+            // Written so that a NaN error also counts as reaching the bound.
+            #[allow(clippy::neg_cmp_op_on_partial_ord)]
             if let Some(joint) = (0..2).find(|&i| !(e1[i].abs() < kappa[i])) {
                 return Err(Breach::Barrier { joint });
             }
@@ -257,10 +259,7 @@ pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Result<Run, ScenarioErro
 
 fn stop(t: f64, breach: Breach) -> Status {
     match breach {
-        Breach::Barrier { joint } => Status::Barrier {
-            t,
-            joint: joint + 1,
-        },
+        Breach::Barrier { joint } => Status::Barrier { t, joint: joint + 1 },
         Breach::NonFinite => Status::Diverged { t },
     }
 }
