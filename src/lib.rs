@@ -17,4 +17,4 @@ pub mod sim;
 
 pub use scenario::{Scenario, ScenarioError};
 pub use scheme::Scheme;
-pub use sim::{simulate, Run, Status};
+pub use sim::{simulate, simulate_with, Run, Status};

@@ -8,7 +8,7 @@ use plotters::prelude::*;
 
 use crate::scenario::Scenario;
 use crate::scheme::Scheme;
-use crate::sim::Run;
+use crate::sim::{Run, Trace};
 
 /// A drawing error of backend `DB`.
 pub type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
@@ -71,6 +71,25 @@ pub fn decimate(t: &[f64], y: &[f64], t_range: (f64, f64), width: usize) -> Vec<
     out
 }
 
+/// One scheme's trace, as the charts read it.
+#[derive(Clone, Copy, Debug)]
+pub struct Curves<'a> {
+    pub scheme: Scheme,
+    pub trace: &'a Trace,
+}
+
+impl<'a> Curves<'a> {
+    /// The curves of every run.
+    pub fn of(runs: &'a [Run]) -> Vec<Curves<'a>> {
+        runs.iter()
+            .map(|r| Curves {
+                scheme: r.scheme,
+                trace: &r.trace,
+            })
+            .collect()
+    }
+}
+
 /// One line of a panel.
 pub struct Line<'a> {
     pub label: String,
@@ -87,34 +106,50 @@ pub struct Panel<'a> {
     pub bounds: Vec<f64>,
 }
 
-fn y_range(panel: &Panel) -> (f64, f64) {
-    let values = panel
-        .lines
-        .iter()
-        .flat_map(|l| l.y.iter().copied())
-        .chain(panel.bounds.iter().copied());
-    let (lo, hi) = values
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-    if !lo.is_finite() {
-        return (-1.0, 1.0);
+impl Panel<'_> {
+    /// The range of every finite value and bound, padded by 5 %.
+    pub fn y_range(&self) -> (f64, f64) {
+        let values = self
+            .lines
+            .iter()
+            .flat_map(|l| l.y.iter().copied())
+            .chain(self.bounds.iter().copied());
+        let (lo, hi) = values
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            });
+        if !lo.is_finite() {
+            return (-1.0, 1.0);
+        }
+        let pad = ((hi - lo) * 0.05).max(1e-9 * hi.abs().max(1.0));
+        (lo - pad, hi + pad)
     }
-    let pad = ((hi - lo) * 0.05).max(1e-9 * hi.abs().max(1.0));
-    (lo - pad, hi + pad)
 }
 
-/// Draws `panel` into `area` over the time window `t_range`.
+/// Where a panel's plotting area landed, in backend pixels: x from `left` to
+/// `right` covers the time window `t_range`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlotArea {
+    pub left: i32,
+    pub right: i32,
+    pub top: i32,
+    pub bottom: i32,
+    pub t_range: (f64, f64),
+}
+
+/// Draws `panel` into `area` over the time window `t_range`, with the given y
+/// range or the panel's own.
 pub fn draw_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     panel: &Panel,
     t_range: (f64, f64),
-) -> DrawResult<DB> {
-    let (y0, y1) = y_range(panel);
+    y_range: Option<(f64, f64)>,
+) -> Result<PlotArea, DrawingAreaErrorKind<DB::ErrorType>> {
+    let (y0, y1) = y_range.unwrap_or_else(|| panel.y_range());
     let (width, _) = area.dim_in_pixel();
     let mut chart = ChartBuilder::on(area)
-        .caption(&panel.title, ("sans-serif", 16))
+        .caption(&panel.title, ("sans-serif", 15))
         .margin(8)
         .x_label_area_size(32)
         .y_label_area_size(64)
@@ -123,7 +158,8 @@ pub fn draw_panel<DB: DrawingBackend>(
         .configure_mesh()
         .x_desc("t [s]")
         .y_desc(panel.y_label.as_str())
-        .light_line_style(RGBColor(235, 235, 235))
+        .max_light_lines(2)
+        .light_line_style(RGBColor(238, 238, 238))
         .draw()?;
     for &b in &panel.bounds {
         chart.draw_series(LineSeries::new(
@@ -139,13 +175,22 @@ pub fn draw_panel<DB: DrawingBackend>(
             .label(line.label.as_str())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], c.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(200, 200, 200))
-        .draw()?;
-    Ok(())
+    if !panel.lines.is_empty() {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(200, 200, 200))
+            .draw()?;
+    }
+    let (xs, ys) = chart.plotting_area().get_pixel_range();
+    Ok(PlotArea {
+        left: xs.start,
+        right: xs.end,
+        top: ys.start,
+        bottom: ys.end,
+        t_range,
+    })
 }
 
 /// Draws panels stacked top to bottom.
@@ -156,9 +201,138 @@ pub fn draw_panels<DB: DrawingBackend>(
 ) -> DrawResult<DB> {
     root.fill(&WHITE)?;
     for (area, panel) in root.split_evenly((panels.len().max(1), 1)).iter().zip(panels) {
-        draw_panel(area, panel, t_range)?;
+        draw_panel(area, panel, t_range, None)?;
     }
     Ok(())
+}
+
+/// A signal one panel shows, for every scheme given. Joints count from 0.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Signal {
+    /// q_i against q_d,i with ±κ_c,i.
+    Tracking(usize),
+    /// e1,i with ±κ_i.
+    Error(usize),
+    /// Applied τ_i with ±τ_m,i.
+    Torque(usize),
+    /// Θ̂ / θ̂ of the neuroadaptive schemes.
+    Estimate,
+    /// ζ.
+    Zeta,
+    /// N(ζ).
+    NZeta,
+}
+
+impl Signal {
+    /// Every signal, in the page's order.
+    pub const ALL: [Signal; 9] = [
+        Signal::Tracking(0),
+        Signal::Tracking(1),
+        Signal::Error(0),
+        Signal::Error(1),
+        Signal::Torque(0),
+        Signal::Torque(1),
+        Signal::Estimate,
+        Signal::Zeta,
+        Signal::NZeta,
+    ];
+
+    /// The name used by the page and in URLs (`tracking1`, `error2`, `theta`, …).
+    pub fn name(self) -> String {
+        match self {
+            Signal::Tracking(i) => format!("tracking{}", i + 1),
+            Signal::Error(i) => format!("error{}", i + 1),
+            Signal::Torque(i) => format!("torque{}", i + 1),
+            Signal::Estimate => "theta".into(),
+            Signal::Zeta => "zeta".into(),
+            Signal::NZeta => "nzeta".into(),
+        }
+    }
+
+    /// The signal called `name`.
+    pub fn from_name(name: &str) -> Option<Signal> {
+        Signal::ALL.into_iter().find(|s| s.name() == name)
+    }
+
+    /// The panel of this signal for `curves`.
+    pub fn panel<'a>(self, scenario: &Scenario, curves: &[Curves<'a>]) -> Panel<'a> {
+        let task = &scenario.task;
+        let kappa = task.kappa();
+        let lines = |pick: &dyn Fn(&'a Trace) -> &'a [f64], only_nussbaum: bool| -> Vec<Line<'a>> {
+            curves
+                .iter()
+                .filter(|c| !only_nussbaum || c.scheme.has_nussbaum())
+                .map(|c| Line {
+                    label: c.scheme.label().into(),
+                    color: color(c.scheme),
+                    t: &c.trace.t,
+                    y: pick(c.trace),
+                })
+                .filter(|l| !l.y.is_empty())
+                .collect()
+        };
+        match self {
+            Signal::Tracking(i) => {
+                let mut l = lines(&|t| &t.q[i], false);
+                let longest = curves.iter().max_by_key(|c| c.trace.len());
+                if let Some(c) = longest {
+                    let reference = Line {
+                        label: format!("q_d,{}", i + 1),
+                        color: REFERENCE,
+                        t: &c.trace.t,
+                        y: &c.trace.qd[i],
+                    };
+                    l.insert(0, reference);
+                }
+                Panel {
+                    title: format!(
+                        "Joint {} tracking q{} and q_d,{}, bounds ±κ_c = ±{}",
+                        i + 1,
+                        i + 1,
+                        i + 1,
+                        task.kappa_c[i]
+                    ),
+                    y_label: format!("q{} [rad]", i + 1),
+                    lines: l,
+                    bounds: vec![task.kappa_c[i], -task.kappa_c[i]],
+                }
+            }
+            Signal::Error(i) => Panel {
+                title: format!("Tracking error e1,{}, bounds ±κ = ±{:.3}", i + 1, kappa[i]),
+                y_label: format!("e1,{} [rad]", i + 1),
+                lines: lines(&|t| &t.e1[i], false),
+                bounds: vec![kappa[i], -kappa[i]],
+            },
+            Signal::Torque(i) => Panel {
+                title: format!(
+                    "Applied torque τ{}, limits ±τ_m = ±{}",
+                    i + 1,
+                    scenario.actuator.tau_m[i]
+                ),
+                y_label: format!("τ{} [N·m]", i + 1),
+                lines: lines(&|t| &t.tau[i], false),
+                bounds: vec![scenario.actuator.tau_m[i], -scenario.actuator.tau_m[i]],
+            },
+            Signal::Estimate => Panel {
+                title: "Virtual-parameter estimate Θ̂ (direct) / θ̂ (indirect)".into(),
+                y_label: "Θ̂, θ̂".into(),
+                lines: lines(&|t| &t.theta_hat, true),
+                bounds: vec![],
+            },
+            Signal::Zeta => Panel {
+                title: "Nussbaum variable ζ".into(),
+                y_label: "ζ".into(),
+                lines: lines(&|t| &t.zeta, true),
+                bounds: vec![],
+            },
+            Signal::NZeta => Panel {
+                title: format!("Nussbaum gain N(ζ) = {}", scenario.nussbaum.function.formula()),
+                y_label: "N(ζ)".into(),
+                lines: lines(&|t| &t.n_zeta, true),
+                bounds: vec![],
+            },
+        }
+    }
 }
 
 /// The paper's figures.
@@ -198,147 +372,55 @@ impl Figure {
             Figure::Constraint => "fig6-constraint",
         }
     }
-}
 
-fn scheme_lines<'a>(runs: &'a [Run], pick: impl Fn(&'a Run) -> Option<&'a [f64]>) -> Vec<Line<'a>> {
-    runs.iter()
-        .filter_map(|r| {
-            pick(r).filter(|y| !y.is_empty()).map(|y| Line {
-                label: r.scheme.label().into(),
-                color: color(r.scheme),
-                t: &r.trace.t,
-                y,
-            })
-        })
-        .collect()
-}
+    /// The panels of the figure, top to bottom.
+    pub fn signals(self) -> &'static [Signal] {
+        match self {
+            Figure::Tracking | Figure::Constraint => &[Signal::Tracking(0), Signal::Tracking(1)],
+            Figure::Errors => &[Signal::Error(0), Signal::Error(1)],
+            Figure::Torques => &[Signal::Torque(0), Signal::Torque(1)],
+            Figure::Estimates => &[Signal::Estimate],
+            Figure::Nussbaum => &[Signal::Zeta, Signal::NZeta],
+        }
+    }
 
-/// The panels of `figure` for `runs`.
-pub fn figure_panels<'a>(figure: Figure, scenario: &Scenario, runs: &'a [Run]) -> Vec<Panel<'a>> {
-    let task = &scenario.task;
-    let kappa = task.kappa();
-    let tracking = |i: usize, runs: Vec<&'a Run>, title: String| {
-        let mut lines: Vec<Line> = runs
-            .iter()
-            .map(|r| Line {
-                label: r.scheme.label().into(),
-                color: color(r.scheme),
-                t: &r.trace.t,
-                y: &r.trace.q[i],
-            })
-            .collect();
-        if let Some(r) = runs.iter().max_by(|a, b| a.t_end().total_cmp(&b.t_end())) {
-            lines.insert(
-                0,
-                Line {
-                    label: format!("q_d,{}", i + 1),
-                    color: REFERENCE,
-                    t: &r.trace.t,
-                    y: &r.trace.qd[i],
-                },
-            );
-        }
-        Panel {
-            title,
-            y_label: format!("q{} [rad]", i + 1),
-            lines,
-            bounds: vec![task.kappa_c[i], -task.kappa_c[i]],
-        }
-    };
-    match figure {
-        Figure::Tracking => (0..2)
-            .map(|i| {
-                tracking(
-                    i,
-                    runs.iter().collect(),
-                    format!(
-                        "Joint {} tracking, bounds ±κ_c,{} = ±{}",
-                        i + 1,
-                        i + 1,
-                        task.kappa_c[i]
-                    ),
-                )
-            })
-            .collect(),
-        Figure::Constraint => (0..2)
-            .map(|i| {
-                tracking(
-                    i,
-                    runs.iter().filter(|r| r.scheme != Scheme::Smc).collect(),
-                    format!(
-                        "Joint {}: with and without the output constraint, ±κ_c,{}",
-                        i + 1,
-                        i + 1
-                    ),
-                )
-            })
-            .collect(),
-        Figure::Errors => (0..2)
-            .map(|i| Panel {
-                title: format!(
-                    "Tracking error e1,{}, bounds ±κ_{} = ±{:.3}",
-                    i + 1,
-                    i + 1,
-                    kappa[i]
-                ),
-                y_label: format!("e1,{} [rad]", i + 1),
-                lines: scheme_lines(runs, |r| Some(&r.trace.e1[i])),
-                bounds: vec![kappa[i], -kappa[i]],
-            })
-            .collect(),
-        Figure::Torques => (0..2)
-            .map(|i| Panel {
-                title: format!(
-                    "Applied torque τ{}, limits ±τ_m,{} = ±{}",
-                    i + 1,
-                    i + 1,
-                    scenario.actuator.tau_m[i]
-                ),
-                y_label: format!("τ{} [N·m]", i + 1),
-                lines: scheme_lines(runs, |r| Some(&r.trace.tau[i])),
-                bounds: vec![scenario.actuator.tau_m[i], -scenario.actuator.tau_m[i]],
-            })
-            .collect(),
-        Figure::Estimates => vec![Panel {
-            title: "Virtual-parameter estimates Θ̂ (direct) and θ̂ (indirect)".into(),
-            y_label: "Θ̂, θ̂".into(),
-            lines: scheme_lines(runs, |r| {
-                r.scheme.has_nussbaum().then_some(&r.trace.theta_hat[..])
-            }),
-            bounds: vec![],
-        }],
-        Figure::Nussbaum => vec![
-            Panel {
-                title: "Nussbaum variable ζ".into(),
-                y_label: "ζ".into(),
-                lines: scheme_lines(runs, |r| Some(&r.trace.zeta)),
-                bounds: vec![],
-            },
-            Panel {
-                title: format!("Nussbaum gain N(ζ) = {}", scenario.nussbaum.function.formula()),
-                y_label: "N(ζ)".into(),
-                lines: scheme_lines(runs, |r| Some(&r.trace.n_zeta)),
-                bounds: vec![],
-            },
-        ],
+    /// The schemes the figure compares: all, but Fig. 6 leaves out SMC.
+    pub fn shows(self, scheme: Scheme) -> bool {
+        self != Figure::Constraint || scheme != Scheme::Smc
     }
 }
 
-/// Draws `figure` for `runs` into `root`, over [0, the longest run's end].
+/// The time window [0, longest end] of `curves`, or [0, t_f] when they are empty.
+pub fn time_window(scenario: &Scenario, curves: &[Curves]) -> (f64, f64) {
+    let t_end = curves
+        .iter()
+        .filter_map(|c| c.trace.last_time())
+        .fold(0.0, f64::max);
+    (0.0, if t_end > 0.0 { t_end } else { scenario.sim.t_f })
+}
+
+/// Draws `figure` for `runs` into `root`.
 pub fn draw_figure<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     figure: Figure,
     scenario: &Scenario,
     runs: &[Run],
 ) -> DrawResult<DB> {
-    let t_end = runs.iter().map(Run::t_end).fold(0.0, f64::max);
-    let t_range = (0.0, if t_end > 0.0 { t_end } else { scenario.sim.t_f });
-    draw_panels(root, &figure_panels(figure, scenario, runs), t_range)
+    let curves: Vec<Curves> = Curves::of(runs)
+        .into_iter()
+        .filter(|c| figure.shows(c.scheme))
+        .collect();
+    let panels: Vec<Panel> = figure
+        .signals()
+        .iter()
+        .map(|s| s.panel(scenario, &curves))
+        .collect();
+    draw_panels(root, &panels, time_window(scenario, &curves))
 }
 
 /// `figure` as an SVG document.
 pub fn figure_svg(figure: Figure, scenario: &Scenario, runs: &[Run]) -> Result<String, String> {
-    let panels = figure_panels(figure, scenario, runs).len() as u32;
+    let panels = figure.signals().len() as u32;
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (900, 300 * panels)).into_drawing_area();

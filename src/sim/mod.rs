@@ -196,6 +196,19 @@ impl Run {
 
 /// Simulates `scheme` on `scenario`: a pure function of its arguments.
 pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Result<Run, ScenarioError> {
+    simulate_with(scenario, scheme, &mut |_| {})
+}
+
+/// How many times a run reports its progress.
+const PROGRESS_REPORTS: u64 = 100;
+
+/// [`simulate`], calling `progress` with the fraction of the horizon done, about
+/// every hundredth of the run.
+pub fn simulate_with(
+    scenario: &Scenario,
+    scheme: Scheme,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Run, ScenarioError> {
     scenario.validate()?;
     let controller = scheme.controller(scenario)?;
     let mut sys = ClosedLoop::new(scenario, controller);
@@ -213,7 +226,11 @@ pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Result<Run, ScenarioErro
     let mut rhs_evals = 0;
     let mut taken = 0;
     let mut last: Option<(Sample, bool)> = None; // last step point, and whether it is in the trace
+    let report_every = (steps / PROGRESS_REPORTS).max(1);
     for n in 0..=steps {
+        if n % report_every == 0 {
+            progress(n as f64 / steps as f64);
+        }
         let t = n as f64 * sim.dt;
         sys.advance_to(t);
         rhs_evals += 1;
