@@ -18,3 +18,5 @@ pub mod sim;
 pub use scenario::{Scenario, ScenarioError};
 pub use scheme::Scheme;
 pub use sim::{simulate, simulate_with, Run, Status};
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;

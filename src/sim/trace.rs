@@ -115,6 +115,43 @@ impl Trace {
         ]
     }
 
+    /// Rebuilds a trace from named columns, as [`Trace::columns`] names them; the
+    /// columns of a Nussbaum gain may be missing. Every column given must have the
+    /// length of `t`.
+    pub fn from_columns(mut column: impl FnMut(&str) -> Option<Vec<f64>>) -> Result<Trace, String> {
+        let t = column("t").ok_or("the column t is missing")?;
+        let n = t.len();
+        let mut take = |name: &str, optional: bool| -> Result<Vec<f64>, String> {
+            match column(name) {
+                Some(v) if v.len() == n || (optional && v.is_empty()) => Ok(v),
+                Some(v) => Err(format!(
+                    "the column {name} has {} values where t has {n}",
+                    v.len()
+                )),
+                None if optional => Ok(Vec::new()),
+                None => Err(format!("the column {name} is missing")),
+            }
+        };
+        let mut pair =
+            |a: &str, b: &str| -> Result<[Vec<f64>; 2], String> { Ok([take(a, false)?, take(b, false)?]) };
+        Ok(Trace {
+            q: pair("q1", "q2")?,
+            qd: pair("qd1", "qd2")?,
+            e1: pair("e1_1", "e1_2")?,
+            e2: pair("e2_1", "e2_2")?,
+            chi: pair("chi1", "chi2")?,
+            tau_c: pair("tau_c1", "tau_c2")?,
+            tau: pair("tau1", "tau2")?,
+            taud: pair("taud1", "taud2")?,
+            theta_hat: take("theta_hat", false)?,
+            zeta: take("zeta", true)?,
+            n_zeta: take("n_zeta", true)?,
+            eta: take("eta", true)?,
+            varsigma: take("varsigma", true)?,
+            t,
+        })
+    }
+
     /// The trace as CSV with a header row; an empty column gives empty fields.
     /// Numbers are written in Rust's shortest round-trip form, so the text is the
     /// same bytes on every platform that computed the same bits.

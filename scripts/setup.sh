@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Installs what the build and the tests need, when it is missing: the wasm32
+# target, the wasm-bindgen CLI at the exact version Cargo.lock pins, wasm-pack,
+# the npm packages, and (with --browser) Debian's chromium. Safe to run again.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+say() { printf '[setup] %s\n' "$*"; }
+fail() { printf '[setup] ERROR: %s\n' "$*" >&2; exit 1; }
+
+command -v cargo >/dev/null || fail "cargo is not on PATH: install Rust (rustup) first"
+command -v npm >/dev/null || fail "npm is not on PATH: install Node.js 20 or later first"
+
+if ! rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown; then
+  say "adding the wasm32-unknown-unknown target"
+  rustup target add wasm32-unknown-unknown || fail "rustup could not add wasm32-unknown-unknown"
+fi
+
+# wasm-pack uses a wasm-bindgen on PATH only if its version is the crate's exact one;
+# otherwise it tries a download that this network refuses.
+want=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock)
+[ -n "$want" ] || fail "Cargo.lock does not pin wasm-bindgen"
+have=$(wasm-bindgen --version 2>/dev/null | awk '{print $2}' || true)
+if [ "$have" != "$want" ]; then
+  say "installing wasm-bindgen-cli $want (found '${have:-none}'; takes a few minutes)"
+  # Without --locked: the CLI's own lock file names a version the registry no longer has.
+  cargo install wasm-bindgen-cli --version "$want" || fail "cargo install wasm-bindgen-cli $want failed"
+fi
+
+if ! command -v wasm-pack >/dev/null; then
+  say "installing wasm-pack 0.15.1 (takes a few minutes)"
+  cargo install wasm-pack --version 0.15.1 --locked || fail "cargo install wasm-pack failed"
+fi
+
+if [ ! -x node_modules/.bin/wasm-opt ] || [ ! -d node_modules/playwright-core ]; then
+  say "installing npm packages"
+  if [ -f package-lock.json ]; then npm ci --no-audit --no-fund; else npm install --no-audit --no-fund; fi
+fi
+
+if [ "${1:-}" = "--browser" ] && ! command -v chromium >/dev/null; then
+  say "installing Debian's chromium for the browser tests"
+  if [ "$(id -u)" = 0 ]; then
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null \
+      || fail "apt-get could not install chromium"
+  elif command -v sudo >/dev/null; then
+    sudo apt-get update -qq && sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null \
+      || fail "apt-get could not install chromium"
+  else
+    fail "chromium is missing and this user cannot install it: run 'apt-get install chromium' as root"
+  fi
+fi
+say "toolchain ready"

@@ -1,0 +1,396 @@
+//! The JS boundary: the only file with `#[wasm_bindgen]`. Scenarios come in as JS
+//! objects of the CLI's JSON shape; runs go out as status, metrics and traces
+//! copied into owned `Float64Array`s; charts go out as SVG text drawn by the same
+//! chart functions the CLI uses. Every failure reaches JS as an `Error` carrying
+//! the Rust message.
+
+use js_sys::{Float64Array, Function, Object, Reflect};
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use crate::plot::{self, Curves, Signal};
+use crate::report::Summary;
+use crate::scenario::{Scenario, ScenarioError, FIELDS};
+use crate::scheme::Scheme;
+use crate::sim::{simulate_with, Run, Trace};
+
+/// Installs the panic hook, once, when the module starts.
+#[wasm_bindgen(start)]
+pub fn start() {
+    console_error_panic_hook::set_once();
+}
+
+/// The presets shipped in `scenarios/`, embedded at build time.
+const PRESETS: [(&str, &str); 3] = [
+    ("kappa-c", include_str!("../scenarios/kappa-c.json")),
+    ("paper-printed", include_str!("../scenarios/paper-printed.json")),
+    ("gentle-start", include_str!("../scenarios/gentle-start.json")),
+];
+
+fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
+    let serializer = serde_wasm_bindgen::Serializer::json_compatible();
+    value
+        .serialize(&serializer)
+        .map_err(|e| JsError::new(&e.to_string()))
+}
+
+fn scenario_error(e: ScenarioError) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+/// Reads and validates a scenario from a JS object; omitted fields keep defaults.
+fn read_scenario(value: JsValue) -> Result<Scenario, JsError> {
+    if value.is_undefined() || value.is_null() {
+        return Ok(Scenario::default());
+    }
+    let de = serde_wasm_bindgen::Deserializer::from(value);
+    let scenario: Scenario = serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let field = if path == "." { "scenario".to_string() } else { path };
+        // serde-wasm-bindgen's messages start with the JS error's own "Error: ".
+        let message = e.into_inner().to_string();
+        JsError::new(&format!("{field}: {}", message.trim_start_matches("Error: ")))
+    })?;
+    scenario.validate().map_err(scenario_error)?;
+    Ok(scenario)
+}
+
+fn read_scheme(name: &str) -> Result<Scheme, JsError> {
+    Scheme::from_name(name).ok_or_else(|| {
+        JsError::new(&format!(
+            "scheme: unknown scheme {name:?}; choose from direct, indirect, smc, damwooc, iamwooc"
+        ))
+    })
+}
+
+fn hex(scheme: Scheme) -> String {
+    let c = plot::color(scheme);
+    format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
+}
+
+#[derive(Serialize)]
+struct SchemeInfo {
+    name: &'static str,
+    label: &'static str,
+    constrained: bool,
+    has_nussbaum: bool,
+    color: String,
+    paper: Option<crate::scheme::PaperMetrics>,
+}
+
+/// The five schemes: name, label, colour, and the paper's Table 1 row if any.
+#[wasm_bindgen]
+pub fn schemes() -> Result<JsValue, JsError> {
+    let list: Vec<SchemeInfo> = Scheme::ALL
+        .iter()
+        .map(|&s| SchemeInfo {
+            name: s.name(),
+            label: s.label(),
+            constrained: s.constrained(),
+            has_nussbaum: s.has_nussbaum(),
+            color: hex(s),
+            paper: s.paper_metrics(),
+        })
+        .collect();
+    to_js(&list)
+}
+
+/// Every scenario field with its group, label, unit, kind, allowed range and default.
+#[wasm_bindgen]
+pub fn fields() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct Field<'a> {
+        #[serde(flatten)]
+        spec: &'a crate::scenario::FieldSpec,
+        default: serde_json::Value,
+    }
+    let defaults = serde_json::to_value(Scenario::default()).map_err(|e| JsError::new(&e.to_string()))?;
+    let list: Vec<Field> = FIELDS
+        .iter()
+        .map(|spec| Field {
+            spec,
+            default: defaults
+                .pointer(&format!("/{}", spec.path.replace('.', "/")))
+                .cloned()
+                .unwrap_or_default(),
+        })
+        .collect();
+    to_js(&list)
+}
+
+/// The full default scenario (the paper as printed).
+#[wasm_bindgen(js_name = defaultScenario)]
+pub fn default_scenario() -> Result<JsValue, JsError> {
+    to_js(&Scenario::default())
+}
+
+/// The shipped presets: name, title, description, the fields they change
+/// (`overrides`) and the full scenario.
+#[wasm_bindgen]
+pub fn presets() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct Preset {
+        name: &'static str,
+        title: String,
+        description: String,
+        overrides: serde_json::Value,
+        scenario: Scenario,
+    }
+    let mut list = Vec::new();
+    for (name, text) in PRESETS {
+        let scenario = Scenario::from_json(text).map_err(scenario_error)?;
+        let mut overrides: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| JsError::new(&e.to_string()))?;
+        if let Some(map) = overrides.as_object_mut() {
+            map.remove("title");
+            map.remove("description");
+        }
+        list.push(Preset {
+            name,
+            title: scenario.title.clone(),
+            description: scenario.description.clone(),
+            overrides,
+            scenario,
+        });
+    }
+    to_js(&list)
+}
+
+/// Validates a scenario object and returns it in full, defaults filled in.
+#[wasm_bindgen(js_name = validateScenario)]
+pub fn validate_scenario(scenario: JsValue) -> Result<JsValue, JsError> {
+    to_js(&read_scenario(scenario)?)
+}
+
+/// Simulates one scheme. `progress`, if given, is called with the fraction done.
+#[wasm_bindgen(js_name = runScheme)]
+pub fn run_scheme(scenario: JsValue, scheme: &str, progress: Option<Function>) -> Result<RunResult, JsError> {
+    let scenario = read_scenario(scenario)?;
+    let scheme = read_scheme(scheme)?;
+    let mut report = |fraction: f64| {
+        if let Some(f) = &progress {
+            // A failing progress callback must not stop the run.
+            let _ = f.call1(&JsValue::NULL, &JsValue::from_f64(fraction));
+        }
+    };
+    let run = simulate_with(&scenario, scheme, &mut report).map_err(scenario_error)?;
+    Ok(RunResult { run })
+}
+
+/// One finished run.
+#[wasm_bindgen]
+pub struct RunResult {
+    run: Run,
+}
+
+#[wasm_bindgen]
+impl RunResult {
+    /// The scheme's name.
+    #[wasm_bindgen(getter)]
+    pub fn scheme(&self) -> String {
+        self.run.scheme.name().into()
+    }
+
+    /// The metrics summary, as one entry of the CLI's metrics.json.
+    pub fn metrics(&self) -> Result<JsValue, JsError> {
+        to_js(&Summary::of(&self.run))
+    }
+
+    /// Names of the trace columns, in CSV order.
+    #[wasm_bindgen(js_name = columnNames)]
+    pub fn column_names(&self) -> Vec<String> {
+        self.run
+            .trace
+            .columns()
+            .iter()
+            .map(|(n, _)| n.to_string())
+            .collect()
+    }
+
+    /// One trace column, copied out of WASM memory.
+    pub fn column(&self, name: &str) -> Result<Float64Array, JsError> {
+        let cols = self.run.trace.columns();
+        let (_, values) = cols
+            .iter()
+            .find(|(n, _)| *n == name)
+            .ok_or_else(|| JsError::new(&format!("no trace column {name:?}")))?;
+        Ok(Float64Array::from(*values))
+    }
+
+    /// Every trace column as an object of owned `Float64Array`s.
+    pub fn columns(&self) -> Result<Object, JsError> {
+        let out = Object::new();
+        for (name, values) in self.run.trace.columns() {
+            Reflect::set(&out, &JsValue::from_str(name), &Float64Array::from(values))
+                .map_err(|_| JsError::new("cannot build the columns object"))?;
+        }
+        Ok(out)
+    }
+
+    /// The trace as CSV, byte for byte what `els run` writes.
+    pub fn csv(&self) -> String {
+        self.run.trace.to_csv()
+    }
+
+    /// Number of trace points.
+    #[wasm_bindgen(getter)]
+    pub fn length(&self) -> usize {
+        self.run.trace.len()
+    }
+}
+
+/// A chart drawn as SVG, with where its plotting area lies (in SVG pixels) so the
+/// page can place a time cursor over it.
+#[wasm_bindgen(getter_with_clone)]
+pub struct Chart {
+    pub svg: String,
+    pub left: i32,
+    pub right: i32,
+    pub top: i32,
+    pub bottom: i32,
+    pub t0: f64,
+    pub t1: f64,
+}
+
+/// The runs the page shows, kept for drawing charts and exporting CSV.
+#[wasm_bindgen]
+pub struct Charts {
+    scenario: Scenario,
+    traces: Vec<(Scheme, Trace)>,
+}
+
+fn read_range(value: &JsValue) -> Result<Option<(f64, f64)>, JsError> {
+    if value.is_undefined() || value.is_null() {
+        return Ok(None);
+    }
+    let v: Vec<f64> =
+        serde_wasm_bindgen::from_value(value.clone()).map_err(|e| JsError::new(&format!("range: {e}")))?;
+    match v[..] {
+        [a, b] if a.is_finite() && b.is_finite() && a < b => Ok(Some((a, b))),
+        _ => Err(JsError::new(
+            "range: expected [low, high] with low < high, both finite",
+        )),
+    }
+}
+
+#[wasm_bindgen]
+impl Charts {
+    /// Charts for `scenario`, with no runs yet.
+    #[wasm_bindgen(constructor)]
+    pub fn new(scenario: JsValue) -> Result<Charts, JsError> {
+        Ok(Charts {
+            scenario: read_scenario(scenario)?,
+            traces: Vec::new(),
+        })
+    }
+
+    /// Adds or replaces the run of `scheme` from an object of trace columns (as
+    /// `RunResult.columns()` gives them).
+    #[wasm_bindgen(js_name = setRun)]
+    pub fn set_run(&mut self, scheme: &str, columns: &JsValue) -> Result<(), JsError> {
+        let scheme = read_scheme(scheme)?;
+        let trace = Trace::from_columns(|name| {
+            let v = Reflect::get(columns, &JsValue::from_str(name)).ok()?;
+            v.dyn_ref::<Float64Array>().map(|a| a.to_vec())
+        })
+        .map_err(|e| JsError::new(&format!("{scheme}: {e}")))?;
+        self.traces.retain(|(s, _)| *s != scheme);
+        self.traces.push((scheme, trace));
+        self.traces
+            .sort_by_key(|(s, _)| Scheme::ALL.iter().position(|x| x == s));
+        Ok(())
+    }
+
+    /// Drops the run of `scheme`.
+    #[wasm_bindgen(js_name = removeRun)]
+    pub fn remove_run(&mut self, scheme: &str) -> Result<(), JsError> {
+        let scheme = read_scheme(scheme)?;
+        self.traces.retain(|(s, _)| *s != scheme);
+        Ok(())
+    }
+
+    fn curves(&self, only: &JsValue) -> Result<Vec<Curves<'_>>, JsError> {
+        let names: Option<Vec<String>> = if only.is_undefined() || only.is_null() {
+            None
+        } else {
+            Some(
+                serde_wasm_bindgen::from_value(only.clone())
+                    .map_err(|e| JsError::new(&format!("schemes: {e}")))?,
+            )
+        };
+        Ok(self
+            .traces
+            .iter()
+            .filter(|(s, _)| names.as_ref().is_none_or(|n| n.iter().any(|x| x == s.name())))
+            .map(|(scheme, trace)| Curves {
+                scheme: *scheme,
+                trace,
+            })
+            .collect())
+    }
+
+    fn signal(name: &str) -> Result<Signal, JsError> {
+        Signal::from_name(name).ok_or_else(|| JsError::new(&format!("unknown signal {name:?}")))
+    }
+
+    /// The y range that `signal` needs to show every run in `schemes` (all when
+    /// undefined), for side-by-side charts on the same axes.
+    #[wasm_bindgen(js_name = yRange)]
+    pub fn y_range(&self, signal: &str, schemes: JsValue) -> Result<Vec<f64>, JsError> {
+        let curves = self.curves(&schemes)?;
+        let (lo, hi) = Self::signal(signal)?.panel(&self.scenario, &curves).y_range();
+        Ok(vec![lo, hi])
+    }
+
+    /// Draws `signal` for the runs in `schemes` (all when undefined) as SVG of
+    /// `width` × `height` pixels, over `t_range` and `y_range` ([low, high]; fitted
+    /// to the data when undefined).
+    pub fn svg(
+        &self,
+        signal: &str,
+        width: u32,
+        height: u32,
+        schemes: JsValue,
+        t_range: JsValue,
+        y_range: JsValue,
+    ) -> Result<Chart, JsError> {
+        if !(100..=4000).contains(&width) || !(80..=4000).contains(&height) {
+            return Err(JsError::new(
+                "chart size: width must be 100-4000 and height 80-4000 pixels",
+            ));
+        }
+        let curves = self.curves(&schemes)?;
+        let panel = Self::signal(signal)?.panel(&self.scenario, &curves);
+        let t_range = read_range(&t_range)?.unwrap_or_else(|| plot::time_window(&self.scenario, &curves));
+        let y_range = read_range(&y_range)?;
+        let mut svg = String::new();
+        let area = {
+            use plotters::prelude::*;
+            let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+            root.fill(&WHITE).map_err(|e| JsError::new(&e.to_string()))?;
+            let area = plot::draw_panel(&root, &panel, t_range, y_range)
+                .map_err(|e| JsError::new(&e.to_string()))?;
+            root.present().map_err(|e| JsError::new(&e.to_string()))?;
+            area
+        };
+        Ok(Chart {
+            svg,
+            left: area.left,
+            right: area.right,
+            top: area.top,
+            bottom: area.bottom,
+            t0: area.t_range.0,
+            t1: area.t_range.1,
+        })
+    }
+
+    /// The CSV of the run of `scheme`.
+    pub fn csv(&self, scheme: &str) -> Result<String, JsError> {
+        let scheme = read_scheme(scheme)?;
+        self.traces
+            .iter()
+            .find(|(s, _)| *s == scheme)
+            .map(|(_, t)| t.to_csv())
+            .ok_or_else(|| JsError::new(&format!("no run of {scheme} yet")))
+    }
+}

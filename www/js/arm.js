@@ -1,0 +1,83 @@
+// The two-link arm drawn from L1 and L2 at the cursor time, one pose per scheme in
+// its colour, the desired pose dashed.
+
+/** Index of the last sample at or before `t` in the sorted times `ts`. */
+export function sampleAt(ts, t) {
+  let lo = 0;
+  let hi = ts.length - 1;
+  if (hi < 0) return -1;
+  if (t >= ts[hi]) return hi;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (ts[mid] <= t) lo = mid;
+    else hi = mid - 1;
+  }
+  return lo;
+}
+
+export class Arm {
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.ctx = canvas.getContext('2d');
+  }
+
+  /**
+   * Draws the poses at time `t`. `runs` is a list of { color, columns } with
+   * trace columns t, q1, q2, qd1, qd2; `plant` gives L1 and L2.
+   */
+  draw(t, runs, plant) {
+    const { ctx, canvas } = this;
+    const dpr = window.devicePixelRatio || 1;
+    const size = canvas.clientWidth || 320;
+    if (canvas.width !== Math.round(size * dpr)) {
+      canvas.width = Math.round(size * dpr);
+      canvas.height = Math.round(size * dpr);
+    }
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.clearRect(0, 0, size, size);
+    const reach = plant.L1 + plant.L2;
+    const scale = (size * 0.45) / reach;
+    const cx = size / 2;
+    const cy = size / 2;
+    const toPx = ([x, y]) => [cx + x * scale, cy - y * scale];
+    const pose = (q1, q2) => {
+      const elbow = [plant.L1 * Math.cos(q1), plant.L1 * Math.sin(q1)];
+      const tip = [elbow[0] + plant.L2 * Math.cos(q1 + q2), elbow[1] + plant.L2 * Math.sin(q1 + q2)];
+      return [[0, 0], elbow, tip].map(toPx);
+    };
+    const stroke = getComputedStyle(canvas).color;
+    ctx.strokeStyle = stroke;
+    ctx.globalAlpha = 0.25;
+    ctx.beginPath();
+    ctx.arc(cx, cy, reach * scale, 0, 2 * Math.PI);
+    ctx.stroke();
+    ctx.globalAlpha = 1;
+    const line = (points, color, width, dash) => {
+      ctx.strokeStyle = color;
+      ctx.lineWidth = width;
+      ctx.setLineDash(dash);
+      ctx.beginPath();
+      ctx.moveTo(...points[0]);
+      for (const p of points.slice(1)) ctx.lineTo(...p);
+      ctx.stroke();
+      ctx.setLineDash([]);
+      for (const p of points.slice(1)) {
+        ctx.fillStyle = color;
+        ctx.beginPath();
+        ctx.arc(p[0], p[1], width + 1, 0, 2 * Math.PI);
+        ctx.fill();
+      }
+    };
+    let reference = null;
+    for (const run of runs) {
+      const c = run.columns;
+      const k = sampleAt(c.t, t);
+      if (k < 0) continue;
+      if (!reference) reference = pose(c.qd1[k], c.qd2[k]);
+      line(pose(c.q1[k], c.q2[k]), run.color, 3, []);
+    }
+    if (reference) line(reference, stroke, 1.5, [5, 4]);
+    ctx.fillStyle = stroke;
+    ctx.fillRect(cx - 6, cy - 3, 12, 6);
+  }
+}

@@ -1,0 +1,88 @@
+// A pool of simulation workers. A new job supersedes the one in flight: workers
+// still busy with it are terminated (that is the cancellation) and replaced.
+
+export class Runner {
+  /** `module` is the compiled WebAssembly.Module every worker instantiates. */
+  constructor(module, size) {
+    this.module = module;
+    this.size = Math.max(1, size);
+    this.workers = [];
+    this.job = 0;
+    for (let i = 0; i < this.size; i++) this.workers.push(this.spawn());
+  }
+
+  spawn() {
+    const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    worker.postMessage({ type: 'init', module: this.module });
+    const slot = { worker, busy: false };
+    worker.onmessage = ({ data }) => this.onMessage(slot, data);
+    worker.onerror = (e) => this.onMessage(slot, { type: 'failed', id: slot.job, scheme: slot.scheme, message: `worker error: ${e.message ?? 'unknown'}` });
+    return slot;
+  }
+
+  /** Stops the job in flight, if any. */
+  cancel() {
+    this.job += 1;
+    this.queue = [];
+    this.workers = this.workers.map((slot) => {
+      if (!slot.busy) return slot;
+      slot.worker.terminate();
+      return this.spawn();
+    });
+    if (this.pending) {
+      this.pending.resolve({ cancelled: true });
+      this.pending = null;
+    }
+  }
+
+  /**
+   * Runs `schemes` on `scenario`. `onProgress(scheme, fraction)` and
+   * `onResult(scheme, message)` report as the job goes; the promise resolves when
+   * every scheme is done, or with { cancelled: true } when a newer job took over.
+   */
+  run(scenario, schemes, { onProgress, onResult }) {
+    this.cancel();
+    const id = this.job;
+    this.queue = [...schemes];
+    this.callbacks = { onProgress, onResult };
+    this.remaining = schemes.length;
+    return new Promise((resolve) => {
+      this.pending = { resolve };
+      if (this.remaining === 0) {
+        this.pending = null;
+        resolve({ cancelled: false });
+        return;
+      }
+      this.scenario = scenario;
+      for (const slot of this.workers) this.feed(slot, id);
+    });
+  }
+
+  feed(slot, id) {
+    if (slot.busy || id !== this.job || this.queue.length === 0) return;
+    const scheme = this.queue.shift();
+    Object.assign(slot, { busy: true, job: id, scheme });
+    slot.worker.postMessage({ type: 'run', id, scheme, scenario: this.scenario });
+  }
+
+  onMessage(slot, data) {
+    if (data.type === 'progress') {
+      if (data.id === this.job) this.callbacks.onProgress(data.scheme, data.fraction);
+      return;
+    }
+    if (data.id === -1) {
+      this.callbacks?.onResult(null, data);
+      return;
+    }
+    slot.busy = false;
+    if (data.id !== this.job) return;
+    this.callbacks.onResult(data.scheme, data);
+    this.remaining -= 1;
+    if (this.remaining === 0 && this.pending) {
+      this.pending.resolve({ cancelled: false });
+      this.pending = null;
+    } else {
+      this.feed(slot, data.id);
+    }
+  }
+}

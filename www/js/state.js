@@ -1,0 +1,103 @@
+// The view state and the scenario overrides, and their permalink form.
+//
+// A permalink holds the preset, the fields changed from it, the enabled schemes
+// and the view, as `#preset=kappa-c&schemes=direct,indirect&plant.m1=1.7`. Field
+// values stay text here: they are validated like typed input by the controls, and
+// never inserted as HTML.
+
+export const SIGNALS = ['tracking1', 'tracking2', 'error1', 'error2', 'torque1', 'torque2', 'theta', 'zeta', 'nzeta'];
+export const SECTIONS = ['arm', 'metrics', 'status'];
+const MAX_PARAM = 200;
+const MAX_PARAMS = 100;
+
+/** Reads the parameters of the query and the hash (the hash wins). */
+function params(location) {
+  const out = new Map();
+  for (const source of [location.search.slice(1), location.hash.slice(1)]) {
+    let entries;
+    try {
+      entries = new URLSearchParams(source);
+    } catch {
+      continue;
+    }
+    for (const [k, v] of entries) {
+      if (out.size >= MAX_PARAMS && !out.has(k)) break;
+      out.set(k.slice(0, MAX_PARAM), v.slice(0, MAX_PARAM));
+    }
+  }
+  return out;
+}
+
+function list(value, allowed) {
+  if (value === undefined) return null;
+  return value.split(',').map((s) => s.trim()).filter((s) => allowed.includes(s));
+}
+
+/**
+ * The state a URL asks for. `fieldPaths` and `schemeNames` say what exists;
+ * `presetNames` which presets do. Unknown keys are reported in `ignored`.
+ */
+export function readState(location, { fieldPaths, schemeNames, presetNames }) {
+  const p = params(location);
+  const ignored = [];
+  const state = {
+    preset: 'kappa-c',
+    overrides: {},
+    schemes: ['direct', 'indirect', 'smc'],
+    view: 'overlay',
+    embed: false,
+    plots: null,
+    controls: null,
+    ignored,
+  };
+  for (const [key, value] of p) {
+    if (key === 'preset') {
+      if (presetNames.includes(value)) state.preset = value;
+      else ignored.push(`preset=${value}`);
+    } else if (key === 'schemes') {
+      state.schemes = list(value, schemeNames);
+    } else if (key === 'view') {
+      state.view = value === 'side' ? 'side' : 'overlay';
+    } else if (key === 'embed') {
+      state.embed = value === '1' || value === 'true';
+    } else if (key === 'plots') {
+      state.plots = list(value, [...SIGNALS, ...SECTIONS]);
+    } else if (key === 'controls') {
+      state.controls = list(value, ['schemes', ...fieldPaths]);
+    } else if (fieldPaths.includes(key)) {
+      state.overrides[key] = value;
+    } else {
+      ignored.push(key);
+    }
+  }
+  return state;
+}
+
+/** The permalink hash of `state`. */
+export function writeHash(state) {
+  const p = new URLSearchParams();
+  p.set('preset', state.preset);
+  p.set('schemes', state.schemes.join(','));
+  if (state.view !== 'overlay') p.set('view', state.view);
+  if (state.embed) p.set('embed', '1');
+  if (state.plots) p.set('plots', state.plots.join(','));
+  if (state.controls) p.set('controls', state.controls.join(','));
+  for (const [k, v] of Object.entries(state.overrides)) p.set(k, v);
+  return '#' + p.toString();
+}
+
+/** Sets `value` at the dotted `path` of the nested object `target`. */
+export function setPath(target, path, value) {
+  const keys = path.split('.');
+  let node = target;
+  for (const k of keys.slice(0, -1)) {
+    if (typeof node[k] !== 'object' || node[k] === null) node[k] = {};
+    node = node[k];
+  }
+  node[keys[keys.length - 1]] = value;
+}
+
+/** The value at the dotted `path` of `source`. */
+export function getPath(source, path) {
+  return path.split('.').reduce((node, k) => (node == null ? undefined : node[k]), source);
+}
