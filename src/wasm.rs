@@ -4,7 +4,7 @@
 //! chart functions the CLI uses. Every failure reaches JS as an `Error` carrying
 //! the Rust message.
 
-use js_sys::{Float64Array, Function, Object, Reflect};
+use js_sys::{Float64Array, Function, Object, Reflect, JSON};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -39,20 +39,31 @@ fn scenario_error(e: ScenarioError) -> JsError {
 }
 
 /// Reads and validates a scenario from a JS object; omitted fields keep defaults.
+///
+/// The object goes through `JSON.stringify` and then the same parser as the CLI's
+/// config files, so unknown keys, arrays of the wrong length and non-numbers are
+/// refused with the field named, exactly as in a file (NaN and ±Infinity become
+/// null there and are refused as "invalid type: null"). A getter that throws or a
+/// cyclic object is refused as unreadable.
 fn read_scenario(value: JsValue) -> Result<Scenario, JsError> {
     if value.is_undefined() || value.is_null() {
         return Ok(Scenario::default());
     }
-    let de = serde_wasm_bindgen::Deserializer::from(value);
-    let scenario: Scenario = serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        let field = if path == "." { "scenario".to_string() } else { path };
-        // serde-wasm-bindgen's messages start with the JS error's own "Error: ".
-        let message = e.into_inner().to_string();
-        JsError::new(&format!("{field}: {}", message.trim_start_matches("Error: ")))
-    })?;
-    scenario.validate().map_err(scenario_error)?;
-    Ok(scenario)
+    let text = JSON::stringify(&value)
+        .map_err(|e| {
+            let why = Reflect::get(&e, &"message".into())
+                .ok()
+                .and_then(|m| m.as_string())
+                .unwrap_or_default();
+            JsError::new(&format!("scenario: the object cannot be read as JSON: {why}"))
+        })?
+        .as_string()
+        .ok_or_else(|| JsError::new("scenario: expected an object"))?;
+    Scenario::from_json(&text).map_err(|e| {
+        // Line and column point into a JSON text the caller never saw.
+        let message = e.to_string();
+        JsError::new(message.split(" at line ").next().unwrap_or(&message))
+    })
 }
 
 fn read_scheme(name: &str) -> Result<Scheme, JsError> {
@@ -357,6 +368,12 @@ impl Charts {
         if !(100..=4000).contains(&width) || !(80..=4000).contains(&height) {
             return Err(JsError::new(
                 "chart size: width must be 100-4000 and height 80-4000 pixels",
+            ));
+        }
+        // plotters measures text with a DOM element on this target.
+        if !Reflect::has(&js_sys::global(), &"document".into()).unwrap_or(false) {
+            return Err(JsError::new(
+                "charts are drawn on a page with a document, not in a worker or node",
             ));
         }
         let curves = self.curves(&schemes)?;

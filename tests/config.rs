@@ -121,15 +121,17 @@ fn field_names_are_the_spec_symbols() {
 
 #[test]
 fn presets_hold_only_what_differs_and_load() {
-    for name in ["paper-printed", "kappa-c", "gentle-start"] {
-        let text =
-            std::fs::read_to_string(format!("{}/scenarios/{name}.json", env!("CARGO_MANIFEST_DIR"))).unwrap();
-        let s = Scenario::from_json(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
+    for (name, text) in [
+        ("paper-printed", include_str!("../scenarios/paper-printed.json")),
+        ("kappa-c", include_str!("../scenarios/kappa-c.json")),
+        ("gentle-start", include_str!("../scenarios/gentle-start.json")),
+    ] {
+        let s = Scenario::from_json(text).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(
             !s.title.is_empty() && s.description.len() > 80,
             "{name} has a title and a paragraph"
         );
-        let raw: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let raw: serde_json::Value = serde_json::from_str(text).unwrap();
         let default: serde_json::Value = serde_json::from_str(&Scenario::default().to_json()).unwrap();
         for (group, fields) in raw.as_object().unwrap() {
             if let Some(fields) = fields.as_object() {

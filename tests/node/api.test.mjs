@@ -1,0 +1,70 @@
+// The WASM module as JS sees it: metadata for building controls, owned copies of
+// the traces, and JS Errors with readable messages for hostile input.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { wasm } from './wasm.mjs';
+
+const short = { task: { kappa_d: [0, 0] }, sim: { t_f: 0.2 } };
+
+test('fields carry label, unit, range and the paper default', () => {
+  const fields = wasm.fields();
+  const m1 = fields.find((f) => f.path === 'plant.m1');
+  assert.equal(m1.default, 1.6);
+  assert.equal(m1.unit, 'kg');
+  assert.deepEqual(m1.min, { kind: 'exclusive', value: 0 });
+  assert.ok(fields.find((f) => f.path === 'task.q0').per_joint);
+  assert.deepEqual(fields.find((f) => f.path === 'nussbaum.function').kind, { choice: ['zeta2_cos', 'zeta2_sin', 'exp_cos'] });
+  const groups = new Set(fields.map((f) => f.group));
+  assert.equal(groups.size, 8);
+});
+
+test('schemes and presets', () => {
+  assert.deepEqual(wasm.schemes().map((s) => s.name), ['direct', 'indirect', 'smc', 'damwooc', 'iamwooc']);
+  const presets = wasm.presets();
+  assert.deepEqual(presets.map((p) => p.name), ['kappa-c', 'paper-printed', 'gentle-start']);
+  assert.deepEqual(presets[0].overrides, { task: { kappa_d: [0, 0] } });
+  assert.deepEqual(presets[0].scenario.task.kappa_d, [0, 0]);
+  const { title, description, ...printed } = presets[1].scenario;
+  const { title: t0, description: d0, ...defaults } = wasm.defaultScenario();
+  assert.deepEqual(defaults, printed, 'paper-printed is the default');
+  assert.ok(title && description && t0 === '' && d0 === '');
+});
+
+test('traces are owned copies that survive the run and memory growth', () => {
+  const run = wasm.runScheme(short, 'direct');
+  const t = run.column('t');
+  assert.ok(t instanceof Float64Array);
+  assert.equal(t.length, 21);
+  run.free();
+  // Grow WASM memory with a long run; the copy must be unaffected.
+  const long = wasm.runScheme({ ...short, sim: { t_f: 20, out_dt: 0.001 } }, 'smc');
+  long.free();
+  assert.equal(t[20], 0.2);
+});
+
+test('hostile values give a JS Error naming the field, and the module stays usable', () => {
+  const cyclic = { plant: {} };
+  cyclic.plant.self = cyclic;
+  const cases = [
+    [{ plant: { m1: '1.6' } }, /^plant\.m1: invalid type: string/],
+    [{ plant: { m1: null } }, /^plant\.m1: invalid type: null/],
+    [{ plant: { g: NaN } }, /^plant\.g: invalid type: null/],
+    [{ sim: { t_f: Infinity } }, /^sim\.t_f: invalid type: null/],
+    [{ task: { q0: [0.2] } }, /^task\.q0: invalid length 1/],
+    [{ task: { q0: [0.2, 1.1, 3] } }, /^task\.q0/],
+    [{ plant: { get m1() { throw new Error('getter says no'); } } }, /^scenario: the object cannot be read as JSON: getter says no/],
+    [cyclic, /^scenario: the object cannot be read as JSON/],
+    [JSON.parse('{"__proto__": {"m1": 3}}'), /^__proto__: unknown field/],
+    [JSON.parse('{"constructor": {}}'), /^constructor: unknown field/],
+    ['a string', /^scenario: invalid type: string/],
+    [{ network: { ell: 1e6 } }, /^network\.ell = 1000000 is not allowed/],
+  ];
+  for (const [scenario, pattern] of cases) {
+    assert.throws(() => wasm.runScheme(scenario, 'direct'), (err) => err instanceof Error && pattern.test(err.message), String(pattern));
+  }
+  assert.throws(() => wasm.runScheme(short, 'pid'), /scheme: unknown scheme "pid"/);
+  assert.throws(() => new wasm.Charts(short).svg('tracking1', 600, 300), /charts are drawn on a page/);
+  const ok = wasm.runScheme(short, 'indirect');
+  assert.equal(ok.metrics().status, 'ok');
+  ok.free();
+});

@@ -1,0 +1,8 @@
+// Loads the page's WASM build (www/pkg, --target web) into node.
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+
+export const repo = fileURLToPath(new URL('../..', import.meta.url));
+const pkg = await import(new URL('../../www/pkg/els_playground.js', import.meta.url));
+pkg.initSync({ module: readFileSync(new URL('../../www/pkg/els_playground_bg.wasm', import.meta.url)) });
+export const wasm = pkg;
