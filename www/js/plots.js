@@ -67,7 +67,7 @@ export class Plots {
     const columns = view === 'side' ? schemes : [null];
     const available = this.container.clientWidth || 800;
     // Overlaid charts pair up (joint 1 | joint 2) on a wide screen.
-    const perRow = view === 'side' ? Math.max(1, columns.length) : available >= 1000 ? 2 : 1;
+    const perRow = view === 'side' ? Math.max(1, columns.length) : available >= 1000 && signals.length > 1 ? 2 : 1;
     this.container.style.setProperty('--columns', String(perRow));
     const gap = 12;
     const width = Math.max(240, Math.min(1400, Math.floor((available - gap * (perRow - 1)) / perRow)));

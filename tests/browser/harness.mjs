@@ -1,0 +1,89 @@
+// Shared set-up for the browser tests: the static server in-process, headless
+// Debian chromium through playwright-core, and pages that fail on console errors.
+import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { serve } from '../../scripts/serve.mjs';
+
+export const repo = fileURLToPath(new URL('../..', import.meta.url));
+export const artifacts = join(repo, 'artifacts');
+
+const CHROMIUM_ARGS = [
+  '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+];
+
+export async function start() {
+  mkdirSync(artifacts, { recursive: true });
+  const server = await serve(join(repo, 'www'), 0);
+  const base = `http://127.0.0.1:${server.address().port}/`;
+  const profile = mkdtempSync(join(tmpdir(), 'els-chromium-'));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    headless: true,
+    args: CHROMIUM_ARGS,
+    viewport: { width: 1400, height: 1000 },
+    acceptDownloads: true,
+  });
+  const close = async () => {
+    await context.close();
+    server.close();
+    rmSync(profile, { recursive: true, force: true });
+  };
+  return { base, context, close };
+}
+
+/** A new page that records console errors and page errors in `page.errors`. */
+export async function openPage(context, url) {
+  const page = await context.newPage();
+  page.errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(m.text()); });
+  page.on('pageerror', (e) => page.errors.push(e.message));
+  if (url) {
+    await page.goto(url);
+    await finished(page, 0);
+  }
+  return page;
+}
+
+/** Waits until the page has finished more than `after` runs. */
+export async function finished(page, after) {
+  await page.waitForFunction((n) => document.body.dataset.state === 'done' && (window.__els?.runs ?? 0) > n, after, { timeout: 120_000 });
+  return page.evaluate(() => window.__els);
+}
+
+export const runs = (page) => page.evaluate(() => window.__els?.runs ?? 0);
+
+export const metricsText = (page) => page.locator('#metrics').innerText();
+
+/** Types `text` into the input(s) of the field at `path` (per-joint: "a,b"). */
+export async function setField(page, path, text) {
+  const field = page.locator(`.field[data-path="${path}"]`);
+  await field.evaluate((f) => { f.closest('details').open = true; });
+  const inputs = field.locator('input[type=text]');
+  const parts = text.split(',');
+  for (let i = 0; i < parts.length; i++) await inputs.nth(i).fill(parts[i]);
+}
+
+/** Pixels in the plot image close to `hex`, counted on a canvas. */
+export function colourCounts(page, figureSelector, hexes) {
+  return page.locator(figureSelector).evaluate((figure, colours) => {
+    const img = figure.querySelector('img');
+    const c = document.createElement('canvas');
+    c.width = img.naturalWidth;
+    c.height = img.naturalHeight;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(img, 0, 0);
+    const data = ctx.getImageData(0, 0, c.width, c.height).data;
+    const rgb = colours.map((h) => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16)));
+    const counts = rgb.map(() => 0);
+    for (let p = 0; p < data.length; p += 4) {
+      rgb.forEach(([r, g, b], k) => {
+        if (Math.abs(data[p] - r) < 24 && Math.abs(data[p + 1] - g) < 24 && Math.abs(data[p + 2] - b) < 24) counts[k] += 1;
+      });
+    }
+    return counts;
+  }, hexes);
+}

@@ -1,0 +1,188 @@
+// The playground end to end in headless Debian chromium.
+import { describe, test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { start, openPage, finished, runs, metricsText, setField, colourCounts, artifacts, repo } from './harness.mjs';
+
+const COLOURS = { direct: '#1f77b4', indirect: '#d62728', smc: '#2ca02c', damwooc: '#9467bd', iamwooc: '#ff7f0e' };
+const NUSSBAUM_ONLY = ['theta', 'zeta', 'nzeta'];
+
+describe('playground', () => {
+  let env;
+  before(async () => { env = await start(); });
+  after(async () => { await env.close(); });
+
+  test('loads with no console error, runs the default and draws every plot in each scheme colour', async () => {
+    const page = await openPage(env.context, env.base);
+    assert.equal(await page.locator('#preset').inputValue(), 'kappa-c');
+    const enabled = await page.locator('#scheme-toggles input:checked').evaluateAll((xs) => xs.map((x) => x.value));
+    assert.deepEqual(enabled, ['direct', 'indirect', 'smc']);
+    const signals = await page.locator('figure.plot').evaluateAll((fs) => fs.map((f) => f.dataset.signal));
+    assert.equal(signals.length, 9);
+    await page.waitForFunction(() => [...document.querySelectorAll('figure.plot')].every((f) => f.dataset.ready === '1'));
+    for (const signal of signals) {
+      const schemes = NUSSBAUM_ONLY.includes(signal) ? ['direct', 'indirect'] : enabled;
+      const counts = await colourCounts(page, `figure.plot[data-signal="${signal}"]`, schemes.map((s) => COLOURS[s]));
+      counts.forEach((n, k) => assert.ok(n > 25, `${signal}: ${schemes[k]} has ${n} pixels of its colour`));
+    }
+    const statuses = await page.locator('#statuses li').allInnerTexts();
+    assert.deepEqual(statuses.length, 3);
+    for (const s of statuses) assert.match(s, /ran to t = 40 s/);
+    const table = await metricsText(page);
+    assert.match(table, /IAE e1,1/);
+    assert.match(table, /\[0\.782\]/, 'paper numbers beside ours');
+    await page.screenshot({ path: join(artifacts, 'default-view.png'), fullPage: true });
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('toggling a scheme and changing a gain re-run and change the metrics table', async () => {
+    const page = await openPage(env.context, env.base);
+    const before = await metricsText(page);
+    let n = await runs(page);
+    await page.locator('#scheme-toggles input[value=damwooc]').check();
+    await finished(page, n);
+    const withDamwooc = await metricsText(page);
+    assert.notEqual(withDamwooc, before);
+    assert.match(withDamwooc, /DAMWOOC/);
+    assert.equal(await page.locator('#statuses li').count(), 4);
+    n = await runs(page);
+    await setField(page, 'direct.k', '25');
+    const timing = await finished(page, n);
+    assert.notEqual(await metricsText(page), withDamwooc);
+    assert.match(page.url(), /direct\.k=25/);
+    console.log(`# control change to last plot drawn: ${Math.round(timing.totalMs)} ms (simulate ${Math.round(timing.simulateMs)} ms, draw ${Math.round(timing.drawMs)} ms)`);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('an invalid value shows a message next to the field and starts no run', async () => {
+    const page = await openPage(env.context, env.base);
+    const n = await runs(page);
+    await setField(page, 'plant.m1', '-1');
+    const error = page.locator('.field[data-path="plant.m1"] .error');
+    await error.waitFor({ state: 'visible' });
+    assert.match(await error.innerText(), /plant\.m1 = -1: must be > 0 and ≤ 100 kg/);
+    await setField(page, 'direct.k', 'abc');
+    assert.match(await page.locator('.field[data-path="direct.k"] .error').innerText(), /"abc" is not a number/);
+    await page.waitForTimeout(800);
+    assert.equal(await runs(page), n, 'no run started');
+    assert.equal(await page.evaluate(() => document.body.dataset.state), 'invalid');
+    // A rule between fields, checked by the WASM module, lands next to its field too.
+    await setField(page, 'plant.m1', '1.6');
+    await setField(page, 'direct.k', '16');
+    await setField(page, 'task.kappa_d', '0,1.5');
+    const relation = page.locator('.field[data-path="task.kappa_c"] .error');
+    await relation.waitFor({ state: 'visible' });
+    assert.match(await relation.innerText(), /task\.kappa_c\[1\] = 1\.22 is not allowed: must be > task\.kappa_d\[1\]/);
+    assert.equal(await runs(page), n);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('a permalink opened in a new page reproduces the same metrics', async () => {
+    const page = await openPage(env.context, env.base);
+    const n = await runs(page);
+    await page.locator('#scheme-toggles input[value=iamwooc]').check();
+    await setField(page, 'indirect.k1', '12');
+    await setField(page, 'disturbance.seed', '7');
+    await finished(page, n);
+    const table = await metricsText(page);
+    const link = page.url();
+    const again = await openPage(env.context, link);
+    assert.equal(await metricsText(again), table);
+    assert.equal(await again.locator('.field[data-path="indirect.k1"] input').inputValue(), '12');
+    assert.deepEqual([...page.errors, ...again.errors], []);
+    await page.close();
+    await again.close();
+  });
+
+  test('paper-printed shows why direct and indirect break down', async () => {
+    const page = await openPage(env.context, env.base);
+    const n = await runs(page);
+    await page.locator('#preset').selectOption('paper-printed');
+    await finished(page, n);
+    const note = page.locator('#preset-note');
+    assert.match(await note.innerText(), /break down within about 0\.2 s/);
+    assert.equal(await note.locator('a').getAttribute('href'), 'docs/reproduction.md');
+    assert.match(await page.locator('#statuses li[data-scheme=direct]').innerText(), /stopped at t = 0\.\d+ s: joint \d reached the error bound/);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('embed mode shows only what the parameters ask and reports its height', async () => {
+    const url = `${env.base}?embed=1&plots=tracking1,metrics&controls=direct.k`;
+    const page = await openPage(env.context, url);
+    assert.equal(await page.locator('header.chrome').isVisible(), false);
+    assert.deepEqual(await page.locator('figure.plot').evaluateAll((fs) => fs.map((f) => f.dataset.signal)), ['tracking1']);
+    assert.equal(await page.locator('#arm-section').isVisible(), false);
+    assert.equal(await page.locator('#metrics-section').isVisible(), true);
+    const visibleFields = await page.locator('.field').evaluateAll((fs) => fs.filter((f) => f.offsetParent !== null).map((f) => f.dataset.path));
+    assert.deepEqual(visibleFields, ['direct.k']);
+    await page.screenshot({ path: join(artifacts, 'embed-view.png'), fullPage: true });
+    // In an iframe, the page tells its parent how tall it is.
+    const parent = await env.context.newPage();
+    await parent.goto(`${env.base}docs/`).catch(() => {});
+    const height = await parent.evaluate((src) => new Promise((resolve) => {
+      // The first report comes before the run; wait for the one after the plots are in.
+      window.addEventListener('message', (e) => {
+        if (e.data?.type === 'els-playground:height' && e.data.height > 300) resolve(e.data.height);
+      });
+      const frame = document.createElement('iframe');
+      frame.src = src;
+      frame.width = '800';
+      document.body.append(frame);
+    }), url);
+    assert.ok(height > 300, `reported height ${height}`);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+    await parent.close();
+  });
+
+  test('CSV and JSON exports download with the right content, bit-identical to the native CLI', async () => {
+    const page = await openPage(env.context, env.base);
+    const csvDownload = page.waitForEvent('download');
+    await page.locator('[data-export="csv-direct"]').click();
+    const csvFile = await (await csvDownload).path();
+    const csv = readFileSync(csvFile, 'utf8');
+    const out = mkdtempSync(join(tmpdir(), 'els-native-'));
+    execFileSync(join(repo, 'target/release/els'), ['run', '--config', join(repo, 'scenarios/kappa-c.json'), '--scheme', 'direct', '--out', out]);
+    assert.ok(csv === readFileSync(join(out, 'direct.csv'), 'utf8'), 'Chromium CSV equals native CSV byte for byte');
+    const jsonDownload = page.waitForEvent('download');
+    await page.locator('[data-export="json"]').click();
+    const json = JSON.parse(readFileSync(await (await jsonDownload).path(), 'utf8'));
+    assert.deepEqual(json.scenario.task.kappa_d, [0, 0]);
+    assert.deepEqual(Object.keys(json.metrics), ['direct', 'indirect', 'smc']);
+    assert.equal(json.metrics.direct.status, 'ok');
+    const svgDownload = page.waitForEvent('download');
+    await page.locator('figure.plot[data-signal=error1] button', { hasText: 'SVG' }).click();
+    assert.match(readFileSync(await (await svgDownload).path(), 'utf8'), /^<svg/);
+    const pngDownload = page.waitForEvent('download');
+    await page.locator('figure.plot[data-signal=error1] button', { hasText: 'PNG' }).click();
+    assert.deepEqual([...readFileSync(await (await pngDownload).path()).subarray(1, 4)], [0x50, 0x4e, 0x47]);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('the arm animation moves with the scrubber and when played', async () => {
+    const page = await openPage(env.context, env.base);
+    const frame = () => page.locator('#arm-canvas').evaluate((c) => c.toDataURL());
+    const cursor = () => page.locator('figure.plot .cursor').first().evaluate((c) => c.style.left);
+    const first = await frame();
+    const left0 = await cursor();
+    await page.locator('#scrubber').fill('500');
+    assert.notEqual(await frame(), first, 'the scrubber moves the arm');
+    assert.notEqual(await cursor(), left0, 'and the time cursor on the plots');
+    assert.match(await page.locator('#cursor-time').innerText(), /t = 20\.00 s/);
+    const before = await frame();
+    await page.locator('#play').click();
+    await page.waitForTimeout(600);
+    assert.notEqual(await frame(), before, 'playing moves the arm');
+    await page.locator('#play').click();
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+});
