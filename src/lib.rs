@@ -1,3 +1,7 @@
+#![doc = include_str!("../README.md")]
+//!
+//! ## Crate structure
+//!
 //! Simulation core of the ELS neuroadaptive-control playground: the paper's
 //! two-link arm under five control schemes, with traces and Table 1 metrics.
 //!

@@ -270,17 +270,17 @@ pub struct Charts {
     traces: Vec<(Scheme, Trace)>,
 }
 
-fn read_range(value: &JsValue) -> Result<Option<(f64, f64)>, JsError> {
+fn read_range(value: &JsValue, name: &str) -> Result<Option<Vec<f64>>, JsError> {
     if value.is_undefined() || value.is_null() {
         return Ok(None);
     }
     let v: Vec<f64> =
-        serde_wasm_bindgen::from_value(value.clone()).map_err(|e| JsError::new(&format!("range: {e}")))?;
+        serde_wasm_bindgen::from_value(value.clone()).map_err(|e| JsError::new(&format!("{name}: {e}")))?;
     match v[..] {
-        [a, b] if a.is_finite() && b.is_finite() && a < b => Ok(Some((a, b))),
-        _ => Err(JsError::new(
-            "range: expected [low, high] with low < high, both finite",
-        )),
+        [a, b, ..] if v.len() <= 3 && a.is_finite() && b.is_finite() && a < b => Ok(Some(v)),
+        _ => Err(JsError::new(&format!(
+            "{name}: expected [low, high] with low < high, both finite"
+        ))),
     }
 }
 
@@ -344,18 +344,20 @@ impl Charts {
         Signal::from_name(name).ok_or_else(|| JsError::new(&format!("unknown signal {name:?}")))
     }
 
-    /// The y range that `signal` needs to show every run in `schemes` (all when
-    /// undefined), for side-by-side charts on the same axes.
+    /// The y axis that `signal` needs to show every run in `schemes` (all when
+    /// undefined), for side-by-side charts on the same axes: [low, high, symlog]
+    /// with symlog 1 when values are drawn as sgn·log10(1+|y|).
     #[wasm_bindgen(js_name = yRange)]
     pub fn y_range(&self, signal: &str, schemes: JsValue) -> Result<Vec<f64>, JsError> {
         let curves = self.curves(&schemes)?;
-        let (lo, hi) = Self::signal(signal)?.panel(&self.scenario, &curves).y_range();
-        Ok(vec![lo, hi])
+        let axis = Self::signal(signal)?.panel(&self.scenario, &curves).y_axis();
+        Ok(vec![axis.lo, axis.hi, f64::from(u8::from(axis.symlog))])
     }
 
     /// Draws `signal` for the runs in `schemes` (all when undefined) as SVG of
-    /// `width` × `height` pixels, over `t_range` and `y_range` ([low, high]; fitted
-    /// to the data when undefined).
+    /// `width` × `height` pixels, over `t_range` ([low, high]) and `y_range`
+    /// ([low, high] or `yRange`'s [low, high, symlog]); each fitted to the data when
+    /// undefined.
     pub fn svg(
         &self,
         signal: &str,
@@ -378,14 +380,19 @@ impl Charts {
         }
         let curves = self.curves(&schemes)?;
         let panel = Self::signal(signal)?.panel(&self.scenario, &curves);
-        let t_range = read_range(&t_range)?.unwrap_or_else(|| plot::time_window(&self.scenario, &curves));
-        let y_range = read_range(&y_range)?;
+        let t_range = read_range(&t_range, "t_range")?
+            .map_or_else(|| plot::time_window(&self.scenario, &curves), |v| (v[0], v[1]));
+        let y_axis = read_range(&y_range, "y_range")?.map(|v| plot::YAxis {
+            lo: v[0],
+            hi: v[1],
+            symlog: v.get(2).is_some_and(|&f| f != 0.0),
+        });
         let mut svg = String::new();
         let area = {
             use plotters::prelude::*;
             let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
             root.fill(&WHITE).map_err(|e| JsError::new(&e.to_string()))?;
-            let area = plot::draw_panel(&root, &panel, t_range, y_range)
+            let area = plot::draw_panel(&root, &panel, t_range, y_axis)
                 .map_err(|e| JsError::new(&e.to_string()))?;
             root.present().map_err(|e| JsError::new(&e.to_string()))?;
             area

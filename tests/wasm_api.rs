@@ -104,7 +104,10 @@ fn presets_and_charts() {
     charts.set_run("direct", &run.columns().unwrap()).unwrap();
     assert_eq!(charts.csv("direct").unwrap(), run.csv());
     let range = charts.y_range("tracking1", JsValue::UNDEFINED).unwrap();
-    assert!(range[0] < -1.22 && range[1] > 1.22, "{range:?}");
+    assert!(
+        range[0] < -1.22 && range[1] > 1.22 && range[2] == 0.0,
+        "{range:?}"
+    );
     assert!(charts.csv("smc").is_err());
     assert!(
         charts.set_run("direct", &Object::new()).is_err(),

@@ -41,6 +41,17 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
     },
+    /// Run schemes at several step sizes and print how IAE and MIAC converge.
+    Convergence {
+        #[command(flatten)]
+        setup: Setup,
+        /// Scheme to run (repeatable) [default: all].
+        #[arg(long = "scheme", value_name = "NAME")]
+        schemes: Vec<String>,
+        /// Step sizes to compare (repeatable), coarsest first [default: 1e-3 1e-4 1e-5].
+        #[arg(long = "step", value_name = "S")]
+        steps: Vec<f64>,
+    },
     /// Print the full default scenario as JSON (the shape a config file takes).
     Scenario,
 }
@@ -57,6 +68,9 @@ struct Setup {
     /// Integrator step dt in s.
     #[arg(long, value_name = "S")]
     dt: Option<f64>,
+    /// Output grid step in s, a multiple of dt.
+    #[arg(long, value_name = "S")]
+    out_dt: Option<f64>,
     /// Seed of the noise generator.
     #[arg(long, value_name = "N")]
     seed: Option<u64>,
@@ -80,6 +94,9 @@ impl Setup {
         }
         if let Some(dt) = self.dt {
             s.sim.dt = dt;
+        }
+        if let Some(out_dt) = self.out_dt {
+            s.sim.out_dt = out_dt;
         }
         if let Some(seed) = self.seed {
             s.disturbance.seed = seed;
@@ -110,6 +127,69 @@ fn run_all(scenario: &Scenario, schemes: &[Scheme]) -> Result<Vec<Run>, String> 
     })
 }
 
+fn parse_schemes(names: &[String]) -> Result<Vec<Scheme>, String> {
+    if names.is_empty() {
+        return Ok(Scheme::ALL.to_vec());
+    }
+    names
+        .iter()
+        .map(|n| {
+            Scheme::from_name(n).ok_or_else(|| {
+                format!("--scheme {n}: unknown scheme; choose from direct, indirect, smc, damwooc, iamwooc")
+            })
+        })
+        .collect()
+}
+
+/// One line per scheme and step: status, IAE and MIAC of both joints, and the
+/// largest relative change of those four against the next finer step.
+fn convergence_table(scenario: &Scenario, schemes: &[Scheme], steps: &[f64]) -> Result<String, String> {
+    let mut rows = Vec::new();
+    for &dt in steps {
+        let mut s = scenario.clone();
+        s.sim.dt = dt;
+        s.validate().map_err(|e| format!("--step {dt}: {e}"))?;
+        rows.push(run_all(&s, schemes)?);
+    }
+    let mut out = format!(
+        "{:<9} {:>8} {:<28} {:>11} {:>11} {:>11} {:>11} {:>12}\n",
+        "scheme", "dt", "status", "IAE1", "IAE2", "MIAC1", "MIAC2", "max Δ finer"
+    );
+    for (k, scheme) in schemes.iter().enumerate() {
+        for (r, runs) in rows.iter().enumerate() {
+            let run = &runs[k];
+            let m = &run.metrics;
+            let values = [m.iae[0], m.iae[1], m.miac[0], m.miac[1]];
+            let change = rows.get(r + 1).map(|finer| {
+                let f = &finer[k].metrics;
+                let finer_values = [f.iae[0], f.iae[1], f.miac[0], f.miac[1]];
+                values
+                    .iter()
+                    .zip(finer_values)
+                    .map(|(a, b)| ((a - b) / b).abs())
+                    .fold(0.0, f64::max)
+            });
+            let status = match run.status {
+                els_playground::Status::Ok => "ok".to_string(),
+                els_playground::Status::Barrier { t, joint } => format!("barrier t={t:.4} joint {joint}"),
+                els_playground::Status::Diverged { t } => format!("diverged t={t:.4}"),
+            };
+            out.push_str(&format!(
+                "{:<9} {:>8.0e} {:<28} {:>11.5} {:>11.5} {:>11.5} {:>11.5} {:>12}\n",
+                scheme.name(),
+                steps[r],
+                status,
+                values[0],
+                values[1],
+                values[2],
+                values[3],
+                change.map_or("-".to_string(), |c| format!("{:.3} %", 100.0 * c))
+            ));
+        }
+    }
+    Ok(out)
+}
+
 fn write(path: &Path, contents: &str) -> Result<(), String> {
     std::fs::write(path, contents).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
@@ -119,14 +199,7 @@ fn execute(command: Command) -> Result<(), String> {
         Command::Scenario => println!("{}", Scenario::default().to_json()),
         Command::Run { setup, schemes, out } => {
             let scenario = setup.scenario()?;
-            let schemes: Vec<Scheme> = if schemes.is_empty() {
-                Scheme::ALL.to_vec()
-            } else {
-                schemes
-                    .iter()
-                    .map(|n| Scheme::from_name(n).ok_or_else(|| format!("--scheme {n}: unknown scheme; choose from direct, indirect, smc, damwooc, iamwooc")))
-                    .collect::<Result<_, _>>()?
-            };
+            let schemes = parse_schemes(&schemes)?;
             std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
             let start = Instant::now();
             let runs = run_all(&scenario, &schemes)?;
@@ -148,6 +221,20 @@ fn execute(command: Command) -> Result<(), String> {
                 wall.as_secs_f64(),
                 out.display()
             );
+        }
+        Command::Convergence {
+            setup,
+            schemes,
+            steps,
+        } => {
+            let scenario = setup.scenario()?;
+            let schemes = parse_schemes(&schemes)?;
+            let steps = if steps.is_empty() {
+                vec![1e-3, 1e-4, 1e-5]
+            } else {
+                steps
+            };
+            print!("{}", convergence_table(&scenario, &schemes, &steps)?);
         }
         Command::Figures { setup, out } => {
             let scenario = setup.scenario()?;

@@ -106,24 +106,70 @@ pub struct Panel<'a> {
     pub bounds: Vec<f64>,
 }
 
+/// The y axis of a panel: its range, and whether values are shown as
+/// sgn(y)·log10(1 + |y|) because they span too many orders of magnitude (a run
+/// whose Θ̂ or ζ ran away) for a linear axis to show anything.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct YAxis {
+    pub lo: f64,
+    pub hi: f64,
+    pub symlog: bool,
+}
+
+/// Largest |y| a linear axis is used for.
+const LINEAR_LIMIT: f64 = 1e6;
+
+fn symlog(v: f64) -> f64 {
+    v.signum() * (1.0 + v.abs()).log10()
+}
+
+impl YAxis {
+    /// A value as drawn on this axis.
+    pub fn map(&self, v: f64) -> f64 {
+        if self.symlog {
+            symlog(v)
+        } else {
+            v
+        }
+    }
+}
+
 impl Panel<'_> {
-    /// The range of every finite value and bound, padded by 5 %.
-    pub fn y_range(&self) -> (f64, f64) {
-        let values = self
-            .lines
+    fn finite_values(&self) -> impl Iterator<Item = f64> + '_ {
+        self.lines
             .iter()
             .flat_map(|l| l.y.iter().copied())
-            .chain(self.bounds.iter().copied());
-        let (lo, hi) = values
+            .chain(self.bounds.iter().copied())
             .filter(|v| v.is_finite())
+    }
+
+    /// The axis that shows every finite value and bound, padded by 5 %.
+    pub fn y_axis(&self) -> YAxis {
+        let symlog = self.finite_values().any(|v| v.abs() > LINEAR_LIMIT);
+        let axis = YAxis {
+            lo: 0.0,
+            hi: 0.0,
+            symlog,
+        };
+        let (lo, hi) = self
+            .finite_values()
+            .map(|v| axis.map(v))
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
                 (a.min(v), b.max(v))
             });
         if !lo.is_finite() {
-            return (-1.0, 1.0);
+            return YAxis {
+                lo: -1.0,
+                hi: 1.0,
+                symlog,
+            };
         }
         let pad = ((hi - lo) * 0.05).max(1e-9 * hi.abs().max(1.0));
-        (lo - pad, hi + pad)
+        YAxis {
+            lo: lo - pad,
+            hi: hi + pad,
+            symlog,
+        }
     }
 }
 
@@ -138,37 +184,45 @@ pub struct PlotArea {
     pub t_range: (f64, f64),
 }
 
-/// Draws `panel` into `area` over the time window `t_range`, with the given y
-/// range or the panel's own.
+/// Draws `panel` into `area` over the time window `t_range`, on the given y axis
+/// or the panel's own.
 pub fn draw_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     panel: &Panel,
     t_range: (f64, f64),
-    y_range: Option<(f64, f64)>,
+    y_axis: Option<YAxis>,
 ) -> Result<PlotArea, DrawingAreaErrorKind<DB::ErrorType>> {
-    let (y0, y1) = y_range.unwrap_or_else(|| panel.y_range());
+    let axis = y_axis.unwrap_or_else(|| panel.y_axis());
     let (width, _) = area.dim_in_pixel();
+    let y_label = if axis.symlog {
+        format!("{}, as sgn·log10(1+|·|)", panel.y_label)
+    } else {
+        panel.y_label.clone()
+    };
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.title, ("sans-serif", 15))
         .margin(8)
         .x_label_area_size(32)
         .y_label_area_size(64)
-        .build_cartesian_2d(t_range.0..t_range.1, y0..y1)?;
+        .build_cartesian_2d(t_range.0..t_range.1, axis.lo..axis.hi)?;
     chart
         .configure_mesh()
         .x_desc("t [s]")
-        .y_desc(panel.y_label.as_str())
+        .y_desc(y_label)
         .max_light_lines(2)
         .light_line_style(RGBColor(238, 238, 238))
         .draw()?;
     for &b in &panel.bounds {
+        let b = axis.map(b);
         chart.draw_series(LineSeries::new(
             [(t_range.0, b), (t_range.1, b)],
             BOUND.stroke_width(1),
         ))?;
     }
     for line in &panel.lines {
-        let points = decimate(line.t, line.y, t_range, width as usize);
+        let points = decimate(line.t, line.y, t_range, width as usize)
+            .into_iter()
+            .map(|(t, y)| (t, axis.map(y)));
         let c = line.color;
         chart
             .draw_series(LineSeries::new(points, c.stroke_width(1)))?
@@ -430,4 +484,35 @@ pub fn figure_svg(figure: Figure, scenario: &Scenario, runs: &[Run]) -> Result<S
             .map_err(|e| format!("drawing {}: {e}", figure.file_stem()))?;
     }
     Ok(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::decimate;
+
+    #[test]
+    fn decimation_keeps_the_extremes_of_every_column_in_time_order() {
+        let t: Vec<f64> = (0..10_000).map(|k| k as f64 * 1e-3).collect();
+        let y: Vec<f64> = t
+            .iter()
+            .map(|&t| (40.0 * t).sin() + if (t - 4.2).abs() < 5e-4 { 5.0 } else { 0.0 })
+            .collect();
+        let points = decimate(&t, &y, (0.0, 10.0), 200);
+        assert!(
+            points.len() <= 4 * 200 + 2 && points.len() > 200,
+            "{} points",
+            points.len()
+        );
+        assert!(points.windows(2).all(|w| w[0].0 < w[1].0), "time order");
+        assert_eq!(points.first(), Some(&(0.0, y[0])));
+        assert_eq!(points.last(), Some(&(t[9999], y[9999])));
+        let peak = points.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+        assert_eq!(
+            peak,
+            y.iter().copied().fold(f64::MIN, f64::max),
+            "a one-sample spike survives"
+        );
+        let short = decimate(&t[..100], &y[..100], (0.0, 0.1), 200);
+        assert_eq!(short.len(), 100, "few points are kept as they are");
+    }
 }

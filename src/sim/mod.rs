@@ -231,7 +231,9 @@ pub fn simulate_with(
         if n % report_every == 0 {
             progress(n as f64 / steps as f64);
         }
-        let t = n as f64 * sim.dt;
+        // n t_f / N rather than n dt: the grid times are then the correctly rounded
+        // decimals (144.98, not 144.98000000000002) and the last one is t_f exactly.
+        let t = n as f64 * sim.t_f / steps as f64;
         sys.advance_to(t);
         rhs_evals += 1;
         let sample = match sys.derivatives(t, &x, &mut k1) {
