@@ -167,6 +167,50 @@ describe('playground', () => {
     await page.close();
   });
 
+  test('the side-by-side view draws one column per scheme on the same axes', async () => {
+    const page = await openPage(env.context, `${env.base}#preset=kappa-c&schemes=direct,smc&view=side`);
+    const figures = await page.locator('figure.plot').evaluateAll((fs) => fs.map((f) => `${f.dataset.signal}/${f.dataset.scheme}`));
+    assert.equal(figures.length, 18, 'nine signals × two schemes');
+    assert.ok(figures.includes('torque1/smc') && figures.includes('torque1/direct'));
+    await page.waitForFunction(() => [...document.querySelectorAll('figure.plot')].every((f) => f.dataset.ready === '1'));
+    const [smcInSmc] = await colourCounts(page, 'figure.plot[data-signal=torque1][data-scheme=smc]', [COLOURS.smc]);
+    const [directInSmc] = await colourCounts(page, 'figure.plot[data-signal=torque1][data-scheme=smc]', [COLOURS.direct]);
+    assert.ok(smcInSmc > 25 && directInSmc === 0, `one scheme per column (${smcInSmc}, ${directInSmc})`);
+    await page.locator('input[name=view][value=overlay]').check();
+    assert.equal(await page.locator('figure.plot').count(), 9);
+    assert.match(page.url(), /schemes=direct%2Csmc|schemes=direct,smc/);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('a failure to load the WASM module is shown on the page as text', async () => {
+    const page = await env.context.newPage();
+    await page.route('**/els_playground_bg.wasm', (route) => route.fulfill({ status: 404, body: 'gone' }));
+    await page.goto(env.base);
+    const fatal = page.locator('#fatal');
+    await fatal.waitFor({ state: 'visible' });
+    assert.match(await fatal.innerText(), /The simulator \(WebAssembly\) failed to load: .*404/);
+    await page.unroute('**/els_playground_bg.wasm');
+    await page.close();
+  });
+
+  test('a phone-width screen and the dark theme lay out and draw', async () => {
+    const phone = await env.context.newPage();
+    phone.errors = [];
+    phone.on('console', (m) => { if (m.type() === 'error') phone.errors.push(m.text()); });
+    await phone.setViewportSize({ width: 390, height: 844 });
+    await phone.emulateMedia({ colorScheme: 'dark' });
+    await phone.goto(env.base);
+    await finished(phone, 0);
+    const overflow = await phone.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+    assert.ok(overflow <= 0, `no horizontal scrolling (${overflow} px too wide)`);
+    const bg = await phone.evaluate(() => getComputedStyle(document.body).backgroundColor);
+    assert.equal(bg, 'rgb(22, 23, 26)', 'dark background');
+    await phone.screenshot({ path: join(artifacts, 'phone-dark.png'), fullPage: false });
+    assert.deepEqual(phone.errors, []);
+    await phone.close();
+  });
+
   test('the arm animation moves with the scrubber and when played', async () => {
     const page = await openPage(env.context, env.base);
     const frame = () => page.locator('#arm-canvas').evaluate((c) => c.toDataURL());
