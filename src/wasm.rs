@@ -392,8 +392,8 @@ impl Charts {
             use plotters::prelude::*;
             let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
             root.fill(&WHITE).map_err(|e| JsError::new(&e.to_string()))?;
-            let area = plot::draw_panel(&root, &panel, t_range, y_axis)
-                .map_err(|e| JsError::new(&e.to_string()))?;
+            let area =
+                plot::draw_panel(&root, &panel, t_range, y_axis).map_err(|e| JsError::new(&e.to_string()))?;
             root.present().map_err(|e| JsError::new(&e.to_string()))?;
             area
         };
