@@ -137,7 +137,14 @@ pub fn comparison_table(runs: &[Run]) -> String {
     ));
     rows.push(("ζ final", Box::new(|r: &Run| opt(r.metrics.zeta_final))));
     rows.push(("peak |N(ζ)|", Box::new(|r: &Run| opt(r.metrics.n_zeta_peak))));
-    rows.push(("dt [s]", Box::new(|r: &Run| num(r.stats.dt))));
+    rows.push((
+        "integrator, dt [s]",
+        Box::new(|r: &Run| format!("{:?} {}", r.stats.integrator, num(r.stats.dt)).to_lowercase()),
+    ));
+    rows.push((
+        "steps / rhs evals",
+        Box::new(|r: &Run| format!("{} / {}", r.stats.steps, r.stats.rhs_evals)),
+    ));
 
     let mut cells: Vec<Vec<String>> = vec![std::iter::once("metric".to_string())
         .chain(runs.iter().map(|r| r.scheme.name().to_string()))

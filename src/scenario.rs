@@ -68,6 +68,23 @@ pub enum Integrator {
     /// Classic fourth-order Runge-Kutta at the fixed step dt.
     #[default]
     Rk4,
+    /// The L-stable Rosenbrock W-method ROS2 with error control: steps of at most
+    /// dt, landing on every multiple of dt, within `rtol` and `atol`.
+    Ros2,
+    /// Each scheme's fastest converged method: ROS2 for the smooth neuroadaptive
+    /// laws, RK4 at dt/10 for the discontinuous sliding-mode law.
+    Auto,
+}
+
+impl Integrator {
+    /// The method that runs a scheme: `Auto` resolved by whether its law is smooth.
+    pub fn for_law(self, discontinuous: bool) -> Integrator {
+        match self {
+            Integrator::Auto if discontinuous => Integrator::Rk4,
+            Integrator::Auto => Integrator::Ros2,
+            chosen => chosen,
+        }
+    }
 }
 
 /// Horizon, step and output grid.
@@ -82,6 +99,10 @@ pub struct SimParams {
     pub t_f: f64,
     /// Output grid step in s, a multiple of dt (0.01).
     pub out_dt: f64,
+    /// Relative tolerance of an adaptive integrator (1e-5).
+    pub rtol: f64,
+    /// Absolute tolerance of an adaptive integrator (1e-7).
+    pub atol: f64,
 }
 
 impl Default for SimParams {
@@ -91,6 +112,8 @@ impl Default for SimParams {
             dt: 1e-4,
             t_f: 40.0,
             out_dt: 0.01,
+            rtol: 1e-5,
+            atol: 1e-7,
         }
     }
 }
@@ -588,7 +611,7 @@ pub const FIELDS: &[FieldSpec] = &[
         group: SIM,
         label: "integrator",
         unit: "",
-        kind: FieldKind::Choice(&["rk4"]),
+        kind: FieldKind::Choice(&["rk4", "ros2", "auto"]),
         min: None,
         max: None,
         per_joint: false,
@@ -604,6 +627,24 @@ pub const FIELDS: &[FieldSpec] = &[
     ),
     num("sim.t_f", SIM, "t_f, horizon", "s", Gt(0.0), Ge(1e5), false),
     num("sim.out_dt", SIM, "output step", "s", Gt(0.0), Ge(1e3), false),
+    num(
+        "sim.rtol",
+        SIM,
+        "relative tolerance (ros2)",
+        "",
+        Ge(1e-12),
+        Ge(0.1),
+        false,
+    ),
+    num(
+        "sim.atol",
+        SIM,
+        "absolute tolerance (ros2)",
+        "",
+        Ge(1e-15),
+        Ge(0.1),
+        false,
+    ),
 ];
 
 fn describe_range(spec: &FieldSpec) -> String {
@@ -759,6 +800,18 @@ impl Scenario {
                 "sim.out_dt",
                 s.out_dt,
                 format!("must be a whole multiple of sim.dt = {} s", s.dt),
+            ));
+        }
+        let noisy = self.disturbance.v.iter().any(|&v| v != 0.0);
+        if s.integrator != Integrator::Rk4 && noisy && !is_multiple(self.disturbance.h_w, s.dt) {
+            return Err(ScenarioError::invalid(
+                "sim.dt",
+                s.dt,
+                format!(
+                    "must divide the noise grid period disturbance.h_w = {} s for the {:?} integrator, so that its steps land on the cell edges",
+                    self.disturbance.h_w,
+                    s.integrator
+                ),
             ));
         }
         let points = s.t_f / s.out_dt;

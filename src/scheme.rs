@@ -75,6 +75,13 @@ impl Scheme {
         matches!(self, Scheme::Direct | Scheme::Indirect)
     }
 
+    /// Whether the control law is discontinuous in the state (the sliding-mode
+    /// law's robust term b_δ S/‖S‖ jumps at S = 0), which error-controlled
+    /// integrators handle badly.
+    pub fn discontinuous(self) -> bool {
+        self == Scheme::Smc
+    }
+
     /// Whether the scheme has a Nussbaum gain (ζ, N(ζ)).
     pub fn has_nussbaum(self) -> bool {
         self != Scheme::Smc

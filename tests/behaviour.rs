@@ -228,3 +228,59 @@ fn a_diverging_run_stops_with_its_time_and_keeps_a_finite_trace() {
     assert!(finite(&r));
     assert!(r.metrics.iae.iter().chain(&r.metrics.miac).all(|v| v.is_finite()));
 }
+
+#[test]
+fn ros2_matches_a_fine_rk4_run_with_a_tenth_of_the_work() {
+    // kappa-c over 10 s: RK4 at 1e-5 (1 million steps) against the preset's ROS2.
+    let mut fine = preset("kappa-c");
+    fine.sim.t_f = 10.0;
+    let mut fast = fine.clone();
+    fine.sim.integrator = els_playground::scenario::Integrator::Rk4;
+    fine.sim.dt = 1e-5;
+    for scheme in [Scheme::Direct, Scheme::Indirect] {
+        let (a, b) = (run(&fine, scheme), run(&fast, scheme));
+        assert_eq!(b.stats.integrator, els_playground::scenario::Integrator::Ros2);
+        for i in 0..2 {
+            for (x, y) in [
+                (a.metrics.iae[i], b.metrics.iae[i]),
+                (a.metrics.miac[i], b.metrics.miac[i]),
+            ] {
+                assert!((x - y).abs() / x < 1e-3, "{scheme}: {x} vs {y}");
+            }
+        }
+        assert!(
+            b.stats.rhs_evals * 10 < a.stats.rhs_evals,
+            "{} vs {}",
+            b.stats.rhs_evals,
+            a.stats.rhs_evals
+        );
+        // The trace holds the same output grid.
+        assert_eq!(a.trace.t, b.trace.t);
+    }
+    // Under `auto` the discontinuous sliding-mode law runs on RK4 at dt/10.
+    fast.sim.t_f = 1.0;
+    let smc = run(&fast, Scheme::Smc);
+    assert_eq!(smc.stats.integrator, els_playground::scenario::Integrator::Rk4);
+    assert_eq!(smc.stats.steps, 10_000);
+}
+
+#[test]
+fn ros2_stops_early_on_paper_printed_too() {
+    // As printed, the adaptation runs away within milliseconds; the error control
+    // either shrinks the step until it gives up (below 1e-10 s) or the state
+    // overflows; both are reported as diverged.
+    let mut s = preset("paper-printed");
+    s.sim.integrator = els_playground::scenario::Integrator::Ros2;
+    s.sim.dt = 1e-3;
+    let r = run(&s, Scheme::Direct);
+    let t = match r.status {
+        Status::Barrier { t, .. } | Status::Diverged { t } => t,
+        Status::Ok => panic!("ran to the end"),
+    };
+    assert!(t < 0.5, "stopped at {t}");
+    assert!(finite(&r));
+    let kappa = s.task.kappa();
+    for (e1, k) in r.trace.e1.iter().zip(kappa) {
+        assert!(e1.iter().all(|e| e.abs() < k));
+    }
+}

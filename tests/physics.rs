@@ -82,7 +82,7 @@ fn kinetic_energy_is_conserved_without_torque_friction_or_gravity() {
     let mut x = vec![0.3, -0.8, 2.0, -3.0];
     let energy = |x: &[f64]| arm.kinetic_energy(&JointVector::new(x[0], x[1]), &JointVector::new(x[2], x[3]));
     let e0 = energy(&x);
-    let (mut rk4, mut k1, dt) = (Rk4::new(4), vec![0.0; 4], 1e-3);
+    let (mut rk4, mut k1, dt) = (Rk4::new(4, 1), vec![0.0; 4], 1e-3);
     let mut worst: f64 = 0.0;
     for n in 0..10_000 {
         let t = n as f64 * dt;

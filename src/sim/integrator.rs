@@ -1,7 +1,7 @@
 //! Integrators, separate from the model: a [`System`] gives derivatives, a stepper
-//! advances its state. The caller evaluates the first stage itself (that evaluation
-//! is also the observation of the state at the step's start), so no work is done
-//! twice.
+//! advances its state over one segment of the run's time grid. The caller evaluates
+//! the first stage at the segment's start itself (that evaluation is also the
+//! observation of the state there), so no work is done twice.
 
 /// Why a state or a stage could not be used.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -22,11 +22,54 @@ pub trait System {
     fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<Self::Sample, Breach>;
     /// Whether `x` is inside the domain at `t`.
     fn admissible(&self, t: f64, x: &[f64]) -> Result<(), Breach>;
+    /// Told when a step has been accepted and the state now stands at `t`.
+    fn accept(&mut self, _t: f64) {}
 }
 
-/// Classic fourth-order Runge-Kutta with work buffers allocated once.
+/// Work a stepper did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Work {
+    /// Accepted steps.
+    pub steps: u64,
+    /// Rejected step attempts.
+    pub rejected: u64,
+    /// Evaluations of the right-hand side, the caller's first stages included.
+    pub rhs_evals: u64,
+    /// Jacobian evaluations.
+    pub jacobians: u64,
+}
+
+impl std::ops::AddAssign for Work {
+    fn add_assign(&mut self, o: Work) {
+        self.steps += o.steps;
+        self.rejected += o.rejected;
+        self.rhs_evals += o.rhs_evals;
+        self.jacobians += o.jacobians;
+    }
+}
+
+/// Advances a system over one segment [t0, t1] of the run's time grid.
+pub trait Stepper<S: System> {
+    /// Moves `x` from `t0` to `t1`, given k1 = f(t0, x). Step points strictly inside
+    /// the segment are shown to `visit`. On a breach, returns the start time of the
+    /// step that could not be taken, with `x` the last accepted state.
+    fn advance(
+        &mut self,
+        sys: &mut S,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64],
+        k1: &[f64],
+        visit: &mut dyn FnMut(&S::Sample),
+    ) -> Result<Work, (f64, Breach)>;
+}
+
+/// Classic fourth-order Runge-Kutta with work buffers allocated once, taking a
+/// fixed number of equal steps per segment.
 #[derive(Clone, Debug)]
 pub struct Rk4 {
+    substeps: u32,
+    k1: Vec<f64>,
     k2: Vec<f64>,
     k3: Vec<f64>,
     k4: Vec<f64>,
@@ -35,9 +78,12 @@ pub struct Rk4 {
 }
 
 impl Rk4 {
-    pub fn new(dim: usize) -> Self {
+    /// RK4 for states of dimension `dim`, with `substeps` steps per segment.
+    pub fn new(dim: usize, substeps: u32) -> Self {
         let z = vec![0.0; dim];
         Self {
+            substeps: substeps.max(1),
+            k1: z.clone(),
             k2: z.clone(),
             k3: z.clone(),
             k4: z.clone(),
@@ -45,9 +91,6 @@ impl Rk4 {
             next: z,
         }
     }
-
-    /// Number of derivative evaluations per step, the first (given) one included.
-    pub const STAGES: u64 = 4;
 
     /// Advances `x` from `t` to `t + dt`, given k1 = f(t, x). On a breach in any
     /// stage or at the end, `x` is left as it was.
@@ -78,5 +121,59 @@ impl Rk4 {
         sys.admissible(t + dt, &self.next)?;
         x.copy_from_slice(&self.next);
         Ok(())
+    }
+}
+
+impl<S: System> Stepper<S> for Rk4 {
+    /// `substeps` equal RK4 steps over the segment.
+    fn advance(
+        &mut self,
+        sys: &mut S,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64],
+        k1: &[f64],
+        visit: &mut dyn FnMut(&S::Sample),
+    ) -> Result<Work, (f64, Breach)> {
+        let m = self.substeps;
+        if m == 1 {
+            self.step(sys, t0, t1 - t0, x, k1).map_err(|b| (t0, b))?;
+            return Ok(Work {
+                steps: 1,
+                rejected: 0,
+                rhs_evals: 3,
+                jacobians: 0,
+            });
+        }
+        let h = (t1 - t0) / f64::from(m);
+        let mut first = std::mem::take(&mut self.k1);
+        first.copy_from_slice(k1);
+        let mut result = Ok(());
+        for i in 0..m {
+            let t = t0 + f64::from(i) * h;
+            if let Err(b) = self.step(sys, t, h, x, &first) {
+                result = Err((t, b));
+                break;
+            }
+            if i + 1 < m {
+                let t_next = t0 + f64::from(i + 1) * h;
+                sys.accept(t_next);
+                match sys.derivatives(t_next, x, &mut first) {
+                    Ok(sample) => visit(&sample),
+                    Err(b) => {
+                        result = Err((t_next, b));
+                        break;
+                    }
+                }
+            }
+        }
+        self.k1 = first;
+        let m = u64::from(m);
+        result.map(|()| Work {
+            steps: m,
+            rejected: 0,
+            rhs_evals: 3 * m + (m - 1),
+            jacobians: 0,
+        })
     }
 }

@@ -3,6 +3,7 @@
 
 pub mod integrator;
 pub mod metrics;
+pub mod rosenbrock;
 pub mod trace;
 
 use serde::Serialize;
@@ -11,8 +12,9 @@ use crate::control::{Command, Context, Controller, Reference};
 use crate::model::{Actuator, Disturbance, JointVector, Plant, TwoLinkArm};
 use crate::scenario::{Integrator, Scenario, ScenarioError};
 use crate::scheme::Scheme;
-use integrator::{Breach, Rk4, System};
+use integrator::{Breach, Rk4, Stepper, System, Work};
 pub use metrics::Metrics;
+use rosenbrock::Ros2;
 pub use trace::Trace;
 
 /// Plant state entries at the front of the closed-loop state: [q1, q2, q̇1, q̇2].
@@ -61,11 +63,6 @@ impl ClosedLoop {
         x[2..4].copy_from_slice(&scenario.task.dq0);
         self.controller.initial_state(&mut x[PLANT_STATES..]);
         x
-    }
-
-    /// Moves the disturbance's noise cursor along with accepted steps.
-    pub fn advance_to(&mut self, t: f64) {
-        self.disturbance.advance_to(t);
     }
 
     fn errors(&self, t: f64, x: &[f64]) -> Result<(Reference, JointVector, JointVector), Breach> {
@@ -127,6 +124,11 @@ impl System for ClosedLoop {
     fn admissible(&self, t: f64, x: &[f64]) -> Result<(), Breach> {
         self.errors(t, x).map(|_| ())
     }
+
+    /// Moves the disturbance's noise cursor along with accepted steps.
+    fn accept(&mut self, t: f64) {
+        self.disturbance.advance_to(t);
+    }
 }
 
 /// How a run ended.
@@ -138,7 +140,8 @@ pub enum Status {
     /// |e1,joint| of a constrained scheme reached κ during the step that began at `t`
     /// (joint counted from 1).
     Barrier { t: f64, joint: usize },
-    /// The state turned non-finite during the step that began at `t`.
+    /// The state turned non-finite during the step that began at `t`, or an adaptive
+    /// integrator could not meet its tolerance with a step above 1e-10 s there.
     Diverged { t: f64 },
 }
 
@@ -160,7 +163,7 @@ impl Status {
                 format!("stopped at t = {t:.4} s: joint {joint} reached the error bound κ")
             }
             Status::Diverged { t } => {
-                format!("stopped at t = {t:.4} s: the state diverged (non-finite)")
+                format!("stopped at t = {t:.4} s: the state diverged (non-finite, or too fast for the smallest integrator step)")
             }
         }
     }
@@ -173,8 +176,12 @@ pub struct Stats {
     pub dt: f64,
     /// Accepted integrator steps.
     pub steps: u64,
+    /// Rejected step attempts (adaptive integrators).
+    pub rejected: u64,
     /// Evaluations of the closed-loop right-hand side.
     pub rhs_evals: u64,
+    /// Jacobian evaluations (implicit integrators).
+    pub jacobians: u64,
 }
 
 /// The result of simulating one scheme.
@@ -199,11 +206,19 @@ pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Result<Run, ScenarioErro
     simulate_with(scenario, scheme, &mut |_| {})
 }
 
+/// RK4 steps per grid segment for a discontinuous law under `Integrator::Auto`.
+const AUTO_RK4_SUBSTEPS: u32 = 10;
+
 /// How many times a run reports its progress.
 const PROGRESS_REPORTS: u64 = 100;
 
 /// [`simulate`], calling `progress` with the fraction of the horizon done, about
 /// every hundredth of the run.
+///
+/// The run steps through the grid t_n = n t_f / N, N = t_f / dt, which holds the
+/// output grid (and, for the adaptive integrator, the noise grid's cell edges):
+/// RK4 takes one step per segment, ROS2 as many as its error control needs. Every
+/// step point enters the metrics; the output grid points enter the trace.
 pub fn simulate_with(
     scenario: &Scenario,
     scheme: Scheme,
@@ -212,30 +227,38 @@ pub fn simulate_with(
     scenario.validate()?;
     let controller = scheme.controller(scenario)?;
     let mut sys = ClosedLoop::new(scenario, controller);
-    let mut x = sys.initial_state(scenario);
     let dim = sys.dim();
-    let mut k1 = vec![0.0; dim];
-    let mut stepper = match scenario.sim.integrator {
-        Integrator::Rk4 => Rk4::new(dim),
-    };
     let sim = &scenario.sim;
+    let integrator = sim.integrator.for_law(scheme.discontinuous());
+    // Under `auto` a discontinuous law takes ten RK4 steps per grid segment.
+    let substeps = if sim.integrator == Integrator::Auto {
+        AUTO_RK4_SUBSTEPS
+    } else {
+        1
+    };
+    let mut stepper: Box<dyn Stepper<ClosedLoop>> = match integrator {
+        Integrator::Ros2 => Box::new(Ros2::new(dim, sim.rtol, sim.atol, sim.dt)),
+        _ => Box::new(Rk4::new(dim, substeps)),
+    };
+    let mut x = sys.initial_state(scenario);
+    let mut k1 = vec![0.0; dim];
     let (steps, every) = (sim.steps(), sim.output_every());
     let mut trace = Trace::with_capacity((steps / every + 2) as usize);
     let mut acc = metrics::Accumulator::new(scenario.task.kappa_c, scenario.actuator.tau_m);
     let mut status = Status::Ok;
-    let mut rhs_evals = 0;
-    let mut taken = 0;
+    let mut work = Work::default();
     let mut last: Option<(Sample, bool)> = None; // last step point, and whether it is in the trace
     let report_every = (steps / PROGRESS_REPORTS).max(1);
+    // n t_f / N rather than n dt: the grid times are then the correctly rounded
+    // decimals (144.98, not 144.98000000000002) and the last one is t_f exactly.
+    let grid = |n: u64| n as f64 * sim.t_f / steps as f64;
     for n in 0..=steps {
         if n % report_every == 0 {
             progress(n as f64 / steps as f64);
         }
-        // n t_f / N rather than n dt: the grid times are then the correctly rounded
-        // decimals (144.98, not 144.98000000000002) and the last one is t_f exactly.
-        let t = n as f64 * sim.t_f / steps as f64;
-        sys.advance_to(t);
-        rhs_evals += 1;
+        let t = grid(n);
+        sys.accept(t);
+        work.rhs_evals += 1;
         let sample = match sys.derivatives(t, &x, &mut k1) {
             Ok(s) => s,
             Err(breach) => {
@@ -252,12 +275,17 @@ pub fn simulate_with(
         if n == steps {
             break;
         }
-        rhs_evals += Rk4::STAGES - 1;
-        if let Err(breach) = stepper.step(&mut sys, t, sim.dt, &mut x, &k1) {
-            status = stop(t, breach);
-            break;
+        let mut visit = |s: &Sample| {
+            acc.add(s);
+            last = Some((*s, false));
+        };
+        match stepper.advance(&mut sys, t, grid(n + 1), &mut x, &k1, &mut visit) {
+            Ok(w) => work += w,
+            Err((t_fail, breach)) => {
+                status = stop(t_fail, breach);
+                break;
+            }
         }
-        taken += 1;
     }
     if let Some((sample, false)) = last {
         trace.push(&sample);
@@ -268,10 +296,16 @@ pub fn simulate_with(
         trace,
         metrics: acc.finish(),
         stats: Stats {
-            integrator: sim.integrator,
-            dt: sim.dt,
-            steps: taken,
-            rhs_evals,
+            integrator,
+            dt: if integrator == Integrator::Rk4 {
+                sim.dt / f64::from(substeps)
+            } else {
+                sim.dt
+            },
+            steps: work.steps,
+            rejected: work.rejected,
+            rhs_evals: work.rhs_evals,
+            jacobians: work.jacobians,
         },
     })
 }

@@ -10,7 +10,7 @@ import { Arm } from './arm.js';
 import { renderMetrics } from './metrics.js';
 
 const $ = (id) => document.getElementById(id);
-const DEBOUNCE_MS = 200;
+const DEBOUNCE_MS = 80;
 
 function fatal(message) {
   const box = $('fatal');
@@ -228,6 +228,7 @@ class App {
   async run(scenario) {
     const schemes = this.schemes.filter((s) => this.state.schemes.includes(s.name));
     const started = this.changedAt;
+    const runStart = performance.now();
     this.charts?.free();
     this.charts = new Charts(scenario);
     this.scenarioUsed = scenario;
@@ -254,6 +255,14 @@ class App {
         }
         this.results.set(scheme, data);
         this.charts.setRun(scheme, data.columns);
+        // Show each scheme as it arrives; the slowest one need not hold up the rest.
+        if (!this.drawPending) {
+          this.drawPending = true;
+          requestAnimationFrame(() => {
+            this.drawPending = false;
+            if (document.body.dataset.state === 'running') this.draw();
+          });
+        }
         const m = data.metrics;
         this.statusOf(scheme, m.status === 'ok' ? `ran to t = ${m.t_end} s` : m.message, m.status);
       },
@@ -264,7 +273,14 @@ class App {
     this.draw();
     const drawn = performance.now();
     this.runs += 1;
-    window.__els = { runs: this.runs, simulateMs: simulated - started, totalMs: drawn - started, drawMs: drawn - simulated };
+    window.__els = {
+      runs: this.runs,
+      totalMs: drawn - started,
+      debounceMs: runStart - started,
+      simulateMs: simulated - runStart,
+      drawMs: drawn - simulated,
+      schemeMs: Object.fromEntries([...this.results].map(([k, v]) => [k, v.ms])),
+    };
     this.note(`${schemes.length} scheme(s) simulated and drawn in ${Math.round(drawn - started)} ms.`);
     document.body.dataset.state = 'done';
   }

@@ -1,0 +1,170 @@
+//! `npm run bench`, native half: for every preset and scheme, the preset's own
+//! integrator timed (median of several runs after a warm-up) and its IAE and MIAC
+//! set against a reference run (cached in .bench-cache/), then a work-precision
+//! table. Writes .bench-cache/cases.json for the WASM half (scripts/bench-wasm.mjs).
+
+use std::time::Instant;
+
+use els_playground::scenario::Integrator;
+use els_playground::sim::Metrics;
+use els_playground::{simulate, Scenario, Scheme};
+use serde_json::json;
+
+const RUNS: usize = 5;
+const CACHE: &str = ".bench-cache";
+
+fn preset(name: &str) -> Scenario {
+    let text = std::fs::read_to_string(format!("scenarios/{name}.json")).expect("preset file");
+    Scenario::from_json(&text).expect("valid preset")
+}
+
+/// The reference: RK4 at 1e-5 s for the discontinuous law, ROS2 at tolerance 1e-10
+/// for the smooth ones (RK4 at 1e-6 over 40 s is past the 10-million-step limit).
+fn reference_scenario(s: &Scenario, scheme: Scheme) -> Scenario {
+    let mut r = s.clone();
+    if scheme.discontinuous() {
+        r.sim.integrator = Integrator::Rk4;
+        r.sim.dt = 1e-5;
+    } else {
+        r.sim.integrator = Integrator::Ros2;
+        r.sim.dt = 1e-3;
+        r.sim.rtol = 1e-10;
+        r.sim.atol = 1e-10;
+    }
+    r
+}
+
+fn key(m: &Metrics) -> [f64; 4] {
+    [m.iae[0], m.iae[1], m.miac[0], m.miac[1]]
+}
+
+fn reference(name: &str, s: &Scenario, scheme: Scheme) -> [f64; 4] {
+    let r = reference_scenario(s, scheme);
+    let text = serde_json::to_string(&r).unwrap();
+    let hash = text.bytes().fold(0xcbf29ce484222325u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x100000001b3)
+    });
+    let path = format!("{CACHE}/reference-{name}-{scheme}-{hash:016x}.json");
+    if let Ok(cached) = std::fs::read_to_string(&path) {
+        if let Ok(v) = serde_json::from_str::<[f64; 4]>(&cached) {
+            return v;
+        }
+    }
+    let run = simulate(&r, scheme).expect("reference runs");
+    let v = key(&run.metrics);
+    std::fs::write(&path, serde_json::to_string(&v).unwrap()).expect("write cache");
+    v
+}
+
+fn median_ms(s: &Scenario, scheme: Scheme) -> (f64, els_playground::Run) {
+    let mut run = simulate(s, scheme).unwrap(); // warm-up
+    let mut times: Vec<f64> = (0..RUNS)
+        .map(|_| {
+            let start = Instant::now();
+            run = simulate(s, scheme).unwrap();
+            start.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    (times[RUNS / 2], run)
+}
+
+fn rel_err(a: [f64; 4], b: [f64; 4]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| ((x - y) / y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Largest relative error of the IAE pair and of the MIAC pair.
+fn errors(a: [f64; 4], b: [f64; 4]) -> (f64, f64) {
+    (
+        rel_err([a[0], a[1], 0.0, 0.0], [b[0], b[1], 1.0, 1.0]),
+        rel_err([0.0, 0.0, a[2], a[3]], [1.0, 1.0, b[2], b[3]]),
+    )
+}
+
+fn main() {
+    std::fs::create_dir_all(CACHE).unwrap();
+    let mut cases = Vec::new();
+    println!("preset         scheme    integrator    steps      rhs evals   native ms   IAE err    MIAC err");
+    for name in ["kappa-c", "gentle-start", "paper-printed"] {
+        let s = preset(name);
+        for scheme in Scheme::ALL {
+            let (ms, run) = median_ms(&s, scheme);
+            let refv = reference(name, &s, scheme);
+            let (iae_err, miac_err) = errors(key(&run.metrics), refv);
+            let err = iae_err.max(miac_err);
+            let integrator = format!("{:?} {}", run.stats.integrator, run.stats.dt).to_lowercase();
+            let note = if run.status != els_playground::Status::Ok {
+                "  (stopped early; the stop time is chaotic)"
+            } else if scheme.discontinuous() {
+                "  (MIAC of a discontinuous law depends on dt: exempt)"
+            } else {
+                ""
+            };
+            println!(
+                "{name:<14} {:<9} {integrator:<13} {:>8} {:>12} {ms:>11.2}   {:>7.4} %  {:>7.4} %{note}",
+                scheme.name(),
+                run.stats.steps,
+                run.stats.rhs_evals,
+                100.0 * iae_err,
+                100.0 * miac_err,
+            );
+            cases.push(json!({
+                "preset": name, "scheme": scheme.name(), "scenario": s, "native_ms": ms,
+                "steps": run.stats.steps, "rhs_evals": run.stats.rhs_evals,
+                "integrator": integrator, "reference": refv, "error": err,
+            }));
+        }
+    }
+    std::fs::write(
+        format!("{CACHE}/cases.json"),
+        serde_json::to_string(&cases).unwrap(),
+    )
+    .unwrap();
+    if std::env::args().any(|a| a == "--table-only") {
+        return;
+    }
+
+    println!("\nwork-precision, kappa-c (error: max relative error of IAE1, IAE2, MIAC1, MIAC2)");
+    println!("scheme    method               rhs evals   native ms   max rel err");
+    let base = preset("kappa-c");
+    for scheme in [Scheme::Direct, Scheme::Smc] {
+        let refv = reference("kappa-c", &base, scheme);
+        let mut methods: Vec<(String, Scenario)> = Vec::new();
+        for dt in [2e-4, 1e-4, 5e-5] {
+            let mut s = base.clone();
+            s.sim.integrator = Integrator::Rk4;
+            s.sim.dt = dt;
+            methods.push((format!("rk4 dt={dt:e}"), s));
+        }
+        for tol in [1e-3, 1e-4, 1e-5, 1e-6] {
+            let mut s = base.clone();
+            s.sim.integrator = Integrator::Ros2;
+            s.sim.dt = 1e-3;
+            s.sim.rtol = tol;
+            s.sim.atol = tol;
+            methods.push((format!("ros2 tol={tol:e}"), s));
+        }
+        for (label, s) in methods {
+            if scheme.discontinuous() && label.starts_with("ros2") && s.sim.rtol < 1e-3 {
+                println!("{:<9} {label:<20} (skipped: error control on a discontinuous law takes millions of steps)", scheme.name());
+                continue;
+            }
+            let (ms, run) = median_ms(&s, scheme);
+            let err = rel_err(key(&run.metrics), refv);
+            let status = if run.status == els_playground::Status::Ok {
+                String::new()
+            } else {
+                format!("  {}", run.status.describe())
+            };
+            println!(
+                "{:<9} {label:<20} {:>9} {ms:>11.2}   {:>9.4} %{status}",
+                scheme.name(),
+                run.stats.rhs_evals,
+                100.0 * err
+            );
+        }
+    }
+}

@@ -1,0 +1,228 @@
+//! ROS2, the two-stage L-stable Rosenbrock W-method of Verwer, Spee, Blom and
+//! Hundsdorfer (SIAM J. Sci. Comput. 20, 1999), with step-size control from its
+//! embedded first-order solution. The closed loop is stiff (model spec §5: rates
+//! near 1e4 s⁻¹ once ζ is in a stabilising lobe), which caps an explicit method's
+//! step near 1e-4 s; an L-stable method damps the fast modes at any step, so its
+//! step is set by accuracy alone. As a W-method it keeps order two with an
+//! approximate Jacobian, so a finite-difference Jacobian is reused over many steps.
+//!
+//! For y' = F(t, y), with W = I − γhJ, J ≈ ∂F/∂y, F_t ≈ ∂F/∂t and γ = 1 + 1/√2:
+//!
+//! ```text
+//! W k1 = F(t, y) + γh F_t
+//! W k2 = F(t + h, y + h k1) − 2 k1 − γh F_t
+//! y⁺   = y + 3/2 h k1 + 1/2 h k2,  error estimate h/2 (k1 + k2)
+//! ```
+//!
+//! (the time terms are those of the method applied to the autonomous form with t as
+//! a state).
+
+use nalgebra::{DMatrix, DVector};
+
+use super::integrator::{Breach, Stepper, System, Work};
+
+const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
+/// Accepted steps between Jacobian refreshes.
+const JACOBIAN_AGE: u32 = 20;
+/// Smallest step tried before a breach stops the run, in s.
+const H_MIN: f64 = 1e-10;
+
+/// ROS2 with its work buffers, Jacobian and factorised iteration matrix.
+pub struct Ros2 {
+    rtol: f64,
+    atol: f64,
+    /// The step the controller proposes next.
+    h: f64,
+    jac: DMatrix<f64>,
+    ft: DVector<f64>,
+    age: u32,
+    lu: Option<(f64, nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>)>,
+    f0: Vec<f64>,
+    f2: Vec<f64>,
+    probe: Vec<f64>,
+    stage: Vec<f64>,
+    next: Vec<f64>,
+    k1: DVector<f64>,
+    k2: DVector<f64>,
+}
+
+impl Ros2 {
+    /// A stepper for states of dimension `dim`, first trying steps of `h0`.
+    pub fn new(dim: usize, rtol: f64, atol: f64, h0: f64) -> Self {
+        let z = vec![0.0; dim];
+        Self {
+            rtol,
+            atol,
+            h: h0,
+            jac: DMatrix::zeros(dim, dim),
+            ft: DVector::zeros(dim),
+            age: JACOBIAN_AGE,
+            lu: None,
+            f0: z.clone(),
+            f2: z.clone(),
+            probe: z.clone(),
+            stage: z.clone(),
+            next: z,
+            k1: DVector::zeros(dim),
+            k2: DVector::zeros(dim),
+        }
+    }
+
+    /// Finite-difference J and F_t at (t, x), where f(t, x) = `self.f0`. A probe
+    /// that leaves the domain is taken on the other side.
+    fn refresh_jacobian<S: System>(&mut self, sys: &mut S, t: f64, x: &[f64]) -> u64 {
+        let mut evals = 0;
+        let n = x.len();
+        for j in 0..n {
+            let delta = 1e-7 * x[j].abs().max(1.0);
+            let mut column = None;
+            for d in [delta, -delta] {
+                self.stage.copy_from_slice(x);
+                self.stage[j] += d;
+                evals += 1;
+                if sys.derivatives(t, &self.stage, &mut self.probe).is_ok() {
+                    column = Some(d);
+                    break;
+                }
+            }
+            for i in 0..n {
+                self.jac[(i, j)] = column.map_or(0.0, |d| (self.probe[i] - self.f0[i]) / d);
+            }
+        }
+        let dt = 1e-7 * t.abs().max(1.0);
+        evals += 1;
+        let ok = sys.derivatives(t + dt, x, &mut self.probe).is_ok();
+        for i in 0..n {
+            self.ft[i] = if ok {
+                (self.probe[i] - self.f0[i]) / dt
+            } else {
+                0.0
+            };
+        }
+        self.age = 0;
+        self.lu = None;
+        evals
+    }
+
+    /// LU of W = I − γhJ, kept while h and J stay the same.
+    fn factor(&mut self, h: f64) -> bool {
+        if !matches!(&self.lu, Some((hf, _)) if *hf == h) {
+            let n = self.jac.nrows();
+            let w = DMatrix::identity(n, n) - (GAMMA * h) * &self.jac;
+            self.lu = Some((h, w.lu()));
+        }
+        self.lu.as_ref().is_some_and(|(_, lu)| lu.is_invertible())
+    }
+
+    fn solve(&self, v: &mut DVector<f64>) -> bool {
+        self.lu.as_ref().is_some_and(|(_, lu)| lu.solve_mut(v))
+    }
+
+    /// One trial step of size `h` from (t, x); on success `self.next` holds the new
+    /// state and the scaled error norm is returned.
+    fn attempt<S: System>(&mut self, sys: &mut S, t: f64, h: f64, x: &[f64]) -> Result<f64, Breach> {
+        if !self.factor(h) {
+            return Err(Breach::NonFinite);
+        }
+        let n = x.len();
+        for i in 0..n {
+            self.k1[i] = self.f0[i] + GAMMA * h * self.ft[i];
+        }
+        let mut k1 = std::mem::replace(&mut self.k1, DVector::zeros(0));
+        let solved = self.solve(&mut k1);
+        self.k1 = k1;
+        if !solved {
+            return Err(Breach::NonFinite);
+        }
+        for ((stage, xi), k) in self.stage.iter_mut().zip(x).zip(self.k1.iter()) {
+            *stage = xi + h * k;
+        }
+        sys.derivatives(t + h, &self.stage, &mut self.f2)?;
+        for i in 0..n {
+            self.k2[i] = self.f2[i] - 2.0 * self.k1[i] - GAMMA * h * self.ft[i];
+        }
+        let mut k2 = std::mem::replace(&mut self.k2, DVector::zeros(0));
+        let solved = self.solve(&mut k2);
+        self.k2 = k2;
+        if !solved {
+            return Err(Breach::NonFinite);
+        }
+        let mut sum = 0.0;
+        for (i, (next, xi)) in self.next.iter_mut().zip(x).enumerate() {
+            *next = xi + 1.5 * h * self.k1[i] + 0.5 * h * self.k2[i];
+            let scale = self.atol + self.rtol * xi.abs().max(next.abs());
+            let e = 0.5 * h * (self.k1[i] + self.k2[i]) / scale;
+            sum += e * e;
+        }
+        let norm = (sum / n as f64).sqrt();
+        if !norm.is_finite() {
+            return Err(Breach::NonFinite);
+        }
+        sys.admissible(t + h, &self.next)?;
+        Ok(norm)
+    }
+}
+
+impl<S: System> Stepper<S> for Ros2 {
+    fn advance(
+        &mut self,
+        sys: &mut S,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64],
+        k1: &[f64],
+        visit: &mut dyn FnMut(&S::Sample),
+    ) -> Result<Work, (f64, Breach)> {
+        let mut work = Work::default();
+        self.f0.copy_from_slice(k1);
+        let mut t = t0;
+        loop {
+            let remaining = t1 - t;
+            // Stretch the step by up to 10 % to land on t1 rather than leave a sliver.
+            let last = self.h * 1.1 >= remaining;
+            let h = if last { remaining } else { self.h };
+            if self.age >= JACOBIAN_AGE {
+                work.rhs_evals += self.refresh_jacobian(sys, t, x);
+                work.jacobians += 1;
+            }
+            work.rhs_evals += 1;
+            match self.attempt(sys, t, h, x) {
+                Ok(norm) if norm <= 1.0 => {
+                    x.copy_from_slice(&self.next);
+                    work.steps += 1;
+                    self.age += 1;
+                    let grow = if norm == 0.0 {
+                        5.0
+                    } else {
+                        (0.9 / norm.sqrt()).clamp(0.2, 5.0)
+                    };
+                    // Keep the proposal of a full step when the last one was cut short.
+                    self.h = if last { self.h.max(h) } else { h * grow };
+                    if last {
+                        return Ok(work);
+                    }
+                    t += h;
+                    sys.accept(t);
+                    work.rhs_evals += 1;
+                    let sample = sys.derivatives(t, x, &mut self.f0).map_err(|b| (t, b))?;
+                    visit(&sample);
+                }
+                outcome => {
+                    work.rejected += 1;
+                    let shrink = match outcome {
+                        Ok(norm) => (0.9 / norm.sqrt()).clamp(0.1, 0.5),
+                        Err(_) => 0.25,
+                    };
+                    self.h = h * shrink;
+                    // A stale Jacobian is the first suspect of a rejection.
+                    if self.age > 0 {
+                        self.age = JACOBIAN_AGE;
+                    }
+                    if self.h < H_MIN {
+                        return Err((t, outcome.err().unwrap_or(Breach::NonFinite)));
+                    }
+                }
+            }
+        }
+    }
+}
