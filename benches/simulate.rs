@@ -78,10 +78,8 @@ fn rel_err(a: [f64; 4], b: [f64; 4]) -> f64 {
 
 /// Largest relative error of the IAE pair and of the MIAC pair.
 fn errors(a: [f64; 4], b: [f64; 4]) -> (f64, f64) {
-    (
-        rel_err([a[0], a[1], 0.0, 0.0], [b[0], b[1], 1.0, 1.0]),
-        rel_err([0.0, 0.0, a[2], a[3]], [1.0, 1.0, b[2], b[3]]),
-    )
+    let rel = |k: usize| ((a[k] - b[k]) / b[k]).abs();
+    (rel(0).max(rel(1)), rel(2).max(rel(3)))
 }
 
 fn main() {

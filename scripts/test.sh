@@ -14,8 +14,8 @@ cargo fmt --check
 cargo clippy --release --all-targets -- -D warnings
 cargo clippy --release --lib --target wasm32-unknown-unknown -- -D warnings
 
-step "native tests (cargo test --release)"
-cargo test --release
+step "native tests (cargo test --release), property tests printing their case counts"
+cargo test --release -- --nocapture
 
 step "the same tests in WASM under node (wasm-pack test --node --release)"
 wasm-pack test --node --release

@@ -68,6 +68,12 @@ struct Setup {
     /// Integrator step dt in s.
     #[arg(long, value_name = "S")]
     dt: Option<f64>,
+    /// Integrator: rk4, ros2 or auto (ROS2 for the smooth laws, RK4 at dt/10 for SMC).
+    #[arg(long, value_name = "NAME")]
+    integrator: Option<String>,
+    /// Tolerance of an adaptive integrator (sets rtol and atol).
+    #[arg(long, value_name = "TOL")]
+    tol: Option<f64>,
     /// Output grid step in s, a multiple of dt.
     #[arg(long, value_name = "S")]
     out_dt: Option<f64>,
@@ -94,6 +100,14 @@ impl Setup {
         }
         if let Some(dt) = self.dt {
             s.sim.dt = dt;
+        }
+        if let Some(name) = &self.integrator {
+            s.sim.integrator = serde_json::from_value(serde_json::Value::String(name.clone()))
+                .map_err(|_| format!("--integrator {name}: choose rk4, ros2 or auto"))?;
+        }
+        if let Some(tol) = self.tol {
+            s.sim.rtol = tol;
+            s.sim.atol = tol;
         }
         if let Some(out_dt) = self.out_dt {
             s.sim.out_dt = out_dt;

@@ -26,6 +26,11 @@ const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
 const JACOBIAN_AGE: u32 = 20;
 /// Smallest step tried before a breach stops the run, in s.
 const H_MIN: f64 = 1e-10;
+/// Most step attempts within one segment of the run's grid: past this the loop is
+/// too fast for the tolerance and the run stops rather than crawl.
+const MAX_ATTEMPTS: u64 = 20_000;
+/// Most step attempts in a whole run, the same budget as a fixed-step run's.
+const MAX_RUN_ATTEMPTS: u64 = crate::scenario::MAX_STEPS as u64;
 
 /// ROS2 with its work buffers, Jacobian and factorised iteration matrix.
 pub struct Ros2 {
@@ -33,6 +38,8 @@ pub struct Ros2 {
     atol: f64,
     /// The step the controller proposes next.
     h: f64,
+    /// Step attempts so far in the run.
+    attempts: u64,
     jac: DMatrix<f64>,
     ft: DVector<f64>,
     age: u32,
@@ -54,6 +61,7 @@ impl Ros2 {
             rtol,
             atol,
             h: h0,
+            attempts: 0,
             jac: DMatrix::zeros(dim, dim),
             ft: DVector::zeros(dim),
             age: JACOBIAN_AGE,
@@ -186,6 +194,10 @@ impl<S: System> Stepper<S> for Ros2 {
                 work.jacobians += 1;
             }
             work.rhs_evals += 1;
+            self.attempts += 1;
+            if self.attempts > MAX_RUN_ATTEMPTS {
+                return Err((t, Breach::NonFinite));
+            }
             match self.attempt(sys, t, h, x) {
                 Ok(norm) if norm <= 1.0 => {
                     x.copy_from_slice(&self.next);
@@ -202,6 +214,9 @@ impl<S: System> Stepper<S> for Ros2 {
                         return Ok(work);
                     }
                     t += h;
+                    if work.steps > MAX_ATTEMPTS {
+                        return Err((t, Breach::NonFinite));
+                    }
                     sys.accept(t);
                     work.rhs_evals += 1;
                     let sample = sys.derivatives(t, x, &mut self.f0).map_err(|b| (t, b))?;
@@ -218,7 +233,7 @@ impl<S: System> Stepper<S> for Ros2 {
                     if self.age > 0 {
                         self.age = JACOBIAN_AGE;
                     }
-                    if self.h < H_MIN {
+                    if self.h < H_MIN || work.steps + work.rejected > MAX_ATTEMPTS {
                         return Err((t, outcome.err().unwrap_or(Breach::NonFinite)));
                     }
                 }

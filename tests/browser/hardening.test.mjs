@@ -1,0 +1,68 @@
+// Hostile permalinks and embed parameters render as inert text or are refused with
+// a message; no script runs and no markup is inserted.
+import { describe, test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, openPage } from './harness.mjs';
+
+const XSS = '<img src=x onerror="window.__pwned=1">';
+
+describe('hardening', () => {
+  let env;
+  before(async () => { env = await start(); });
+  after(async () => { await env.close(); });
+
+  async function visit(hash) {
+    const page = await openPage(env.context);
+    page.dialogs = [];
+    page.on('dialog', async (d) => { page.dialogs.push(d.message()); await d.dismiss(); });
+    await page.goto(`${env.base}${hash}`);
+    await page.waitForFunction(() => ['done', 'invalid', 'error'].includes(document.body.dataset.state), null, { timeout: 120_000 });
+    return page;
+  }
+
+  async function inert(page) {
+    assert.equal(await page.evaluate(() => window.__pwned), undefined, 'no injected script ran');
+    assert.deepEqual(page.dialogs, []);
+    assert.equal(await page.locator('body img:not(.plot img)').count(), 0, 'no injected image element');
+    assert.equal(await page.locator('#controls script, #results script, #controls svg').count(), 0);
+    assert.deepEqual(page.errors, []);
+  }
+
+  test('markup in a field value is shown as text and refused', async () => {
+    const page = await visit(`#plant.m1=${encodeURIComponent(XSS)}`);
+    assert.equal(await page.evaluate(() => document.body.dataset.state), 'invalid');
+    const error = page.locator('.field[data-path="plant.m1"] .error');
+    assert.match(await error.innerText(), /is not a number/);
+    assert.match(await error.innerText(), /<img src=x onerror=/, 'the markup appears as plain text');
+    assert.equal(await page.locator('.field[data-path="plant.m1"] input').inputValue(), XSS);
+    await inert(page);
+    await page.close();
+  });
+
+  test('javascript: URLs, unknown presets and markup in lists are ignored with a message', async () => {
+    const page = await visit(`#preset=${encodeURIComponent('javascript:alert(1)')}&schemes=${encodeURIComponent('direct,<script>alert(2)</script>')}&nussbaum.function=${encodeURIComponent('javascript:alert(3)')}&${encodeURIComponent('<b>x</b>')}=1`);
+    assert.equal(await page.locator('#preset').inputValue(), 'kappa-c');
+    assert.match(await page.locator('.field[data-path="nussbaum.function"] .error').innerText(), /choose one of zeta2_cos, zeta2_sin, exp_cos/);
+    await inert(page);
+    await page.close();
+  });
+
+  test('embed parameters carrying markup select nothing foreign', async () => {
+    const page = await visit(`?embed=1&plots=${encodeURIComponent('tracking1,<svg onload=alert(1)>')}&controls=${encodeURIComponent('direct.k,"><img src=x onerror=alert(1)>')}`);
+    assert.deepEqual(await page.locator('figure.plot').evaluateAll((fs) => fs.map((f) => f.dataset.signal)), ['tracking1']);
+    await inert(page);
+    await page.close();
+  });
+
+  test('very long values and malformed encodings neither hang nor break the page', async () => {
+    const started = Date.now();
+    const page = await visit(`#direct.k=${'9'.repeat(100_000)}&indirect.k1=%E0%A4%A&task.q0=%FF,%00&title=${'x'.repeat(5000)}`);
+    assert.ok(Date.now() - started < 30_000);
+    assert.equal(await page.evaluate(() => document.body.dataset.state), 'invalid');
+    assert.match(await page.locator('.field[data-path="direct.k"] .error').innerText(), /must be > 0 and ≤ 1000000/);
+    assert.match(await page.locator('.field[data-path="indirect.k1"] .error').innerText(), /is not a number/);
+    assert.match(await page.locator('.field[data-path="task.q0"] .error').innerText(), /is not a number/);
+    await inert(page);
+    await page.close();
+  });
+});

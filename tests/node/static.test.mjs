@@ -1,0 +1,30 @@
+// The page's sources never build HTML from strings, and its policy forbids inline
+// script: what a permalink, a file or a run holds can only ever become text.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync, readdirSync } from 'node:fs';
+import { repo } from './wasm.mjs';
+
+test('no HTML sinks in the page scripts', () => {
+  const dir = `${repo}www/js/`;
+  for (const file of readdirSync(dir)) {
+    const text = readFileSync(dir + file, 'utf8');
+    for (const sink of ['innerHTML', 'outerHTML', 'insertAdjacentHTML', 'document.write', 'eval(', 'new Function', 'setAttribute(\'on', 'srcdoc']) {
+      assert.ok(!text.includes(sink), `${file} uses ${sink}`);
+    }
+  }
+});
+
+test('the content security policy allows no inline script and no foreign origin', () => {
+  const html = readFileSync(`${repo}www/index.html`, 'utf8');
+  const csp = html.match(/http-equiv="Content-Security-Policy"\s+content="([^"]+)"/)[1];
+  const directives = Object.fromEntries(csp.split(';').map((d) => d.trim().split(/\s+/)).map(([k, ...v]) => [k, v]));
+  assert.deepEqual(directives['script-src'], ["'self'", "'wasm-unsafe-eval'"]);
+  assert.deepEqual(directives['default-src'], ["'self'"]);
+  assert.deepEqual(directives['object-src'], ["'none'"]);
+  for (const [k, v] of Object.entries(directives)) {
+    assert.ok(!v.some((s) => /^https?:|^\*$/.test(s)), `${k} allows a foreign origin`);
+  }
+  assert.ok(!/<script(?![^>]*\bsrc=)[^>]*>/.test(html), 'no inline <script>');
+  assert.ok(!/\son[a-z]+=/.test(html), 'no inline event handlers');
+});
