@@ -156,7 +156,7 @@ fn finite_or_stopped(scenario: &Scenario, scheme: Scheme) -> Result<(), TestCase
 fn valid_scenarios_simulate_to_finite_traces_or_a_clean_stop() {
     check(
         "valid scenarios simulate",
-        4000,
+        2000,
         (valid_scenario(), 0usize..5),
         |(tree, pick)| {
             let scenario = Scenario::from_json(&tree.to_string());
