@@ -32,8 +32,8 @@ describe('hardening', () => {
     const page = await visit(`#plant.m1=${encodeURIComponent(XSS)}`);
     assert.equal(await page.evaluate(() => document.body.dataset.state), 'invalid');
     const error = page.locator('.field[data-path="plant.m1"] .error');
-    assert.match(await error.innerText(), /is not a number/);
-    assert.match(await error.innerText(), /<img src=x onerror=/, 'the markup appears as plain text');
+    assert.match(await error.textContent(), /is not a number/);
+    assert.match(await error.textContent(), /<img src=x onerror=/, 'the markup appears as plain text');
     assert.equal(await page.locator('.field[data-path="plant.m1"] input').inputValue(), XSS);
     await inert(page);
     await page.close();
@@ -42,7 +42,7 @@ describe('hardening', () => {
   test('javascript: URLs, unknown presets and markup in lists are ignored with a message', async () => {
     const page = await visit(`#preset=${encodeURIComponent('javascript:alert(1)')}&schemes=${encodeURIComponent('direct,<script>alert(2)</script>')}&nussbaum.function=${encodeURIComponent('javascript:alert(3)')}&${encodeURIComponent('<b>x</b>')}=1`);
     assert.equal(await page.locator('#preset').inputValue(), 'kappa-c');
-    assert.match(await page.locator('.field[data-path="nussbaum.function"] .error').innerText(), /choose one of zeta2_cos, zeta2_sin, exp_cos/);
+    assert.match(await page.locator('.field[data-path="nussbaum.function"] .error').textContent(), /choose one of zeta2_cos, zeta2_sin, exp_cos/);
     await inert(page);
     await page.close();
   });
@@ -59,9 +59,9 @@ describe('hardening', () => {
     const page = await visit(`#direct.k=${'9'.repeat(100_000)}&indirect.k1=%E0%A4%A&task.q0=%FF,%00&title=${'x'.repeat(5000)}`);
     assert.ok(Date.now() - started < 30_000);
     assert.equal(await page.evaluate(() => document.body.dataset.state), 'invalid');
-    assert.match(await page.locator('.field[data-path="direct.k"] .error').innerText(), /must be > 0 and ≤ 1000000/);
-    assert.match(await page.locator('.field[data-path="indirect.k1"] .error').innerText(), /is not a number/);
-    assert.match(await page.locator('.field[data-path="task.q0"] .error').innerText(), /is not a number/);
+    assert.match(await page.locator('.field[data-path="direct.k"] .error').textContent(), /must be > 0 and ≤ 1000000/);
+    assert.match(await page.locator('.field[data-path="indirect.k1"] .error').textContent(), /is not a number/);
+    assert.match(await page.locator('.field[data-path="task.q0"] .error').textContent(), /is not a number/);
     await inert(page);
     await page.close();
   });

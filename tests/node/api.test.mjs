@@ -22,7 +22,8 @@ test('schemes and presets', () => {
   assert.deepEqual(wasm.schemes().map((s) => s.name), ['direct', 'indirect', 'smc', 'damwooc', 'iamwooc']);
   const presets = wasm.presets();
   assert.deepEqual(presets.map((p) => p.name), ['kappa-c', 'paper-printed', 'gentle-start']);
-  assert.deepEqual(presets[0].overrides, { task: { kappa_d: [0, 0] } });
+  assert.deepEqual(presets[0].overrides.task, { kappa_d: [0, 0] });
+  assert.equal(presets[0].overrides.sim.integrator, 'auto');
   assert.deepEqual(presets[0].scenario.task.kappa_d, [0, 0]);
   const { title, description, ...printed } = presets[1].scenario;
   const { title: t0, description: d0, ...defaults } = wasm.defaultScenario();
