@@ -66,3 +66,46 @@ describe('hardening', () => {
     await page.close();
   });
 });
+
+describe('bit-identical results in chromium', () => {
+  let env;
+  before(async () => { env = await start(); });
+  after(async () => { await env.close(); });
+
+  test('every preset and scheme gives the native CSV bytes in the browser', async () => {
+    const { execFileSync } = await import('node:child_process');
+    const { mkdtempSync, readFileSync, rmSync } = await import('node:fs');
+    const { createHash } = await import('node:crypto');
+    const { tmpdir } = await import('node:os');
+    const { join } = await import('node:path');
+    const { repo } = await import('./harness.mjs');
+    const presets = ['paper-printed', 'kappa-c', 'gentle-start'];
+    const schemes = ['direct', 'indirect', 'smc', 'damwooc', 'iamwooc'];
+    const native = {};
+    const out = mkdtempSync(join(tmpdir(), 'els-chromium-bits-'));
+    for (const p of presets) {
+      execFileSync(join(repo, 'target/release/els'), ['run', '--config', join(repo, 'scenarios', `${p}.json`), '--out', join(out, p)]);
+      for (const s of schemes) native[`${p}/${s}`] = createHash('sha256').update(readFileSync(join(out, p, `${s}.csv`))).digest('hex');
+    }
+    rmSync(out, { recursive: true, force: true });
+    const page = await openPage(env.context, env.base);
+    const scenarios = Object.fromEntries(presets.map((p) => [p, JSON.parse(readFileSync(join(repo, 'scenarios', `${p}.json`), 'utf8'))]));
+    const browser = await page.evaluate(async ({ scenarios, schemes }) => {
+      const m = await import('./pkg/els_playground.js');
+      await m.default();
+      const hex = async (text) => [...new Uint8Array(await crypto.subtle.digest('SHA-256', new TextEncoder().encode(text)))].map((b) => b.toString(16).padStart(2, '0')).join('');
+      const out = {};
+      for (const [p, scenario] of Object.entries(scenarios)) {
+        for (const s of schemes) {
+          const run = m.runScheme(scenario, s);
+          out[`${p}/${s}`] = await hex(run.csv());
+          run.free();
+        }
+      }
+      return out;
+    }, { scenarios, schemes });
+    assert.deepEqual(browser, native);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+});
