@@ -31,7 +31,12 @@ const REFERENCE: RGBColor = RGBColor(0, 0, 0);
 /// column's minimum and maximum, in time order: what a line chart `width` pixels
 /// wide can show.
 pub fn decimate(t: &[f64], y: &[f64], t_range: (f64, f64), width: usize) -> Vec<(f64, f64)> {
+    // Only the window, and one point either side of it so lines reach its edges.
     let n = t.len().min(y.len());
+    let start = t[..n].partition_point(|&tk| tk < t_range.0).saturating_sub(1);
+    let end = (t[..n].partition_point(|&tk| tk <= t_range.1) + 1).min(n);
+    let (t, y) = (&t[start..end], &y[start..end]);
+    let n = t.len();
     if n <= 2 * width.max(1) {
         return (0..n)
             .filter(|&k| y[k].is_finite())

@@ -176,6 +176,12 @@ describe('playground', () => {
     const [smcInSmc] = await colourCounts(page, 'figure.plot[data-signal=torque1][data-scheme=smc]', [COLOURS.smc]);
     const [directInSmc] = await colourCounts(page, 'figure.plot[data-signal=torque1][data-scheme=smc]', [COLOURS.direct]);
     assert.ok(smcInSmc > 25 && directInSmc === 0, `one scheme per column (${smcInSmc}, ${directInSmc})`);
+    // A time window narrows every chart, and lives in the permalink.
+    await page.locator('#t-to').fill('0.5');
+    await page.locator('#t-to').dispatchEvent('change');
+    await page.waitForFunction(() => document.querySelector('figure.plot')?.dataset.window === '0,0.5');
+    assert.match(page.url(), /window=0%2C0\.5|window=0,0\.5/);
+    await page.locator('#t-full').click();
     await page.locator('input[name=view][value=overlay]').check();
     assert.equal(await page.locator('figure.plot').count(), 9);
     assert.match(page.url(), /schemes=direct%2Csmc|schemes=direct,smc/);

@@ -100,6 +100,21 @@ class App {
         this.draw();
       });
     }
+    const from = $('t-from');
+    const to = $('t-to');
+    if (this.state.window) [from.value, to.value] = this.state.window.split(',');
+    const applyWindow = () => {
+      this.state.window = from.value.trim() || to.value.trim() ? `${from.value.trim() || '0'},${to.value.trim()}` : null;
+      this.writeUrl();
+      this.draw();
+    };
+    from.addEventListener('change', applyWindow);
+    to.addEventListener('change', applyWindow);
+    $('t-full').addEventListener('click', () => {
+      from.value = '';
+      to.value = '';
+      applyWindow();
+    });
     $('copy-link').addEventListener('click', async () => {
       this.writeUrl();
       try {
@@ -317,7 +332,7 @@ class App {
     const shown = this.enabledWithResults();
     const names = shown.map((s) => s.name);
     const signals = this.state.embed && this.state.plots ? this.state.plots.filter((p) => SIGNALS.includes(p)) : SIGNALS;
-    this.plots.render(this.charts, { signals, schemes: names, view: this.state.view });
+    this.plots.render(this.charts, { signals, schemes: names, view: this.state.view, window: this.timeWindow() });
     this.plotWidth = $('plots').clientWidth;
     renderMetrics($('metrics'), shown, this.results);
     this.buildExports(shown);
@@ -337,6 +352,19 @@ class App {
     ref.className = 'legend-item reference';
     ref.textContent = 'desired pose q_d';
     legend.append(ref);
+  }
+
+  /** The chosen time window as [from, to], or null for the whole run; a window that
+   *  cannot be read is reported and ignored. */
+  timeWindow() {
+    if (!this.state.window) return null;
+    const [a, b] = this.state.window.split(',').map((s) => (s === '' ? NaN : Number(s)));
+    const end = Number.isFinite(b) ? b : Math.max(0, ...[...this.results.values()].map((r) => r.metrics.t_end));
+    if (!(Number.isFinite(a) && a >= 0 && end > a)) {
+      this.note(`Time window "${this.state.window}": the start must be ≥ 0 and before the end; showing the whole run.`);
+      return null;
+    }
+    return [a, end];
   }
 
   onResize() {

@@ -61,7 +61,7 @@ export class Plots {
   }
 
   /** Draws every signal in `signals` for `schemes`: overlaid, or one column per scheme. */
-  render(charts, { signals, schemes, view }) {
+  render(charts, { signals, schemes, view, window }) {
     this.clear();
     this.container.classList.toggle('side', view === 'side');
     const columns = view === 'side' ? schemes : [null];
@@ -72,12 +72,12 @@ export class Plots {
     const gap = 12;
     const width = Math.max(240, Math.min(1400, Math.floor((available - gap * (perRow - 1)) / perRow)));
     for (const signal of signals) {
-      const yRange = view === 'side' ? charts.yRange(signal, schemes) : undefined;
+      const yRange = view === 'side' && !window ? charts.yRange(signal, schemes) : undefined;
       for (const scheme of columns) {
         const only = scheme ? [scheme] : schemes;
         let chart;
         try {
-          chart = charts.svg(signal, width, HEIGHT, only, undefined, yRange);
+          chart = charts.svg(signal, width, HEIGHT, only, window ?? undefined, yRange);
         } catch (err) {
           this.onError(`drawing ${signal}: ${err.message}`);
           continue;
@@ -96,6 +96,7 @@ export class Plots {
     figure.className = 'plot';
     figure.dataset.signal = signal;
     if (scheme) figure.dataset.scheme = scheme;
+    figure.dataset.window = `${chart.t0},${chart.t1}`;
     const frame = document.createElement('div');
     frame.className = 'frame';
     const img = document.createElement('img');

@@ -46,6 +46,7 @@ export function readState(location, { fieldPaths, schemeNames, presetNames }) {
     schemes: ['direct', 'indirect', 'smc'],
     view: 'overlay',
     embed: false,
+    window: null,
     plots: null,
     controls: null,
     ignored,
@@ -58,6 +59,8 @@ export function readState(location, { fieldPaths, schemeNames, presetNames }) {
       state.schemes = list(value, schemeNames);
     } else if (key === 'view') {
       state.view = value === 'side' ? 'side' : 'overlay';
+    } else if (key === 'window') {
+      state.window = value;
     } else if (key === 'embed') {
       state.embed = value === '1' || value === 'true';
     } else if (key === 'plots') {
@@ -80,6 +83,7 @@ export function writeHash(state) {
   p.set('schemes', state.schemes.join(','));
   if (state.view !== 'overlay') p.set('view', state.view);
   if (state.embed) p.set('embed', '1');
+  if (state.window) p.set('window', state.window);
   if (state.plots) p.set('plots', state.plots.join(','));
   if (state.controls) p.set('controls', state.controls.join(','));
   for (const [k, v] of Object.entries(state.overrides)) p.set(k, v);
