@@ -26,7 +26,7 @@ const ROWS = [
   ['Θ̂ final / peak', (m) => (m.theta_hat_final === null ? `‖Ŵ‖ ${num(m.weight_norm_final)} / ${num(m.weight_norm_peak)}` : `${num(m.theta_hat_final)} / ${num(m.theta_hat_peak)}`)],
   ['ζ final', (m) => num(m.zeta_final)],
   ['peak |N(ζ)|', (m) => num(m.n_zeta_peak)],
-  ['dt [s] · steps', (m) => `${num(m.stats.dt)} · ${m.stats.steps}`],
+  ['integrator, step [s] · steps', (m) => `${m.stats.integrator} ${num(m.stats.dt)} · ${m.stats.steps}`],
 ];
 
 export function renderMetrics(table, schemes, results) {
