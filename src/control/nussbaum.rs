@@ -16,9 +16,6 @@ pub enum Nussbaum {
 }
 
 impl Nussbaum {
-    /// Every function, in the order the page lists them.
-    pub const ALL: [Nussbaum; 3] = [Nussbaum::Zeta2Cos, Nussbaum::Zeta2Sin, Nussbaum::ExpCos];
-
     /// N(ζ).
     pub fn value(self, zeta: f64) -> f64 {
         match self {

@@ -98,16 +98,6 @@ impl TwoLinkArm {
     pub fn kinetic_energy(&self, q: &JointVector, dq: &JointVector) -> f64 {
         0.5 * dq.dot(&(self.mass_matrix(q) * dq))
     }
-
-    /// Cartesian positions of the elbow and the tip in m, for drawing the arm.
-    pub fn joint_positions(&self, q: &JointVector) -> [(f64, f64); 2] {
-        let elbow = (self.big_l1 * libm::cos(q[0]), self.big_l1 * libm::sin(q[0]));
-        let tip = (
-            elbow.0 + self.big_l2 * libm::cos(q[0] + q[1]),
-            elbow.1 + self.big_l2 * libm::sin(q[0] + q[1]),
-        );
-        [elbow, tip]
-    }
 }
 
 impl Plant for TwoLinkArm {

@@ -32,6 +32,9 @@ const MAX_ATTEMPTS: u64 = 20_000;
 /// Most step attempts in a whole run, the same budget as a fixed-step run's.
 const MAX_RUN_ATTEMPTS: u64 = crate::scenario::MAX_STEPS as u64;
 
+/// The LU of W = I − γhJ and the step h it was made for.
+type Factored = Option<(f64, nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>)>;
+
 /// ROS2 with its work buffers, Jacobian and factorised iteration matrix.
 pub struct Ros2 {
     rtol: f64,
@@ -43,7 +46,7 @@ pub struct Ros2 {
     jac: DMatrix<f64>,
     ft: DVector<f64>,
     age: u32,
-    lu: Option<(f64, nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>)>,
+    lu: Factored,
     f0: Vec<f64>,
     f2: Vec<f64>,
     probe: Vec<f64>,
@@ -122,8 +125,9 @@ impl Ros2 {
         self.lu.as_ref().is_some_and(|(_, lu)| lu.is_invertible())
     }
 
-    fn solve(&self, v: &mut DVector<f64>) -> bool {
-        self.lu.as_ref().is_some_and(|(_, lu)| lu.solve_mut(v))
+    /// Solves W v = rhs in place with the factorised W.
+    fn solve(lu: &Factored, v: &mut DVector<f64>) -> bool {
+        lu.as_ref().is_some_and(|(_, lu)| lu.solve_mut(v))
     }
 
     /// One trial step of size `h` from (t, x); on success `self.next` holds the new
@@ -136,10 +140,7 @@ impl Ros2 {
         for i in 0..n {
             self.k1[i] = self.f0[i] + GAMMA * h * self.ft[i];
         }
-        let mut k1 = std::mem::replace(&mut self.k1, DVector::zeros(0));
-        let solved = self.solve(&mut k1);
-        self.k1 = k1;
-        if !solved {
+        if !Self::solve(&self.lu, &mut self.k1) {
             return Err(Breach::NonFinite);
         }
         for ((stage, xi), k) in self.stage.iter_mut().zip(x).zip(self.k1.iter()) {
@@ -149,10 +150,7 @@ impl Ros2 {
         for i in 0..n {
             self.k2[i] = self.f2[i] - 2.0 * self.k1[i] - GAMMA * h * self.ft[i];
         }
-        let mut k2 = std::mem::replace(&mut self.k2, DVector::zeros(0));
-        let solved = self.solve(&mut k2);
-        self.k2 = k2;
-        if !solved {
+        if !Self::solve(&self.lu, &mut self.k2) {
             return Err(Breach::NonFinite);
         }
         let mut sum = 0.0;
