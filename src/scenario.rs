@@ -68,11 +68,13 @@ pub enum Integrator {
     /// Classic fourth-order Runge-Kutta at the fixed step dt.
     #[default]
     Rk4,
+    /// Forward Euler at the fixed step dt.
+    Euler,
     /// The L-stable Rosenbrock W-method ROS2 with error control: steps of at most
     /// dt, landing on every multiple of dt, within `rtol` and `atol`.
     Ros2,
     /// Each scheme's fastest converged method: ROS2 for the smooth neuroadaptive
-    /// laws, RK4 at dt/10 for the discontinuous sliding-mode law.
+    /// laws, forward Euler at dt/40 for the discontinuous sliding-mode law.
     Auto,
 }
 
@@ -80,7 +82,7 @@ impl Integrator {
     /// The method that runs a scheme: `Auto` resolved by whether its law is smooth.
     pub fn for_law(self, discontinuous: bool) -> Integrator {
         match self {
-            Integrator::Auto if discontinuous => Integrator::Rk4,
+            Integrator::Auto if discontinuous => Integrator::Euler,
             Integrator::Auto => Integrator::Ros2,
             chosen => chosen,
         }
@@ -611,7 +613,7 @@ pub const FIELDS: &[FieldSpec] = &[
         group: SIM,
         label: "integrator",
         unit: "",
-        kind: FieldKind::Choice(&["rk4", "ros2", "auto"]),
+        kind: FieldKind::Choice(&["rk4", "euler", "ros2", "auto"]),
         min: None,
         max: None,
         per_joint: false,

@@ -234,7 +234,7 @@ fn ros2_matches_a_fine_rk4_run_with_a_tenth_of_the_work() {
     // kappa-c over 10 s: RK4 at 1e-5 (1 million steps) against the preset's ROS2.
     let mut fine = preset("kappa-c");
     fine.sim.t_f = 10.0;
-    let mut fast = fine.clone();
+    let fast = fine.clone();
     fine.sim.integrator = els_playground::scenario::Integrator::Rk4;
     fine.sim.dt = 1e-5;
     for scheme in [Scheme::Direct, Scheme::Indirect] {
@@ -257,11 +257,43 @@ fn ros2_matches_a_fine_rk4_run_with_a_tenth_of_the_work() {
         // The trace holds the same output grid.
         assert_eq!(a.trace.t, b.trace.t);
     }
-    // Under `auto` the discontinuous sliding-mode law runs on RK4 at dt/10.
-    fast.sim.t_f = 1.0;
-    let smc = run(&fast, Scheme::Smc);
-    assert_eq!(smc.stats.integrator, els_playground::scenario::Integrator::Rk4);
-    assert_eq!(smc.stats.steps, 10_000);
+}
+
+#[test]
+fn sliding_mode_law_runs_on_euler_and_beats_rk4_at_equal_work() {
+    // gentle-start (10 s): `auto` takes 40 Euler steps per 1-ms segment. Its IAE is
+    // within 0.1 % of RK4 at 1e-5; RK4 with as many evaluations (dt = 1e-4) is not:
+    // near the switching surface S = 0 every explicit method is first order, so the
+    // shorter steps win.
+    let auto = preset("gentle-start");
+    let mut fine = auto.clone();
+    fine.sim.integrator = els_playground::scenario::Integrator::Rk4;
+    fine.sim.dt = 1e-5;
+    let mut rk4 = fine.clone();
+    rk4.sim.dt = 1e-4;
+    let (fine, euler, rk4) = (
+        run(&fine, Scheme::Smc),
+        run(&auto, Scheme::Smc),
+        run(&rk4, Scheme::Smc),
+    );
+    assert_eq!(
+        euler.stats.integrator,
+        els_playground::scenario::Integrator::Euler
+    );
+    assert_eq!(euler.stats.steps, 400_000);
+    assert!(euler.stats.rhs_evals <= rk4.stats.rhs_evals);
+    let err = |r: &els_playground::Run| {
+        (0..2)
+            .map(|i| (r.metrics.iae[i] - fine.metrics.iae[i]).abs() / fine.metrics.iae[i])
+            .fold(0.0, f64::max)
+    };
+    assert!(err(&euler) < 1e-3, "euler {}", err(&euler));
+    assert!(
+        err(&euler) < err(&rk4),
+        "euler {} vs rk4 {}",
+        err(&euler),
+        err(&rk4)
+    );
 }
 
 #[test]

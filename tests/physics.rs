@@ -5,7 +5,7 @@
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use els_playground::model::{JointMatrix, JointVector, Plant, TwoLinkArm};
-use els_playground::sim::integrator::{Breach, Rk4, System};
+use els_playground::sim::integrator::{Breach, Euler, FixedStep, Method, Rk4, Stepper, System};
 
 /// Deterministic pseudo-random numbers in [lo, hi) for test states.
 struct Lcg(u64);
@@ -82,7 +82,7 @@ fn kinetic_energy_is_conserved_without_torque_friction_or_gravity() {
     let mut x = vec![0.3, -0.8, 2.0, -3.0];
     let energy = |x: &[f64]| arm.kinetic_energy(&JointVector::new(x[0], x[1]), &JointVector::new(x[2], x[3]));
     let e0 = energy(&x);
-    let (mut rk4, mut k1, dt) = (Rk4::new(4, 1), vec![0.0; 4], 1e-3);
+    let (mut rk4, mut k1, dt) = (Rk4::new(4), vec![0.0; 4], 1e-3);
     let mut worst: f64 = 0.0;
     for n in 0..10_000 {
         let t = n as f64 * dt;
@@ -93,6 +93,49 @@ fn kinetic_energy_is_conserved_without_torque_friction_or_gravity() {
     // RK4 at dt = 1 ms over 10 s of fast free motion: drift stays below 1e-9.
     assert!(worst < 1e-9, "relative energy drift {worst:e}");
     assert!(x[0].abs() > 1.0, "the arm moved");
+}
+
+/// x'' = -x as a first-order system, for the order test.
+struct Oscillator;
+impl System for Oscillator {
+    type Sample = ();
+    fn dim(&self) -> usize {
+        2
+    }
+    fn derivatives(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), Breach> {
+        dx.copy_from_slice(&[x[1], -x[0]]);
+        Ok(())
+    }
+    fn admissible(&self, _t: f64, _x: &[f64]) -> Result<(), Breach> {
+        Ok(())
+    }
+}
+
+/// Error at t = 1 of `substeps` equal steps from x = [1, 0], and the steps seen.
+fn oscillator_error<M: Method>(method: M, substeps: u32) -> (f64, usize) {
+    let mut stepper = FixedStep::new(method, 2, substeps);
+    let mut x = vec![1.0, 0.0];
+    let mut seen = 0;
+    let work = stepper
+        .advance(&mut Oscillator, 0.0, 1.0, &mut x, &[0.0, -1.0], &mut |_| {
+            seen += 1
+        })
+        .unwrap();
+    assert_eq!(work.steps, u64::from(substeps));
+    ((x[0] - 1f64.cos()).hypot(x[1] + 1f64.sin()), seen)
+}
+
+#[test]
+fn fixed_step_methods_converge_at_their_order() {
+    for (name, order, errors) in [
+        ("euler", 1, [100, 200].map(|m| oscillator_error(Euler::new(2), m))),
+        ("rk4", 4, [100, 200].map(|m| oscillator_error(Rk4::new(2), m))),
+    ] {
+        // Every step point inside the segment is shown to the caller.
+        assert_eq!((errors[0].1, errors[1].1), (99, 199), "{name}");
+        let observed = (errors[0].0 / errors[1].0).log2();
+        assert!((observed - order as f64).abs() < 0.1, "{name}: order {observed}");
+    }
 }
 
 /// Centre-of-mass positions from the geometry alone.

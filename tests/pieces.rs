@@ -174,6 +174,17 @@ fn saturation_clamps_and_erf_is_smooth_and_bounded() {
 fn sig_is_signed_power() {
     let s = sig(&JointVector::new(-8.0, 0.0), 1.0 / 3.0);
     assert!(close(s[0], -2.0, 1e-14) && s[1] == 0.0);
+    for k in 1..200 {
+        let x = 1e-9 * 1.2f64.powi(k);
+        for gamma in [0.05, 0.6, 0.7, 0.95] {
+            let s = sig(&JointVector::new(x, -x), gamma);
+            let exact = x.powf(gamma);
+            assert!(
+                (s[0] - exact).abs() <= 1e-14 * exact && s[1] == -s[0],
+                "{x} ^ {gamma}"
+            );
+        }
+    }
 }
 
 #[test]

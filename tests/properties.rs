@@ -65,7 +65,7 @@ fn set(tree: &mut Value, path: &str, v: Value) {
 fn valid_scenario() -> impl Strategy<Value = Value> {
     (
         prop::collection::vec(0.0..1.0f64, FIELDS.len() * 2),
-        0usize..3,
+        0usize..4,
         1u64..60,
         1u64..6,
         prop::sample::select(vec![1e-3, 5e-4, 2e-4, 1e-4]),
@@ -108,7 +108,7 @@ fn valid_scenario() -> impl Strategy<Value = Value> {
                 tree["network"]["center_max"] = json!(hi.min(lo).min(99.0) + 1.0);
             }
             tree["network"]["ell"] = json!(tree["network"]["ell"].as_u64().unwrap().min(24));
-            let integrator = ["rk4", "ros2", "auto"][integrator];
+            let integrator = ["rk4", "euler", "ros2", "auto"][integrator];
             tree["sim"] = json!({
                 "integrator": integrator,
                 "dt": dt, "t_f": dt * steps as f64, "out_dt": dt * every.min(steps) as f64,

@@ -68,7 +68,7 @@ struct Setup {
     /// Integrator step dt in s.
     #[arg(long, value_name = "S")]
     dt: Option<f64>,
-    /// Integrator: rk4, ros2 or auto (ROS2 for the smooth laws, RK4 at dt/10 for SMC).
+    /// Integrator: rk4, euler, ros2 or auto (ROS2 for the smooth laws, Euler at dt/40 for SMC).
     #[arg(long, value_name = "NAME")]
     integrator: Option<String>,
     /// Tolerance of an adaptive integrator (sets rtol and atol).
@@ -103,7 +103,7 @@ impl Setup {
         }
         if let Some(name) = &self.integrator {
             s.sim.integrator = serde_json::from_value(serde_json::Value::String(name.clone()))
-                .map_err(|_| format!("--integrator {name}: choose rk4, ros2 or auto"))?;
+                .map_err(|_| format!("--integrator {name}: choose rk4, euler, ros2 or auto"))?;
         }
         if let Some(tol) = self.tol {
             s.sim.rtol = tol;

@@ -64,12 +64,32 @@ pub trait Stepper<S: System> {
     ) -> Result<Work, (f64, Breach)>;
 }
 
-/// Classic fourth-order Runge-Kutta with work buffers allocated once, taking a
-/// fixed number of equal steps per segment.
+/// A one-step explicit method, driven at a fixed step by [`FixedStep`].
+pub trait Method {
+    /// Right-hand-side evaluations per step besides the given first stage.
+    const EXTRA_EVALS: u64;
+    /// Advances `x` from `t` to `t + dt`, given k1 = f(t, x). On a breach in any
+    /// stage or at the end, `x` is left as it was.
+    fn step<S: System>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        dt: f64,
+        x: &mut [f64],
+        k1: &[f64],
+    ) -> Result<(), Breach>;
+}
+
+/// out = x + h k.
+fn axpy(out: &mut [f64], x: &[f64], h: f64, k: &[f64]) {
+    for ((o, x), k) in out.iter_mut().zip(x).zip(k) {
+        *o = x + h * k;
+    }
+}
+
+/// Classic fourth-order Runge-Kutta, with work buffers allocated once.
 #[derive(Clone, Debug)]
 pub struct Rk4 {
-    substeps: u32,
-    k1: Vec<f64>,
     k2: Vec<f64>,
     k3: Vec<f64>,
     k4: Vec<f64>,
@@ -78,12 +98,10 @@ pub struct Rk4 {
 }
 
 impl Rk4 {
-    /// RK4 for states of dimension `dim`, with `substeps` steps per segment.
-    pub fn new(dim: usize, substeps: u32) -> Self {
+    /// RK4 for states of dimension `dim`.
+    pub fn new(dim: usize) -> Self {
         let z = vec![0.0; dim];
         Self {
-            substeps: substeps.max(1),
-            k1: z.clone(),
             k2: z.clone(),
             k3: z.clone(),
             k4: z.clone(),
@@ -91,10 +109,12 @@ impl Rk4 {
             next: z,
         }
     }
+}
 
-    /// Advances `x` from `t` to `t + dt`, given k1 = f(t, x). On a breach in any
-    /// stage or at the end, `x` is left as it was.
-    pub fn step<S: System>(
+impl Method for Rk4 {
+    const EXTRA_EVALS: u64 = 3;
+
+    fn step<S: System>(
         &mut self,
         sys: &mut S,
         t: f64,
@@ -102,11 +122,6 @@ impl Rk4 {
         x: &mut [f64],
         k1: &[f64],
     ) -> Result<(), Breach> {
-        fn axpy(out: &mut [f64], x: &[f64], h: f64, k: &[f64]) {
-            for ((o, x), k) in out.iter_mut().zip(x).zip(k) {
-                *o = x + h * k;
-            }
-        }
         let half = 0.5 * dt;
         axpy(&mut self.stage, x, half, k1);
         sys.derivatives(t + half, &self.stage, &mut self.k2)?;
@@ -124,8 +139,61 @@ impl Rk4 {
     }
 }
 
-impl<S: System> Stepper<S> for Rk4 {
-    /// `substeps` equal RK4 steps over the segment.
+/// Forward Euler. On a right-hand side that switches (the sliding-mode law's
+/// b_δ S/||S||) every explicit method is first order near the switching surface,
+/// and the numerical chattering there is set by the step alone; spending the
+/// evaluations on shorter steps than RK4's then buys more accuracy per evaluation.
+#[derive(Clone, Debug)]
+pub struct Euler {
+    next: Vec<f64>,
+}
+
+impl Euler {
+    /// Forward Euler for states of dimension `dim`.
+    pub fn new(dim: usize) -> Self {
+        Self { next: vec![0.0; dim] }
+    }
+}
+
+impl Method for Euler {
+    const EXTRA_EVALS: u64 = 0;
+
+    fn step<S: System>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        dt: f64,
+        x: &mut [f64],
+        k1: &[f64],
+    ) -> Result<(), Breach> {
+        axpy(&mut self.next, x, dt, k1);
+        sys.admissible(t + dt, &self.next)?;
+        x.copy_from_slice(&self.next);
+        Ok(())
+    }
+}
+
+/// A one-step method taking a fixed number of equal steps per segment.
+#[derive(Clone, Debug)]
+pub struct FixedStep<M> {
+    method: M,
+    substeps: u32,
+    k1: Vec<f64>,
+}
+
+impl<M> FixedStep<M> {
+    /// `method` on states of dimension `dim`, with `substeps` steps per segment.
+    pub fn new(method: M, dim: usize, substeps: u32) -> Self {
+        Self {
+            method,
+            substeps: substeps.max(1),
+            k1: vec![0.0; dim],
+        }
+    }
+}
+
+impl<S: System, M: Method> Stepper<S> for FixedStep<M> {
+    /// `substeps` equal steps over the segment.
     fn advance(
         &mut self,
         sys: &mut S,
@@ -136,43 +204,27 @@ impl<S: System> Stepper<S> for Rk4 {
         visit: &mut dyn FnMut(&S::Sample),
     ) -> Result<Work, (f64, Breach)> {
         let m = self.substeps;
-        if m == 1 {
-            self.step(sys, t0, t1 - t0, x, k1).map_err(|b| (t0, b))?;
-            return Ok(Work {
-                steps: 1,
-                rejected: 0,
-                rhs_evals: 3,
-                jacobians: 0,
-            });
-        }
         let h = (t1 - t0) / f64::from(m);
-        let mut first = std::mem::take(&mut self.k1);
-        first.copy_from_slice(k1);
-        let mut result = Ok(());
+        self.k1.copy_from_slice(k1);
         for i in 0..m {
             let t = t0 + f64::from(i) * h;
-            if let Err(b) = self.step(sys, t, h, x, &first) {
-                result = Err((t, b));
-                break;
-            }
+            // The last step ends on t1 exactly.
+            let dt = if i + 1 == m { t1 - t } else { h };
+            self.method.step(sys, t, dt, x, &self.k1).map_err(|b| (t, b))?;
             if i + 1 < m {
                 let t_next = t0 + f64::from(i + 1) * h;
                 sys.accept(t_next);
-                match sys.derivatives(t_next, x, &mut first) {
-                    Ok(sample) => visit(&sample),
-                    Err(b) => {
-                        result = Err((t_next, b));
-                        break;
-                    }
-                }
+                let sample = sys
+                    .derivatives(t_next, x, &mut self.k1)
+                    .map_err(|b| (t_next, b))?;
+                visit(&sample);
             }
         }
-        self.k1 = first;
         let m = u64::from(m);
-        result.map(|()| Work {
+        Ok(Work {
             steps: m,
             rejected: 0,
-            rhs_evals: 3 * m + (m - 1),
+            rhs_evals: M::EXTRA_EVALS * m + (m - 1),
             jacobians: 0,
         })
     }

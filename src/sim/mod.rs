@@ -12,7 +12,7 @@ use crate::control::{Command, Context, Controller, Reference};
 use crate::model::{Actuator, Disturbance, JointVector, Plant, TwoLinkArm};
 use crate::scenario::{Integrator, Scenario, ScenarioError};
 use crate::scheme::Scheme;
-use integrator::{Breach, Rk4, Stepper, System, Work};
+use integrator::{Breach, Euler, FixedStep, Rk4, Stepper, System, Work};
 pub use metrics::Metrics;
 use rosenbrock::Ros2;
 pub use trace::Trace;
@@ -206,8 +206,9 @@ pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Result<Run, ScenarioErro
     simulate_with(scenario, scheme, &mut |_| {})
 }
 
-/// RK4 steps per grid segment for a discontinuous law under `Integrator::Auto`.
-const AUTO_RK4_SUBSTEPS: u32 = 10;
+/// Forward-Euler steps per grid segment for a discontinuous law under
+/// `Integrator::Auto`.
+const AUTO_EULER_SUBSTEPS: u32 = 40;
 
 /// How many times a run reports its progress.
 const PROGRESS_REPORTS: u64 = 100;
@@ -230,15 +231,17 @@ pub fn simulate_with(
     let dim = sys.dim();
     let sim = &scenario.sim;
     let integrator = sim.integrator.for_law(scheme.discontinuous());
-    // Under `auto` a discontinuous law takes ten RK4 steps per grid segment.
+    // Under `auto` a discontinuous law takes forty Euler steps per grid segment.
     let substeps = if sim.integrator == Integrator::Auto {
-        AUTO_RK4_SUBSTEPS
+        AUTO_EULER_SUBSTEPS
     } else {
         1
     };
     let mut stepper: Box<dyn Stepper<ClosedLoop>> = match integrator {
-        Integrator::Ros2 => Box::new(Ros2::new(dim, sim.rtol, sim.atol, sim.dt)),
-        _ => Box::new(Rk4::new(dim, substeps)),
+        Integrator::Rk4 => Box::new(FixedStep::new(Rk4::new(dim), dim, substeps)),
+        Integrator::Euler => Box::new(FixedStep::new(Euler::new(dim), dim, substeps)),
+        // `for_law` has resolved `Auto`.
+        Integrator::Ros2 | Integrator::Auto => Box::new(Ros2::new(dim, sim.rtol, sim.atol, sim.dt)),
     };
     let mut x = sys.initial_state(scenario);
     let mut k1 = vec![0.0; dim];
@@ -297,10 +300,10 @@ pub fn simulate_with(
         metrics: acc.finish(),
         stats: Stats {
             integrator,
-            dt: if integrator == Integrator::Rk4 {
-                sim.dt / f64::from(substeps)
-            } else {
+            dt: if integrator == Integrator::Ros2 {
                 sim.dt
+            } else {
+                sim.dt / f64::from(substeps)
             },
             steps: work.steps,
             rejected: work.rejected,

@@ -24,6 +24,8 @@ use super::integrator::{Breach, Stepper, System, Work};
 const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
 /// Accepted steps between Jacobian refreshes.
 const JACOBIAN_AGE: u32 = 20;
+/// Error norms of a rejected step below this keep the Jacobian.
+const NEAR_MISS: f64 = 4.0;
 /// Smallest step tried before a breach stops the run, in s.
 const H_MIN: f64 = 1e-10;
 /// Most step attempts within one segment of the run's grid: past this the loop is
@@ -227,8 +229,10 @@ impl<S: System> Stepper<S> for Ros2 {
                         Err(_) => 0.25,
                     };
                     self.h = h * shrink;
-                    // A stale Jacobian is the first suspect of a rejection.
-                    if self.age > 0 {
+                    // A step that failed outright or missed its tolerance by far
+                    // suspects the Jacobian; a near miss only asks for a shorter step.
+                    let near_miss = matches!(outcome, Ok(norm) if norm < NEAR_MISS);
+                    if self.age > 0 && !near_miss {
                         self.age = JACOBIAN_AGE;
                     }
                     if self.h < H_MIN || work.steps + work.rejected > MAX_ATTEMPTS {
