@@ -205,14 +205,16 @@ impl<S: System, M: Method> Stepper<S> for FixedStep<M> {
     ) -> Result<Work, (f64, Breach)> {
         let m = self.substeps;
         let h = (t1 - t0) / f64::from(m);
+        let time = |i: u32| if i == m { t1 } else { t0 + f64::from(i) * h };
         self.k1.copy_from_slice(k1);
         for i in 0..m {
-            let t = t0 + f64::from(i) * h;
-            // The last step ends on t1 exactly.
-            let dt = if i + 1 == m { t1 - t } else { h };
-            self.method.step(sys, t, dt, x, &self.k1).map_err(|b| (t, b))?;
+            let (t, t_next) = (time(i), time(i + 1));
+            // t + (t_next - t) is t_next exactly (Sterbenz), so a step ends on the
+            // time its successor starts from.
+            self.method
+                .step(sys, t, t_next - t, x, &self.k1)
+                .map_err(|b| (t, b))?;
             if i + 1 < m {
-                let t_next = t0 + f64::from(i + 1) * h;
                 sys.accept(t_next);
                 let sample = sys
                     .derivatives(t_next, x, &mut self.k1)

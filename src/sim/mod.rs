@@ -6,6 +6,8 @@ pub mod metrics;
 pub mod rosenbrock;
 pub mod trace;
 
+use std::cell::Cell;
+
 use serde::Serialize;
 
 use crate::control::{Command, Context, Controller, Reference};
@@ -42,6 +44,18 @@ pub struct ClosedLoop {
     disturbance: Disturbance,
     controller: Box<dyn Controller>,
     bound: Option<JointVector>,
+    /// The terms that depend on time alone, at the last time asked for: integrators
+    /// evaluate several stages, a domain check and the next step's first stage at one
+    /// time, and these terms are pure functions of it.
+    time_terms: Cell<Option<TimeTerms>>,
+}
+
+/// The reference and the disturbance at time `t`.
+#[derive(Clone, Copy)]
+struct TimeTerms {
+    t: f64,
+    reference: Reference,
+    taud: JointVector,
 }
 
 impl ClosedLoop {
@@ -53,6 +67,7 @@ impl ClosedLoop {
             disturbance: Disturbance::new(&scenario.disturbance),
             controller,
             bound,
+            time_terms: Cell::new(None),
         }
     }
 
@@ -65,11 +80,28 @@ impl ClosedLoop {
         x
     }
 
-    fn errors(&self, t: f64, x: &[f64]) -> Result<(Reference, JointVector, JointVector), Breach> {
-        if x.iter().any(|v| !v.is_finite()) {
+    /// The reference and the disturbance at `t`, from the cache when `t` is its time.
+    fn time_terms(&self, t: f64) -> TimeTerms {
+        match self.time_terms.get() {
+            Some(terms) if terms.t == t => terms,
+            _ => {
+                let terms = TimeTerms {
+                    t,
+                    reference: Reference::at(t),
+                    taud: self.disturbance.torque(t),
+                };
+                self.time_terms.set(Some(terms));
+                terms
+            }
+        }
+    }
+
+    fn errors(&self, t: f64, x: &[f64]) -> Result<(TimeTerms, JointVector, JointVector), Breach> {
+        if !all_finite(x) {
             return Err(Breach::NonFinite);
         }
-        let r = Reference::at(t);
+        let terms = self.time_terms(t);
+        let r = &terms.reference;
         let e1 = JointVector::new(x[0], x[1]) - r.q;
         let e2 = JointVector::new(x[2], x[3]) - r.dq;
         if let Some(kappa) = &self.bound {
@@ -79,7 +111,7 @@ impl ClosedLoop {
                 return Err(Breach::Barrier { joint });
             }
         }
-        Ok((r, e1, e2))
+        Ok((terms, e1, e2))
     }
 }
 
@@ -91,7 +123,7 @@ impl System for ClosedLoop {
     }
 
     fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<Sample, Breach> {
-        let (r, e1, e2) = self.errors(t, x)?;
+        let (terms, e1, e2) = self.errors(t, x)?;
         let q = JointVector::new(x[0], x[1]);
         let dq = JointVector::new(x[2], x[3]);
         let ctx = Context { t, q, dq, e1, e2 };
@@ -99,20 +131,20 @@ impl System for ClosedLoop {
             .controller
             .command(&ctx, &x[PLANT_STATES..], &mut dx[PLANT_STATES..]);
         let tau = self.actuator.apply(&command.tau_c);
-        let taud = self.disturbance.torque(t);
+        let taud = terms.taud;
         let ddq = self
             .plant
             .acceleration(&q, &dq, &(tau + taud))
             .ok_or(Breach::NonFinite)?;
         dx[..2].copy_from_slice(dq.as_slice());
         dx[2..4].copy_from_slice(ddq.as_slice());
-        if dx.iter().any(|v| !v.is_finite()) || !command.tau_c.iter().all(|v| v.is_finite()) {
+        if !all_finite(dx) || !all_finite(command.tau_c.as_slice()) {
             return Err(Breach::NonFinite);
         }
         Ok(Sample {
             t,
             q,
-            qd: r.q,
+            qd: terms.reference.q,
             e1,
             e2,
             tau,
@@ -129,6 +161,12 @@ impl System for ClosedLoop {
     fn accept(&mut self, t: f64) {
         self.disturbance.advance_to(t);
     }
+}
+
+/// Whether every entry is finite: a branch-free scan, since it runs on every state
+/// and derivative (the sliding-mode law's carries 44 entries).
+fn all_finite(v: &[f64]) -> bool {
+    v.iter().fold(true, |ok, x| ok & x.is_finite())
 }
 
 /// How a run ended.
