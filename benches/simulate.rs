@@ -18,8 +18,10 @@ fn preset(name: &str) -> Scenario {
     Scenario::from_json(&text).expect("valid preset")
 }
 
-/// The reference: RK4 at 1e-5 s for the discontinuous law, ROS2 at tolerance 1e-10
-/// for the smooth ones (RK4 at 1e-6 over 40 s is past the 10-million-step limit).
+/// The reference: RK4 at 1e-5 s for the discontinuous law, ROS2 at tolerance 1e-8
+/// for the smooth ones, the tightest that every preset's run completes within the
+/// step budget (within 1.2e-7 of 1e-9 where that completes too; RK4 at 1e-6 over
+/// 40 s is past the 10-million-step limit).
 fn reference_scenario(s: &Scenario, scheme: Scheme) -> Scenario {
     let mut r = s.clone();
     if scheme.discontinuous() {
@@ -28,8 +30,8 @@ fn reference_scenario(s: &Scenario, scheme: Scheme) -> Scenario {
     } else {
         r.sim.integrator = Integrator::Ros2;
         r.sim.dt = 1e-3;
-        r.sim.rtol = 1e-10;
-        r.sim.atol = 1e-10;
+        r.sim.rtol = 1e-8;
+        r.sim.atol = 1e-8;
     }
     r
 }
@@ -52,7 +54,14 @@ fn reference(name: &str, s: &Scenario, scheme: Scheme) -> [f64; 4] {
     }
     let run = simulate(&r, scheme).expect("reference runs");
     let v = key(&run.metrics);
-    std::fs::write(&path, serde_json::to_string(&v).unwrap()).expect("write cache");
+    if run.status == els_playground::Status::Ok {
+        std::fs::write(&path, serde_json::to_string(&v).unwrap()).expect("write cache");
+    } else {
+        println!(
+            "note: the reference of {name} / {scheme} stopped early ({}); not cached",
+            run.status.describe()
+        );
+    }
     v
 }
 

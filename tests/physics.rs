@@ -5,7 +5,9 @@
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use els_playground::model::{JointMatrix, JointVector, Plant, TwoLinkArm};
-use els_playground::sim::integrator::{Breach, Euler, FixedStep, Method, Rk4, Stepper, System};
+use els_playground::sim::integrator::{Breach, Euler, FixedStep, Method, Rk4, Stepper, System, Work};
+use els_playground::sim::rosenbrock::Ros2;
+use nalgebra::{Const, Dyn};
 
 /// Deterministic pseudo-random numbers in [lo, hi) for test states.
 struct Lcg(u64);
@@ -136,6 +138,60 @@ fn fixed_step_methods_converge_at_their_order() {
         let observed = (errors[0].0 / errors[1].0).log2();
         assert!((observed - order as f64).abs() < 0.1, "{name}: order {observed}");
     }
+}
+
+/// Three damped rotations x' = A x, one of them stiff (rate 1e4 s⁻¹): block k turns
+/// (x, y) at ω_k while it decays at a_k, so x(t) is known exactly.
+struct Rotations;
+const ROTATIONS: [(f64, f64); 3] = [(-1e4, 10.0), (-1.0, 2.0), (-0.1, 0.5)];
+impl System for Rotations {
+    type Sample = ();
+    fn dim(&self) -> usize {
+        6
+    }
+    fn derivatives(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), Breach> {
+        for (k, (a, w)) in ROTATIONS.iter().enumerate() {
+            dx[2 * k] = a * x[2 * k] - w * x[2 * k + 1];
+            dx[2 * k + 1] = w * x[2 * k] + a * x[2 * k + 1];
+        }
+        Ok(())
+    }
+    fn admissible(&self, _t: f64, _x: &[f64]) -> Result<(), Breach> {
+        Ok(())
+    }
+}
+
+/// ROS2 over [0, 1] in segments of 10 ms from x = [1, 0, 1, 0, 1, 0].
+fn ros2_rotations<S: Stepper<Rotations>>(mut stepper: S) -> (Vec<f64>, Work) {
+    let mut x = vec![1.0, 0.0, 1.0, 0.0, 1.0, 0.0];
+    let mut k1 = vec![0.0; 6];
+    let mut work = Work::default();
+    for n in 0..100 {
+        let (t0, t1) = (n as f64 * 0.01, (n + 1) as f64 * 0.01);
+        Rotations.derivatives(t0, &x, &mut k1).unwrap();
+        work += stepper
+            .advance(&mut Rotations, t0, t1, &mut x, &k1, &mut |_| {})
+            .unwrap();
+    }
+    (x, work)
+}
+
+#[test]
+fn ros2_is_accurate_and_stable_on_a_stiff_system_in_either_storage() {
+    let (x, work) = ros2_rotations(Ros2::<Const<6>>::new(6, 1e-5, 1e-5, 0.01));
+    for (k, (a, w)) in ROTATIONS.iter().enumerate() {
+        let decay = a.exp();
+        assert!(
+            (x[2 * k] - decay * w.cos()).abs() < 1e-4,
+            "block {k}: {x:?} after {work:?}"
+        );
+        assert!((x[2 * k + 1] - decay * w.sin()).abs() < 1e-4, "block {k}: {x:?}");
+    }
+    // RK4 would need steps below 2.8e-4 s (3,600 of them) for the stiff block alone.
+    assert!(work.steps < 2000, "{work:?}");
+    // Stack and heap storage run the same arithmetic.
+    let (y, dyn_work) = ros2_rotations(Ros2::<Dyn>::new(6, 1e-5, 1e-5, 0.01));
+    assert_eq!((x, work), (y, dyn_work));
 }
 
 /// Centre-of-mass positions from the geometry alone.

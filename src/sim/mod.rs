@@ -8,6 +8,7 @@ pub mod trace;
 
 use std::cell::Cell;
 
+use nalgebra::{Const, Dyn};
 use serde::Serialize;
 
 use crate::control::{Command, Context, Controller, Reference};
@@ -21,6 +22,9 @@ pub use trace::Trace;
 
 /// Plant state entries at the front of the closed-loop state: [q1, q2, q̇1, q̇2].
 const PLANT_STATES: usize = 4;
+/// Closed-loop dimension of a neuroadaptive scheme (plant, ζ, Θ̂): its ROS2 runs
+/// on fixed-size matrices.
+const NEUROADAPTIVE_DIM: usize = PLANT_STATES + 2;
 
 /// Everything one evaluation of the closed loop knows about an instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -179,7 +183,8 @@ pub enum Status {
     /// (joint counted from 1).
     Barrier { t: f64, joint: usize },
     /// The state turned non-finite during the step that began at `t`, or an adaptive
-    /// integrator could not meet its tolerance with a step above 1e-10 s there.
+    /// integrator could not meet its tolerance there within its step budget (steps
+    /// above 1e-10 s, at most 20,000 attempts per grid segment).
     Diverged { t: f64 },
 }
 
@@ -201,7 +206,7 @@ impl Status {
                 format!("stopped at t = {t:.4} s: joint {joint} reached the error bound κ")
             }
             Status::Diverged { t } => {
-                format!("stopped at t = {t:.4} s: the state diverged (non-finite, or too fast for the smallest integrator step)")
+                format!("stopped at t = {t:.4} s: the state diverged (non-finite), or the adaptive integrator could not meet its tolerance within its step budget")
             }
         }
     }
@@ -279,7 +284,12 @@ pub fn simulate_with(
         Integrator::Rk4 => Box::new(FixedStep::new(Rk4::new(dim), dim, substeps)),
         Integrator::Euler => Box::new(FixedStep::new(Euler::new(dim), dim, substeps)),
         // `for_law` has resolved `Auto`.
-        Integrator::Ros2 | Integrator::Auto => Box::new(Ros2::new(dim, sim.rtol, sim.atol, sim.dt)),
+        Integrator::Ros2 | Integrator::Auto if dim == NEUROADAPTIVE_DIM => {
+            Box::new(Ros2::<Const<NEUROADAPTIVE_DIM>>::new(
+                dim, sim.rtol, sim.atol, sim.dt,
+            ))
+        }
+        Integrator::Ros2 | Integrator::Auto => Box::new(Ros2::<Dyn>::new(dim, sim.rtol, sim.atol, sim.dt)),
     };
     let mut x = sys.initial_state(scenario);
     let mut k1 = vec![0.0; dim];

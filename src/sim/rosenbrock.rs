@@ -17,13 +17,16 @@
 //! (the time terms are those of the method applied to the autonomous form with t as
 //! a state).
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::allocator::Allocator;
+use nalgebra::{DefaultAllocator, Dim, DimMin, OMatrix, OVector, LU};
 
 use super::integrator::{Breach, Stepper, System, Work};
 
 const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
 /// Accepted steps between Jacobian refreshes.
 const JACOBIAN_AGE: u32 = 20;
+/// Relative change of h within which the factorised W is kept.
+const H_REUSE: f64 = 1e-9;
 /// Error norms of a rejected step below this keep the Jacobian.
 const NEAR_MISS: f64 = 4.0;
 /// Smallest step tried before a breach stops the run, in s.
@@ -35,40 +38,50 @@ const MAX_ATTEMPTS: u64 = 20_000;
 const MAX_RUN_ATTEMPTS: u64 = crate::scenario::MAX_STEPS as u64;
 
 /// The LU of W = I − γhJ and the step h it was made for.
-type Factored = Option<(f64, nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>)>;
+type Factored<D> = Option<(f64, LU<f64, D, D>)>;
 
-/// ROS2 with its work buffers, Jacobian and factorised iteration matrix.
-pub struct Ros2 {
+/// ROS2 with its work buffers, Jacobian and factorised iteration matrix, for states
+/// of dimension `D`: a `Const` dimension keeps every matrix on the stack, `Dyn` any
+/// other size on the heap, allocated once.
+pub struct Ros2<D: Dim + DimMin<D, Output = D>>
+where
+    DefaultAllocator: Allocator<D, D> + Allocator<D>,
+{
     rtol: f64,
     atol: f64,
     /// The step the controller proposes next.
     h: f64,
     /// Step attempts so far in the run.
     attempts: u64,
-    jac: DMatrix<f64>,
-    ft: DVector<f64>,
+    jac: OMatrix<f64, D, D>,
+    ft: OVector<f64, D>,
     age: u32,
-    lu: Factored,
+    lu: Factored<D>,
     f0: Vec<f64>,
     f2: Vec<f64>,
     probe: Vec<f64>,
     stage: Vec<f64>,
     next: Vec<f64>,
-    k1: DVector<f64>,
-    k2: DVector<f64>,
+    k1: OVector<f64, D>,
+    k2: OVector<f64, D>,
 }
 
-impl Ros2 {
-    /// A stepper for states of dimension `dim`, first trying steps of `h0`.
+impl<D: Dim + DimMin<D, Output = D>> Ros2<D>
+where
+    DefaultAllocator: Allocator<D, D> + Allocator<D>,
+{
+    /// A stepper for states of dimension `dim` (which `D` must admit), first trying
+    /// steps of `h0`.
     pub fn new(dim: usize, rtol: f64, atol: f64, h0: f64) -> Self {
         let z = vec![0.0; dim];
+        let d = D::from_usize(dim);
         Self {
             rtol,
             atol,
             h: h0,
             attempts: 0,
-            jac: DMatrix::zeros(dim, dim),
-            ft: DVector::zeros(dim),
+            jac: OMatrix::zeros_generic(d, d),
+            ft: OVector::zeros_generic(d, nalgebra::U1),
             age: JACOBIAN_AGE,
             lu: None,
             f0: z.clone(),
@@ -76,8 +89,8 @@ impl Ros2 {
             probe: z.clone(),
             stage: z.clone(),
             next: z,
-            k1: DVector::zeros(dim),
-            k2: DVector::zeros(dim),
+            k1: OVector::zeros_generic(d, nalgebra::U1),
+            k2: OVector::zeros_generic(d, nalgebra::U1),
         }
     }
 
@@ -119,16 +132,18 @@ impl Ros2 {
 
     /// LU of W = I − γhJ, kept while h and J stay the same.
     fn factor(&mut self, h: f64) -> bool {
-        if !matches!(&self.lu, Some((hf, _)) if *hf == h) {
-            let n = self.jac.nrows();
-            let w = DMatrix::identity(n, n) - (GAMMA * h) * &self.jac;
-            self.lu = Some((h, w.lu()));
+        if !matches!(&self.lu, Some((hf, _)) if (h - hf).abs() <= H_REUSE * hf) {
+            let mut w = self.jac.clone() * (-GAMMA * h);
+            for i in 0..w.nrows() {
+                w[(i, i)] += 1.0;
+            }
+            self.lu = Some((h, LU::new(w)));
         }
         self.lu.as_ref().is_some_and(|(_, lu)| lu.is_invertible())
     }
 
     /// Solves W v = rhs in place with the factorised W.
-    fn solve(lu: &Factored, v: &mut DVector<f64>) -> bool {
+    fn solve(lu: &Factored<D>, v: &mut OVector<f64, D>) -> bool {
         lu.as_ref().is_some_and(|(_, lu)| lu.solve_mut(v))
     }
 
@@ -171,7 +186,10 @@ impl Ros2 {
     }
 }
 
-impl<S: System> Stepper<S> for Ros2 {
+impl<S: System, D: Dim + DimMin<D, Output = D>> Stepper<S> for Ros2<D>
+where
+    DefaultAllocator: Allocator<D, D> + Allocator<D>,
+{
     fn advance(
         &mut self,
         sys: &mut S,
