@@ -82,6 +82,42 @@ impl Scheme {
         self == Scheme::Smc
     }
 
+    /// The scenario's top-level groups a run of this scheme reads: a change
+    /// anywhere else leaves its run exactly as it was, so the page reuses it.
+    pub fn inputs(self) -> &'static [&'static str] {
+        match self {
+            Scheme::Direct | Scheme::Damwooc => &[
+                "plant",
+                "actuator",
+                "disturbance",
+                "task",
+                "network",
+                "sim",
+                "nussbaum",
+                "direct",
+            ],
+            Scheme::Indirect | Scheme::Iamwooc => &[
+                "plant",
+                "actuator",
+                "disturbance",
+                "task",
+                "network",
+                "sim",
+                "nussbaum",
+                "indirect",
+            ],
+            Scheme::Smc => &[
+                "plant",
+                "actuator",
+                "disturbance",
+                "task",
+                "network",
+                "sim",
+                "smc",
+            ],
+        }
+    }
+
     /// Whether the scheme has a Nussbaum gain (ζ, N(ζ)).
     pub fn has_nussbaum(self) -> bool {
         self != Scheme::Smc

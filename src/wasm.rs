@@ -87,9 +87,11 @@ struct SchemeInfo {
     has_nussbaum: bool,
     color: String,
     paper: Option<crate::scheme::PaperMetrics>,
+    inputs: &'static [&'static str],
 }
 
-/// The five schemes: name, label, colour, and the paper's Table 1 row if any.
+/// The five schemes: name, label, colour, the paper's Table 1 row if any, and the
+/// scenario groups each one's run reads.
 #[wasm_bindgen]
 pub fn schemes() -> Result<JsValue, JsError> {
     let list: Vec<SchemeInfo> = Scheme::ALL
@@ -101,6 +103,7 @@ pub fn schemes() -> Result<JsValue, JsError> {
             has_nussbaum: s.has_nussbaum(),
             color: hex(s),
             paper: s.paper_metrics(),
+            inputs: s.inputs(),
         })
         .collect();
     to_js(&list)

@@ -316,3 +316,50 @@ fn ros2_stops_early_on_paper_printed_too() {
         assert!(e1.iter().all(|e| e.abs() < k));
     }
 }
+
+/// `s` with every field of the top-level `group` moved to another valid value.
+fn perturbed(s: &Scenario, group: &str) -> Scenario {
+    use els_playground::scenario::{FieldKind, FIELDS};
+    let mut tree: serde_json::Value = serde_json::from_str(&s.to_json()).unwrap();
+    let mut changed = 0;
+    for f in FIELDS.iter().filter(|f| f.path.split('.').next() == Some(group)) {
+        let key = f.path.split('.').nth(1).unwrap();
+        let old = tree[group][key].clone();
+        let candidates: Vec<serde_json::Value> = match f.kind {
+            FieldKind::Choice(names) => names.iter().map(|n| serde_json::json!(n)).collect(),
+            _ => {
+                let v = old.as_f64().unwrap();
+                [v * 1.25 + 0.05, v * 0.8, v + 0.01]
+                    .map(|x| serde_json::json!(x))
+                    .to_vec()
+            }
+        };
+        for c in candidates.into_iter().filter(|c| *c != old) {
+            let mut trial = tree.clone();
+            trial[group][key] = c;
+            if Scenario::from_json(&trial.to_string()).is_ok() {
+                tree = trial;
+                changed += 1;
+                break;
+            }
+        }
+    }
+    assert!(changed > 0, "nothing in {group} changed");
+    Scenario::from_json(&tree.to_string()).unwrap()
+}
+
+#[test]
+fn a_run_reads_exactly_the_groups_its_scheme_lists() {
+    // What the page's reuse of runs rests on: changing every field of a group that a
+    // scheme does not list leaves its run as it was, bit for bit; changing one it
+    // lists changes the run.
+    let mut base = preset("kappa-c");
+    base.sim.t_f = 0.3;
+    for scheme in Scheme::ALL {
+        let reference = run(&base, scheme).trace.to_csv();
+        for group in ["nussbaum", "direct", "indirect", "smc"] {
+            let same = run(&perturbed(&base, group), scheme).trace.to_csv() == reference;
+            assert_eq!(same, !scheme.inputs().contains(&group), "{scheme}, {group}");
+        }
+    }
+}

@@ -44,7 +44,10 @@ describe('playground', () => {
     const before = await metricsText(page);
     let n = await runs(page);
     await page.locator('#scheme-toggles input[value=damwooc]').check();
-    await finished(page, n);
+    const toggled = await finished(page, n);
+    // Only the new scheme is simulated; the three shown already are reused.
+    assert.deepEqual(Object.keys(toggled.schemeMs), ['damwooc']);
+    assert.deepEqual(toggled.reused, ['direct', 'indirect', 'smc']);
     const withDamwooc = await metricsText(page);
     assert.notEqual(withDamwooc, before);
     assert.match(withDamwooc, /DAMWOOC/);
@@ -54,6 +57,14 @@ describe('playground', () => {
     const timing = await finished(page, n);
     assert.notEqual(await metricsText(page), withDamwooc);
     assert.match(page.url(), /direct\.k=25/);
+    // A direct gain reaches the direct law and its unconstrained variant only.
+    assert.deepEqual(Object.keys(timing.schemeMs).sort(), ['damwooc', 'direct']);
+    assert.deepEqual(timing.reused, ['indirect', 'smc']);
+    n = await runs(page);
+    await setField(page, 'plant.m2', '0.85');
+    const shared = await finished(page, n);
+    assert.deepEqual(Object.keys(shared.schemeMs).sort(), ['damwooc', 'direct', 'indirect', 'smc']);
+    assert.deepEqual(shared.reused, []);
     console.log(`# control change to last plot drawn: ${Math.round(timing.totalMs)} ms (simulate ${Math.round(timing.simulateMs)} ms, draw ${Math.round(timing.drawMs)} ms)`);
     assert.deepEqual(page.errors, []);
     await page.close();

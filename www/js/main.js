@@ -50,6 +50,9 @@ class App {
       presetNames: this.presets.map((p) => p.name),
     });
     this.results = new Map();
+    // The last good run of each scheme with the inputs it read: a change elsewhere
+    // (another scheme's gains, a scheme toggled) reuses it instead of simulating.
+    this.reusable = new Map();
     this.errors = {};
     this.cursor = 0;
     this.playing = false;
@@ -249,16 +252,21 @@ class App {
     this.scenarioUsed = scenario;
     this.results = new Map();
     this.statuses(schemes);
+    const inputsKey = (s) => JSON.stringify(s.inputs.map((group) => scenario[group]));
+    const keys = new Map(schemes.map((s) => [s.name, inputsKey(s)]));
+    const reused = schemes.filter((s) => this.reusable.get(s.name)?.key === keys.get(s.name));
+    for (const s of reused) this.accept(s.name, this.reusable.get(s.name).data);
+    const fresh = schemes.filter((s) => !reused.includes(s));
     document.body.dataset.state = 'running';
     const progress = new Map();
     const bar = $('progress');
-    bar.hidden = false;
+    bar.hidden = fresh.length === 0;
     bar.value = 0;
-    this.note(`Simulating ${schemes.length} scheme(s)…`);
-    const outcome = await this.runner.run(scenario, schemes.map((s) => s.name), {
+    this.note(`Simulating ${fresh.length} scheme(s)…`);
+    const outcome = await this.runner.run(scenario, fresh.map((s) => s.name), {
       onProgress: (scheme, f) => {
         progress.set(scheme, f);
-        bar.value = [...progress.values()].reduce((a, b) => a + b, 0) / schemes.length;
+        bar.value = [...progress.values()].reduce((a, b) => a + b, 0) / fresh.length;
         this.statusOf(scheme, `running… ${Math.round(f * 100)} %`);
       },
       onResult: (scheme, data) => {
@@ -268,18 +276,10 @@ class App {
           this.statusOf(scheme, `failed: ${data.message}`, 'failed');
           return;
         }
-        this.results.set(scheme, data);
-        this.charts.setRun(scheme, data.columns);
+        this.reusable.set(scheme, { key: keys.get(scheme), data });
+        this.accept(scheme, data);
         // Show each scheme as it arrives; the slowest one need not hold up the rest.
-        if (!this.drawPending) {
-          this.drawPending = true;
-          requestAnimationFrame(() => {
-            this.drawPending = false;
-            if (document.body.dataset.state === 'running') this.draw();
-          });
-        }
-        const m = data.metrics;
-        this.statusOf(scheme, m.status === 'ok' ? `ran to t = ${m.t_end} s` : m.message, m.status);
+        this.scheduleDraw();
       },
     });
     if (outcome.cancelled) return;
@@ -294,10 +294,29 @@ class App {
       debounceMs: runStart - started,
       simulateMs: simulated - runStart,
       drawMs: drawn - simulated,
-      schemeMs: Object.fromEntries([...this.results].map(([k, v]) => [k, v.ms])),
+      schemeMs: Object.fromEntries(fresh.filter((s) => this.results.has(s.name)).map((s) => [s.name, this.results.get(s.name).ms])),
+      reused: reused.map((s) => s.name),
     };
-    this.note(`${schemes.length} scheme(s) simulated and drawn in ${Math.round(drawn - started)} ms.`);
+    const unchanged = reused.length ? `, ${reused.length} unchanged one(s) reused` : '';
+    this.note(`${fresh.length} scheme(s) simulated${unchanged} and drawn in ${Math.round(drawn - started)} ms.`);
     document.body.dataset.state = 'done';
+  }
+
+  /** Takes the finished run `data` of `scheme` into the results and charts. */
+  accept(scheme, data) {
+    this.results.set(scheme, data);
+    this.charts.setRun(scheme, data.columns);
+    const m = data.metrics;
+    this.statusOf(scheme, m.status === 'ok' ? `ran to t = ${m.t_end} s` : m.message, m.status);
+  }
+
+  scheduleDraw() {
+    if (this.drawPending) return;
+    this.drawPending = true;
+    requestAnimationFrame(() => {
+      this.drawPending = false;
+      if (document.body.dataset.state === 'running') this.draw();
+    });
   }
 
   statuses(schemes) {
