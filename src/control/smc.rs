@@ -91,12 +91,12 @@ impl Controller for Smc {
         self.rbf.basis(&x, &mut self.beta);
         let mut compensation = JointVector::zeros(); // Ŵᵀ β
         let mut weight_norm2 = 0.0;
-        for (j, &b) in self.beta.iter().enumerate() {
+        let rows = z.chunks_exact(N).zip(dz.chunks_exact_mut(N));
+        for (&b, (w, dw)) in self.beta.iter().zip(rows) {
             for i in 0..N {
-                let w = z[j * N + i];
-                compensation[i] += w * b;
-                weight_norm2 += w * w;
-                dz[j * N + i] = g.phi * b * s[i]; // (53): dŴ/dt = Φ β Sᵀ
+                compensation[i] += w[i] * b;
+                weight_norm2 += w[i] * w[i];
+                dw[i] = g.phi * b * s[i]; // (53): dŴ/dt = Φ β Sᵀ
             }
         }
         let s_norm = s.norm();
