@@ -1,5 +1,5 @@
 //! `npm run bench`, native half: for every preset and scheme, the preset's own
-//! integrator timed (median of several runs after a warm-up) and its IAE and MIAC
+//! integrator timed (median of 5-21 runs after a warm-up) and its IAE and MIAC
 //! set against a reference run (cached in .bench-cache/), then a work-precision
 //! table. Writes .bench-cache/cases.json for the WASM half (scripts/bench-wasm.mjs).
 
@@ -10,7 +10,9 @@ use els_playground::sim::Metrics;
 use els_playground::{simulate, Scenario, Scheme};
 use serde_json::json;
 
-const RUNS: usize = 5;
+const MIN_RUNS: usize = 5;
+const MAX_RUNS: usize = 21;
+const BUDGET_MS: f64 = 2000.0;
 const CACHE: &str = ".bench-cache";
 
 fn preset(name: &str) -> Scenario {
@@ -65,24 +67,18 @@ fn reference(name: &str, s: &Scenario, scheme: Scheme) -> [f64; 4] {
     v
 }
 
+/// Median wall time after a warm-up: at least `MIN_RUNS` runs, more for short cases
+/// (up to `MAX_RUNS` within about `BUDGET_MS`), since this machine's timings are noisy.
 fn median_ms(s: &Scenario, scheme: Scheme) -> (f64, els_playground::Run) {
     let mut run = simulate(s, scheme).unwrap(); // warm-up
-    let mut times: Vec<f64> = (0..RUNS)
-        .map(|_| {
-            let start = Instant::now();
-            run = simulate(s, scheme).unwrap();
-            start.elapsed().as_secs_f64() * 1e3
-        })
-        .collect();
+    let mut times = Vec::new();
+    while times.len() < MIN_RUNS || (times.len() < MAX_RUNS && times.iter().sum::<f64>() < BUDGET_MS) {
+        let start = Instant::now();
+        run = simulate(s, scheme).unwrap();
+        times.push(start.elapsed().as_secs_f64() * 1e3);
+    }
     times.sort_by(f64::total_cmp);
-    (times[RUNS / 2], run)
-}
-
-fn rel_err(a: [f64; 4], b: [f64; 4]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| ((x - y) / y).abs())
-        .fold(0.0, f64::max)
+    (times[times.len() / 2], run)
 }
 
 /// Largest relative error of the IAE pair and of the MIAC pair.
@@ -94,7 +90,9 @@ fn errors(a: [f64; 4], b: [f64; 4]) -> (f64, f64) {
 fn main() {
     std::fs::create_dir_all(CACHE).unwrap();
     let mut cases = Vec::new();
-    println!("preset         scheme    integrator    steps      rhs evals   native ms   IAE err    MIAC err");
+    println!(
+        "preset         scheme    integrator        steps      rhs evals   native ms   IAE err    MIAC err"
+    );
     for name in ["kappa-c", "gentle-start", "paper-printed"] {
         let s = preset(name);
         for scheme in Scheme::ALL {
@@ -103,20 +101,28 @@ fn main() {
             let (iae_err, miac_err) = errors(key(&run.metrics), refv);
             let err = iae_err.max(miac_err);
             let integrator = format!("{:?} {}", run.stats.integrator, run.stats.dt).to_lowercase();
-            let note = if run.status != els_playground::Status::Ok {
-                "  (stopped early; the stop time is chaotic)"
-            } else if scheme.discontinuous() {
-                "  (MIAC of a discontinuous law depends on dt: exempt)"
+            let stopped = run.status != els_playground::Status::Ok;
+            let (errs, note) = if stopped {
+                (
+                    "      n/a        n/a".to_string(),
+                    "  (stopped early at a chaotic time: no reference)",
+                )
             } else {
-                ""
+                let note = if scheme.discontinuous() {
+                    "  (MIAC of a discontinuous law depends on dt: exempt)"
+                } else {
+                    ""
+                };
+                (
+                    format!("{:>7.4} %  {:>7.4} %", 100.0 * iae_err, 100.0 * miac_err),
+                    note,
+                )
             };
             println!(
-                "{name:<14} {:<9} {integrator:<13} {:>8} {:>12} {ms:>11.2}   {:>7.4} %  {:>7.4} %{note}",
+                "{name:<14} {:<9} {integrator:<15} {:>8} {:>12} {ms:>11.2}   {errs}{note}",
                 scheme.name(),
                 run.stats.steps,
                 run.stats.rhs_evals,
-                100.0 * iae_err,
-                100.0 * miac_err,
             );
             cases.push(json!({
                 "preset": name, "scheme": scheme.name(), "scenario": s, "native_ms": ms,
@@ -134,44 +140,73 @@ fn main() {
         return;
     }
 
-    println!("\nwork-precision, kappa-c (error: max relative error of IAE1, IAE2, MIAC1, MIAC2)");
-    println!("scheme    method               rhs evals   native ms   max rel err");
-    let base = preset("kappa-c");
-    for scheme in [Scheme::Direct, Scheme::Smc] {
-        let refv = reference("kappa-c", &base, scheme);
-        let mut methods: Vec<(String, Scenario)> = Vec::new();
+    println!("\nwork-precision (IAE err, MIAC err: the larger relative error of the two joints' values)");
+    println!("preset         scheme    method                 rhs evals   native ms     IAE err    MIAC err");
+    let mut rows: Vec<(&str, Scheme, String, Scenario)> = Vec::new();
+    let with = |name: &str, integrator: Integrator, dt: f64, tol: f64| {
+        let mut s = preset(name);
+        s.sim.integrator = integrator;
+        s.sim.dt = dt;
+        s.sim.rtol = tol;
+        s.sim.atol = tol;
+        s
+    };
+    for dt in [2e-4, 1e-4, 5e-5] {
+        rows.push((
+            "kappa-c",
+            Scheme::Direct,
+            format!("rk4 dt={dt:e}"),
+            with("kappa-c", Integrator::Rk4, dt, 1e-3),
+        ));
+    }
+    for tol in [1e-3, 1e-4, 3e-5, 1e-5, 1e-6] {
+        rows.push((
+            "kappa-c",
+            Scheme::Direct,
+            format!("ros2 tol={tol:e}"),
+            with("kappa-c", Integrator::Ros2, 1e-3, tol),
+        ));
+    }
+    // The discontinuous law: RK4 against forward Euler at equal and at lower cost.
+    for name in ["kappa-c", "gentle-start"] {
         for dt in [2e-4, 1e-4, 5e-5] {
-            let mut s = base.clone();
-            s.sim.integrator = Integrator::Rk4;
-            s.sim.dt = dt;
-            methods.push((format!("rk4 dt={dt:e}"), s));
+            rows.push((
+                name,
+                Scheme::Smc,
+                format!("rk4 dt={dt:e}"),
+                with(name, Integrator::Rk4, dt, 1e-3),
+            ));
         }
-        for tol in [1e-3, 1e-4, 1e-5, 1e-6] {
-            let mut s = base.clone();
-            s.sim.integrator = Integrator::Ros2;
-            s.sim.dt = 1e-3;
-            s.sim.rtol = tol;
-            s.sim.atol = tol;
-            methods.push((format!("ros2 tol={tol:e}"), s));
+        for dt in [1e-4, 5e-5, 2.5e-5, 1e-5] {
+            rows.push((
+                name,
+                Scheme::Smc,
+                format!("euler dt={dt:e}"),
+                with(name, Integrator::Euler, dt, 1e-3),
+            ));
         }
-        for (label, s) in methods {
-            if scheme.discontinuous() && label.starts_with("ros2") && s.sim.rtol < 1e-3 {
-                println!("{:<9} {label:<20} (skipped: error control on a discontinuous law takes millions of steps)", scheme.name());
-                continue;
-            }
-            let (ms, run) = median_ms(&s, scheme);
-            let err = rel_err(key(&run.metrics), refv);
-            let status = if run.status == els_playground::Status::Ok {
-                String::new()
-            } else {
-                format!("  {}", run.status.describe())
-            };
-            println!(
-                "{:<9} {label:<20} {:>9} {ms:>11.2}   {:>9.4} %{status}",
-                scheme.name(),
-                run.stats.rhs_evals,
-                100.0 * err
-            );
-        }
+        rows.push((
+            name,
+            Scheme::Smc,
+            "ros2 tol=1e-3".into(),
+            with(name, Integrator::Ros2, 1e-3, 1e-3),
+        ));
+    }
+    for (name, scheme, label, s) in rows {
+        let refv = reference(name, &preset(name), scheme);
+        let (ms, run) = median_ms(&s, scheme);
+        let (iae_err, miac_err) = errors(key(&run.metrics), refv);
+        let status = if run.status == els_playground::Status::Ok {
+            String::new()
+        } else {
+            format!("  {}", run.status.describe())
+        };
+        println!(
+            "{name:<14} {:<9} {label:<20} {:>11} {ms:>11.2}   {:>8.4} %  {:>8.4} %{status}",
+            scheme.name(),
+            run.stats.rhs_evals,
+            100.0 * iae_err,
+            100.0 * miac_err
+        );
     }
 }
