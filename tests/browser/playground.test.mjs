@@ -83,9 +83,11 @@ describe('playground', () => {
     assert.equal(await runs(page), n, 'no run started');
     assert.equal(await page.evaluate(() => document.body.dataset.state), 'invalid');
     // A rule between fields, checked by the WASM module, lands next to its field too.
+    // (Broken before the other two are mended, so that no valid scenario, whose runs
+    // the page would reuse at once, passes by on the way.)
+    await setField(page, 'task.kappa_d', '0,1.5');
     await setField(page, 'plant.m1', '1.6');
     await setField(page, 'direct.k', '16');
-    await setField(page, 'task.kappa_d', '0,1.5');
     const relation = page.locator('.field[data-path="task.kappa_c"] .error');
     await relation.waitFor({ state: 'visible' });
     assert.match(await relation.innerText(), /task\.kappa_c\[1\] = 1\.22 is not allowed: must be > task\.kappa_d\[1\]/);
