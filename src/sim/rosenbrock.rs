@@ -25,7 +25,8 @@ use super::integrator::{Breach, Stepper, System, Work};
 const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
 /// Accepted steps between Jacobian refreshes.
 const JACOBIAN_AGE: u32 = 20;
-/// Relative change of h within which the factorised W is kept.
+/// Relative change of h within which the factorised W is kept: the grid's segments
+/// differ in their last bits, and a W-method keeps its order with any W this close.
 const H_REUSE: f64 = 1e-9;
 /// Error norms of a rejected step below this keep the Jacobian.
 const NEAR_MISS: f64 = 4.0;
@@ -41,8 +42,9 @@ const MAX_RUN_ATTEMPTS: u64 = crate::scenario::MAX_STEPS as u64;
 type Factored<D> = Option<(f64, LU<f64, D, D>)>;
 
 /// ROS2 with its work buffers, Jacobian and factorised iteration matrix, for states
-/// of dimension `D`: a `Const` dimension keeps every matrix on the stack, `Dyn` any
-/// other size on the heap, allocated once.
+/// of dimension `D`: a `Const` dimension keeps every matrix on the stack, so a step
+/// allocates nothing; `Dyn` takes any other size on the heap (a refactorisation then
+/// allocates).
 pub struct Ros2<D: Dim + DimMin<D, Output = D>>
 where
     DefaultAllocator: Allocator<D, D> + Allocator<D>,
@@ -130,7 +132,7 @@ where
         evals
     }
 
-    /// LU of W = I − γhJ, kept while h and J stay the same.
+    /// LU of W = I − γhJ, kept while J stays and h changes by rounding only.
     fn factor(&mut self, h: f64) -> bool {
         if !matches!(&self.lu, Some((hf, _)) if (h - hf).abs() <= H_REUSE * hf) {
             let mut w = self.jac.clone() * (-GAMMA * h);
