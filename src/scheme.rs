@@ -84,38 +84,14 @@ impl Scheme {
 
     /// The scenario's top-level groups a run of this scheme reads: a change
     /// anywhere else leaves its run exactly as it was, so the page reuses it.
-    pub fn inputs(self) -> &'static [&'static str] {
-        match self {
-            Scheme::Direct | Scheme::Damwooc => &[
-                "plant",
-                "actuator",
-                "disturbance",
-                "task",
-                "network",
-                "sim",
-                "nussbaum",
-                "direct",
-            ],
-            Scheme::Indirect | Scheme::Iamwooc => &[
-                "plant",
-                "actuator",
-                "disturbance",
-                "task",
-                "network",
-                "sim",
-                "nussbaum",
-                "indirect",
-            ],
-            Scheme::Smc => &[
-                "plant",
-                "actuator",
-                "disturbance",
-                "task",
-                "network",
-                "sim",
-                "smc",
-            ],
-        }
+    pub fn inputs(self) -> Vec<&'static str> {
+        const SHARED: [&str; 6] = ["plant", "actuator", "disturbance", "task", "network", "sim"];
+        let own: &[&str] = match self {
+            Scheme::Direct | Scheme::Damwooc => &["nussbaum", "direct"],
+            Scheme::Indirect | Scheme::Iamwooc => &["nussbaum", "indirect"],
+            Scheme::Smc => &["smc"],
+        };
+        SHARED.iter().chain(own).copied().collect()
     }
 
     /// Whether the scheme has a Nussbaum gain (ζ, N(ζ)).

@@ -87,7 +87,7 @@ struct SchemeInfo {
     has_nussbaum: bool,
     color: String,
     paper: Option<crate::scheme::PaperMetrics>,
-    inputs: &'static [&'static str],
+    inputs: Vec<&'static str>,
 }
 
 /// The five schemes: name, label, colour, the paper's Table 1 row if any, and the
