@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Reruns every command of docs/reproduction.md: tables into out/study/, figures
-# into docs/figures/. Takes a few minutes on two cores.
+# Reruns every command of docs/reproduction.md: the printed tables go to
+# out/study/<name>.txt (with the traces and metrics beside them), the figures to
+# docs/figures/. About ten minutes on two cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --bin els
@@ -8,25 +9,95 @@ els=target/release/els
 out=out/study
 mkdir -p "$out" docs/figures
 run() { local name=$1; shift; echo "== $name: els $*"; "$els" "$@" | tee "$out/$name.txt"; }
+# Prints an awk program's result over a trace, as the study quotes it.
+calc() { local name=$1; shift; echo "== $name: awk $*"; awk "$@" | tee "$out/$name.txt"; }
 
+# t = 0: every term of each law, for every preset.
+for preset in paper-printed kappa-c gentle-start; do
+  run "initial-$preset" initial --config "scenarios/$preset.json"
+done
+
+# 1. paper-printed: the runs, noise off, 20 seeds, and the stop time over steps × seeds.
 run paper-printed run --config scenarios/paper-printed.json --out "$out/paper-printed"
-run paper-printed-no-noise run --config scenarios/paper-printed.json --no-noise --scheme direct --scheme indirect --out "$out/paper-printed-no-noise"
-run paper-printed-dt convergence --config scenarios/paper-printed.json --scheme direct --scheme indirect --tf 1 --step 1e-4 --step 1e-5 --step 1e-6
+run paper-printed-no-noise run --config scenarios/paper-printed.json --no-noise --out "$out/paper-printed-no-noise"
+run paper-printed-seeds ensemble --config scenarios/paper-printed.json --seeds 20 --out "$out/paper-printed-seeds"
+for dt in 1e-3 1e-4 1e-5 1e-6; do
+  run "stops-rk4-$dt" ensemble --config scenarios/paper-printed.json --tf 1 --dt "$dt" --seeds 20 \
+    --scheme direct --scheme indirect --out "$out/stops-rk4-$dt"
+  run "stops-rk4-$dt-no-noise" run --config scenarios/paper-printed.json --tf 1 --dt "$dt" --no-noise \
+    --scheme direct --scheme indirect --out "$out/stops-rk4-$dt-no-noise"
+done
+run stops-ros2 ensemble --config scenarios/paper-printed.json --tf 1 --integrator ros2 --dt 1e-3 --seeds 20 \
+  --scheme direct --scheme indirect --out "$out/stops-ros2"
+run stops-ros2-no-noise run --config scenarios/paper-printed.json --tf 1 --integrator ros2 --dt 1e-3 --no-noise \
+  --scheme direct --scheme indirect --out "$out/stops-ros2-no-noise"
+# One ulp of q1(0): the last bit of rounding moves the stop.
+run stops-ulp run --config docs/readings/paper-printed-ulp.json --tf 1 --scheme direct --scheme indirect --out "$out/stops-ulp"
+# The first 0.3 s at a 0.1-ms output step, and what the actuator makes of τ_c there.
+run paper-printed-0.3s run --config scenarios/paper-printed.json --tf 0.3 --out-dt 1e-4 --scheme direct \
+  --scheme indirect --out "$out/paper-printed-0.3s"
+calc paper-printed-0.3s-gain -F, 'NR > 1 && $12 != 0 {
+    g = $14 / $12; if (g < 0) g = -g; n++; if (g < 1e-3) small++; if (min == "" || g < min) min = g
+    a = $12 < 0 ? -$12 : $12; if (a > peak) peak = a }
+  END { printf "rows %d, tau1/tau_c1 below 1e-3 in %d (%.1f %%), smallest %.3g, largest |tau_c1| %.3g N·m\n", n, small, 100 * small / n, min, peak }' \
+  "$out/paper-printed-0.3s/direct.csv"
+"$els" figures --config scenarios/paper-printed.json --tf 0.3 --out-dt 1e-4 --out docs/figures/paper-printed-0.3s
+
+# 2. kappa-c: the runs, noise off, 20 seeds, step and tolerance, a matched gain, one step for all.
 run kappa-c run --config scenarios/kappa-c.json --out "$out/kappa-c"
+run kappa-c-no-noise run --config scenarios/kappa-c.json --no-noise --out "$out/kappa-c-no-noise"
+run kappa-c-seeds ensemble --config scenarios/kappa-c.json --seeds 20 --out "$out/kappa-c-seeds"
 run kappa-c-dt convergence --config scenarios/kappa-c.json --integrator rk4 --step 1e-3 --step 1e-4 --step 1e-5
-run kappa-c-400s run --config scenarios/kappa-c.json --tf 400 --scheme direct --scheme indirect --scheme damwooc --scheme iamwooc --out "$out/kappa-c-400s"
+run kappa-c-tol convergence --config scenarios/kappa-c.json --scheme direct --scheme indirect --scheme damwooc \
+  --scheme iamwooc --tolerance 3e-5 --tolerance 1e-6 --tolerance 1e-8
+run kappa-c-smc-dt convergence --config scenarios/kappa-c.json --scheme smc --integrator euler \
+  --step 2.5e-5 --step 1.25e-5 --step 6.25e-6
+calc kappa-c-offset -F, 'NR > 1 && $1 >= 10 { e = $6; if (min == "" || e < min) min = e; if (max == "" || e > max) max = e; s += e; n++ }
+  $1 == 10 || $1 == 20 || $1 == 30 || $1 == 40 { z = z sprintf(" ζ(%d) = %.4f", $1, $19) }
+  END { printf "e1,1 over [10, 40] s: mean %.4f, min %.4f, max %.4f rad;%s\n", s / n, min, max, z }' \
+  "$out/kappa-c-no-noise/direct.csv"
+run kappa-c-matched run --config docs/readings/kappa-c-matched.json --scheme damwooc --scheme iamwooc \
+  --out "$out/kappa-c-matched"
+run kappa-c-rk4-1e-5 run --config scenarios/kappa-c.json --integrator rk4 --dt 1e-5 --no-noise --out "$out/kappa-c-rk4-1e-5"
+run kappa-c-euler-1e-5 run --config scenarios/kappa-c.json --integrator euler --dt 1e-5 --no-noise --out "$out/kappa-c-euler-1e-5"
+run kappa-c-400s run --config scenarios/kappa-c.json --tf 400 --scheme direct --scheme indirect --scheme damwooc \
+  --scheme iamwooc --out "$out/kappa-c-400s"
+for scheme in direct indirect damwooc iamwooc; do
+  calc "kappa-c-400s-$scheme" -F, -v s="$scheme" 'NR > 1 && $19 > 4.71238898 { printf "%s: ζ first above 3π/2 at t = %s s\n", s, $1; exit }' \
+    "$out/kappa-c-400s/$scheme.csv"
+done
+"$els" figures --config scenarios/kappa-c.json --out docs/figures/kappa-c
+"$els" figures --config scenarios/kappa-c.json --tf 400 --out docs/figures/kappa-c-400s
+
+# 3. gentle-start: the runs, noise off, 20 seeds, step and tolerance, a matched gain, one step for all, 40 s.
 run gentle-start run --config scenarios/gentle-start.json --out "$out/gentle-start"
-run gentle-start-dt convergence --config scenarios/gentle-start.json --integrator rk4 --scheme direct --scheme indirect --step 1e-4 --step 1e-5 --step 1e-6
-run gentle-start-40s run --config scenarios/gentle-start.json --tf 40 --scheme direct --scheme indirect --out "$out/gentle-start-40s"
-run gentle-start-40s-rk4 run --config scenarios/gentle-start.json --tf 40 --integrator rk4 --dt 1e-4 --scheme direct --scheme indirect --out "$out/gentle-start-40s-dt1e-4"
-run gentle-start-1s-dt convergence --config scenarios/gentle-start.json --integrator rk4 --scheme direct --scheme indirect --tf 1 --step 1e-5 --step 1e-6 --step 1e-7
+run gentle-start-no-noise run --config scenarios/gentle-start.json --no-noise --out "$out/gentle-start-no-noise"
+run gentle-start-seeds ensemble --config scenarios/gentle-start.json --seeds 20 --out "$out/gentle-start-seeds"
+run gentle-start-dt convergence --config scenarios/gentle-start.json --integrator rk4 --scheme direct \
+  --scheme indirect --step 1e-4 --step 1e-5 --step 1e-6
+run gentle-start-1s-dt convergence --config scenarios/gentle-start.json --integrator rk4 --scheme direct \
+  --scheme indirect --tf 1 --step 1e-5 --step 1e-6 --step 1e-7
+run gentle-start-tol convergence --config scenarios/gentle-start.json --scheme direct --scheme indirect \
+  --scheme damwooc --scheme iamwooc --tolerance 1e-5 --tolerance 1e-6 --tolerance 1e-8
+run gentle-start-smc-dt convergence --config scenarios/gentle-start.json --scheme smc --integrator euler \
+  --step 2.5e-5 --step 1.25e-5 --step 6.25e-6
+calc gentle-start-psi-mean -F, 'NR > 1 { for (i = 0; i < 2; i++) { e = $(6 + i); psi[i] += 0.3 / (0.0484 - e * e) }; n++ }
+  END { printf "mean ψ over the direct run: %.4f, %.4f\n", psi[0] / n, psi[1] / n }' "$out/gentle-start/direct.csv"
+run gentle-start-matched run --config docs/readings/gentle-start-matched.json --scheme damwooc --scheme iamwooc \
+  --out "$out/gentle-start-matched"
+run gentle-start-matched-mean run --config docs/readings/gentle-start-matched-mean.json --scheme damwooc \
+  --scheme iamwooc --out "$out/gentle-start-matched-mean"
+run gentle-start-rk4-1e-5 run --config scenarios/gentle-start.json --integrator rk4 --dt 1e-5 --no-noise \
+  --out "$out/gentle-start-rk4-1e-5"
+run gentle-start-euler-1e-5 run --config scenarios/gentle-start.json --integrator euler --dt 1e-5 --no-noise \
+  --out "$out/gentle-start-euler-1e-5"
+run gentle-start-40s run --config scenarios/gentle-start.json --tf 40 --scheme direct --scheme indirect \
+  --out "$out/gentle-start-40s"
+run gentle-start-40s-rk4 run --config scenarios/gentle-start.json --tf 40 --integrator rk4 --dt 1e-4 \
+  --scheme direct --scheme indirect --out "$out/gentle-start-40s-dt1e-4"
+"$els" figures --config scenarios/gentle-start.json --out docs/figures/gentle-start
+
+# 4. Other readings.
 run kappa-c-erf run --config docs/readings/kappa-c-erf.json --out "$out/kappa-c-erf"
 run tight-bound run --config docs/readings/tight-bound.json --out "$out/tight-bound"
-run kappa-c-no-noise run --config scenarios/kappa-c.json --no-noise --out "$out/kappa-c-no-noise"
-
-"$els" figures --config scenarios/paper-printed.json --tf 0.3 --out-dt 1e-4 --out docs/figures/paper-printed-0.3s
-run paper-printed-0.3s run --config scenarios/paper-printed.json --tf 0.3 --out-dt 1e-4 --scheme direct --scheme indirect --out "$out/paper-printed-0.3s"
-"$els" figures --config scenarios/kappa-c.json --out docs/figures/kappa-c
-"$els" figures --config scenarios/gentle-start.json --out docs/figures/gentle-start
-"$els" figures --config scenarios/kappa-c.json --tf 400 --out docs/figures/kappa-c-400s
 echo "study outputs in $out, figures in docs/figures"

@@ -12,6 +12,7 @@
 //! boundary module `wasm`.
 
 pub mod control;
+pub mod ensemble;
 pub mod model;
 pub mod plot;
 pub mod report;

@@ -9,7 +9,7 @@ use crate::sim::{Metrics, Run, Stats};
 /// One scheme's entry of metrics.json.
 #[derive(Clone, Debug, Serialize)]
 pub struct Summary<'a> {
-    /// `ok`, `barrier` or `diverged`.
+    /// `ok`, `barrier`, `diverged` or `step_budget`.
     pub status: &'static str,
     /// The status in words.
     pub message: String,
@@ -28,16 +28,14 @@ pub struct Summary<'a> {
 
 impl<'a> Summary<'a> {
     pub fn of(run: &'a Run) -> Self {
-        use crate::sim::Status;
-        let (stop_t, stop_joint) = match run.status {
-            Status::Ok => (None, None),
-            Status::Barrier { t, joint } => (Some(t), Some(joint)),
-            Status::Diverged { t } => (Some(t), None),
+        let stop_joint = match run.status {
+            crate::sim::Status::Barrier { joint, .. } => Some(joint),
+            _ => None,
         };
         Self {
             status: run.status.name(),
             message: run.status.describe(),
-            stop_t,
+            stop_t: run.status.stop_time(),
             stop_joint,
             t_end: run.t_end(),
             metrics: &run.metrics,

@@ -168,6 +168,40 @@ fn paper_printed_initial_terms_are_as_the_spec_reports() {
 }
 
 #[test]
+fn the_initial_terms_the_study_quotes() {
+    use els_playground::sim::initial_evaluation;
+    let close = |a: f64, b: f64| (a - b).abs() < 5e-5;
+    let printed = preset("paper-printed");
+    // Without the barrier, χ(0) = e2(0) + δ e1(0) with e2(0) = -ω = -0.1571.
+    for scheme in [Scheme::Damwooc, Scheme::Iamwooc] {
+        let (s, _) = initial_evaluation(&printed, scheme).unwrap();
+        assert!(close(s.e2[0], -0.05 * std::f64::consts::PI));
+        assert!(
+            close(s.command.chi[0], -0.0971) && close(s.command.chi[1], 0.03),
+            "{:?}",
+            s.command.chi
+        );
+    }
+    // The gain the barrier puts on e1 at t = 0, ψ_i = δ_i / (κ_i² - e1,i²).
+    let psi = |scenario: &Scenario| {
+        let (s, _) = initial_evaluation(scenario, Scheme::Direct).unwrap();
+        [0, 1].map(|i| (s.command.chi[i] - s.e2[i]) / s.e1[i])
+    };
+    let p = psi(&printed);
+    assert!(close(p[0], 35.7143) && close(p[1], 7.8125), "{p:?}");
+    let g = psi(&preset("gentle-start"));
+    assert!(close(g[0], 6.5359) && close(g[1], 6.2794), "{g:?}");
+    let k = psi(&preset("kappa-c"));
+    assert!(close(k[0], 0.2071) && close(k[1], 0.2029), "{k:?}");
+    // ζ̇(0) and dΘ̂/dt(0) of the printed direct law.
+    let (_, dx) = initial_evaluation(&printed, Scheme::Direct).unwrap();
+    assert!(
+        (dx[4] - 790.583).abs() < 1e-3 && (dx[5] / 3.9029e5 - 1.0).abs() < 1e-4,
+        "{dx:?}"
+    );
+}
+
+#[test]
 fn a_bound_tight_enough_for_the_unconstrained_variants_to_break() {
     // κ_c = 1.03 with the printed κ_d = 1 (κ = 0.03) and a small initial error.
     let s = Scenario::from_json(r#"{"task": {"kappa_c": [1.03, 1.03], "q0": [0.005, 1.005]}}"#).unwrap();
@@ -306,7 +340,7 @@ fn ros2_stops_early_on_paper_printed_too() {
     s.sim.dt = 1e-3;
     let r = run(&s, Scheme::Direct);
     let t = match r.status {
-        Status::Barrier { t, .. } | Status::Diverged { t } => t,
+        Status::Barrier { t, .. } | Status::Diverged { t } | Status::StepBudget { t } => t,
         Status::Ok => panic!("ran to the end"),
     };
     assert!(t < 0.5, "stopped at {t}");
@@ -362,4 +396,41 @@ fn a_run_reads_exactly_the_groups_its_scheme_lists() {
             assert_eq!(same, !scheme.inputs().contains(&group), "{scheme}, {group}");
         }
     }
+}
+
+#[test]
+fn a_torque_that_overflows_at_a_first_stage_stops_the_run_on_its_last_state() {
+    // N(ζ) = exp(ζ²) cos(πζ/2) at ζ(0) = 26.6 is about -1.1e307; times η = 16 the
+    // torque overflows while the state is finite. The run stops at once, diverged,
+    // and its trace still holds that state, with the torque that stopped it.
+    let s = Scenario::from_json(
+        r#"{"task": {"kappa_d": [0, 0]}, "nussbaum": {"function": "exp_cos", "zeta0": 26.6}, "sim": {"t_f": 1}}"#,
+    )
+    .unwrap();
+    let r = run(&s, Scheme::Damwooc);
+    assert_eq!(r.status, Status::Diverged { t: 0.0 });
+    assert_eq!(r.trace.len(), 1, "the state it stopped on is recorded");
+    assert_eq!((r.trace.q[0][0], r.trace.q[1][0]), (0.2, 1.1));
+    assert_eq!(r.trace.zeta[0], 26.6);
+    assert!(r.trace.n_zeta[0].is_finite() && r.trace.tau_c[0][0].is_infinite());
+    // The metrics take in samples with a finite torque only.
+    assert!(r.metrics.iae.iter().chain(&r.metrics.miac).all(|v| v.is_finite()));
+}
+
+#[test]
+fn an_exhausted_step_budget_is_its_own_stop_reason_and_ends_on_a_finite_state() {
+    // ROS2 at a tolerance of 1e-12 cannot follow kappa-c's loop within 20,000
+    // attempts per 1-ms segment: the state is finite, the budget is not.
+    let mut s = preset("kappa-c");
+    s.sim.t_f = 1.0;
+    s.sim.rtol = 1e-12;
+    s.sim.atol = 1e-12;
+    let r = run(&s, Scheme::Direct);
+    let Status::StepBudget { t } = r.status else {
+        panic!("{:?}", r.status)
+    };
+    assert!(t > 0.0 && t < 0.01, "stopped at {t}");
+    assert_eq!(r.status.name(), "step_budget");
+    assert!(finite(&r));
+    assert_eq!(r.t_end(), t, "the trace ends on the state the budget ran out at");
 }

@@ -226,3 +226,85 @@ fn figures_writes_six_svgs() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn initial_prints_each_law_at_t_zero() {
+    let out = els(&["initial", "--config", "scenarios/paper-printed.json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let table = String::from_utf8(out.stdout).unwrap();
+    let row = |label: &str| {
+        table
+            .lines()
+            .find(|l| l.starts_with(label))
+            .unwrap_or_else(|| panic!("no row {label}:\n{table}"))
+            .to_string()
+    };
+    // χ(0) of the direct law and of DAMWOOC, e2(0) = -ω included.
+    let chi = row("χ (S for SMC)");
+    assert!(
+        chi.contains("6.9858, 0.7813") && chi.contains("-0.0971, 0.0300"),
+        "{chi}"
+    );
+    assert!(row("(χ - e2)/e1").contains("35.7143, 7.8125"));
+    assert!(row("dζ/dt").contains("790.5830"));
+}
+
+#[test]
+fn ensemble_writes_one_line_per_run_and_a_summary() {
+    let dir = temp_dir("ensemble");
+    let out = els(&[
+        "ensemble",
+        "--config",
+        "scenarios/kappa-c.json",
+        "--tf",
+        "0.5",
+        "--seeds",
+        "4",
+        "--first-seed",
+        "3",
+        "--scheme",
+        "direct",
+        "--scheme",
+        "smc",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let runs = std::fs::read_to_string(dir.join("runs.csv")).unwrap();
+    let lines: Vec<&str> = runs.lines().collect();
+    assert!(lines[0].starts_with("scheme,seed,status,stop_t,t_end,iae1,iae2,miac1,miac2"));
+    assert_eq!(lines.len(), 1 + 8, "two schemes × four seeds");
+    assert!(lines[1].starts_with("direct,3,ok,,0.5,"), "{}", lines[1]);
+    assert!(lines[8].starts_with("smc,6,ok,"), "{}", lines[8]);
+    // A member is the single run of the same scenario with that seed, to the bit.
+    let single = temp_dir("ensemble-single");
+    let one = els(&[
+        "run",
+        "--config",
+        "scenarios/kappa-c.json",
+        "--tf",
+        "0.5",
+        "--seed",
+        "5",
+        "--scheme",
+        "direct",
+        "--out",
+        single.to_str().unwrap(),
+    ]);
+    assert!(one.status.success());
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(single.join("metrics.json")).unwrap()).unwrap();
+    let iae1 = metrics["direct"]["iae"][0].as_f64().unwrap();
+    let member: Vec<&str> = lines[3].split(',').collect();
+    assert_eq!(member[1], "5");
+    assert_eq!(member[5].parse::<f64>().unwrap(), iae1);
+    let summary = std::fs::read_to_string(dir.join("summary.txt")).unwrap();
+    assert!(
+        summary.contains("direct: 4 runs (seeds 3-6), 4 ran to the horizon"),
+        "{summary}"
+    );
+    assert!(summary.contains("iae1") && summary.contains("median"));
+    let bad = els(&["ensemble", "--seeds", "0", "--out", dir.to_str().unwrap()]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--seeds 0: must be between 1 and 100000"));
+}

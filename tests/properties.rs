@@ -125,9 +125,32 @@ fn valid_scenario() -> impl Strategy<Value = Value> {
 fn finite_or_stopped(scenario: &Scenario, scheme: Scheme) -> Result<(), TestCaseError> {
     match simulate(scenario, scheme) {
         Ok(run) => {
+            // A run that diverged ends on the last state reached, whose torque or
+            // scheme terms may be the non-finite values that stopped it; every other
+            // value, and every state, is finite.
+            let diverged = matches!(run.status, Status::Diverged { .. });
+            let rows = run.trace.len();
             for (name, column) in run.trace.columns() {
+                let state = matches!(
+                    name,
+                    "t" | "q1"
+                        | "q2"
+                        | "qd1"
+                        | "qd2"
+                        | "e1_1"
+                        | "e1_2"
+                        | "e2_1"
+                        | "e2_2"
+                        | "theta_hat"
+                        | "zeta"
+                );
+                let checked = if diverged && !state {
+                    rows.saturating_sub(1)
+                } else {
+                    rows
+                };
                 prop_assert!(
-                    column.iter().all(|v| v.is_finite()),
+                    column.iter().take(checked).all(|v| v.is_finite()),
                     "{scheme}: non-finite {name}"
                 );
             }
@@ -140,7 +163,7 @@ fn finite_or_stopped(scenario: &Scenario, scheme: Scheme) -> Result<(), TestCase
                 .all(|v| v.is_finite()));
             match run.status {
                 Status::Ok => prop_assert!((run.t_end() - scenario.sim.t_f).abs() < 1e-9),
-                Status::Barrier { t, .. } | Status::Diverged { t } => {
+                Status::Barrier { t, .. } | Status::Diverged { t } | Status::StepBudget { t } => {
                     prop_assert!((0.0..scenario.sim.t_f).contains(&t))
                 }
             }

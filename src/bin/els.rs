@@ -7,6 +7,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use clap::{Args, Parser, Subcommand};
+use els_playground::ensemble::RunLine;
 use els_playground::{plot, report, simulate, Run, Scenario, Scheme};
 
 #[derive(Parser)]
@@ -49,8 +50,36 @@ enum Command {
         #[arg(long = "scheme", value_name = "NAME")]
         schemes: Vec<String>,
         /// Step sizes to compare (repeatable), coarsest first [default: 1e-3 1e-4 1e-5].
-        #[arg(long = "step", value_name = "S")]
+        #[arg(long = "step", value_name = "S", conflicts_with = "tols")]
         steps: Vec<f64>,
+        /// Tolerances of the adaptive integrator to compare instead (repeatable), loosest first.
+        #[arg(long = "tolerance", value_name = "TOL")]
+        tols: Vec<f64>,
+    },
+    /// Print every term of each scheme's law at t = 0, as its first evaluation sees them.
+    Initial {
+        #[command(flatten)]
+        setup: Setup,
+        /// Scheme to show (repeatable) [default: all].
+        #[arg(long = "scheme", value_name = "NAME")]
+        schemes: Vec<String>,
+    },
+    /// Run every scheme over many noise seeds; write runs.csv and summary.txt.
+    Ensemble {
+        #[command(flatten)]
+        setup: Setup,
+        /// Scheme to run (repeatable) [default: all].
+        #[arg(long = "scheme", value_name = "NAME")]
+        schemes: Vec<String>,
+        /// Number of noise seeds.
+        #[arg(long, value_name = "N")]
+        seeds: u64,
+        /// First seed; the ensemble takes seeds first..first+N [default: 1].
+        #[arg(long, value_name = "N", default_value_t = 1)]
+        first_seed: u64,
+        /// Output folder.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
     },
     /// Print the full default scenario as JSON (the shape a config file takes).
     Scenario,
@@ -141,6 +170,23 @@ fn run_all(scenario: &Scenario, schemes: &[Scheme]) -> Result<Vec<Run>, String> 
     })
 }
 
+/// Every scheme over the seeds `first..first + n`, on every core; lines come back
+/// scheme by scheme, seeds in order.
+fn ensemble(scenario: &Scenario, schemes: &[Scheme], first: u64, n: u64) -> Result<Vec<RunLine>, String> {
+    use rayon::prelude::*;
+    let members = els_playground::ensemble::seed_members(scenario, first, n);
+    let jobs: Vec<(Scheme, &Scenario)> = schemes
+        .iter()
+        .flat_map(|&k| members.iter().map(move |m| (k, m)))
+        .collect();
+    jobs.par_iter()
+        .map(|&(scheme, member)| {
+            let run = simulate(member, scheme).map_err(|e| e.to_string())?;
+            Ok(RunLine::of(&run, member.disturbance.seed))
+        })
+        .collect()
+}
+
 fn parse_schemes(names: &[String]) -> Result<Vec<Scheme>, String> {
     if names.is_empty() {
         return Ok(Scheme::ALL.to_vec());
@@ -155,19 +201,49 @@ fn parse_schemes(names: &[String]) -> Result<Vec<Scheme>, String> {
         .collect()
 }
 
-/// One line per scheme and step: status, IAE and MIAC of both joints, and the
-/// largest relative change of those four against the next finer step.
-fn convergence_table(scenario: &Scenario, schemes: &[Scheme], steps: &[f64]) -> Result<String, String> {
+/// One setting a convergence table compares: a step or a tolerance.
+#[derive(Clone, Copy)]
+enum Setting {
+    Step(f64),
+    Tol(f64),
+}
+
+impl Setting {
+    fn apply(self, s: &mut Scenario) {
+        match self {
+            Setting::Step(dt) => s.sim.dt = dt,
+            Setting::Tol(tol) => {
+                s.sim.rtol = tol;
+                s.sim.atol = tol;
+            }
+        }
+    }
+
+    fn label(self) -> String {
+        match self {
+            Setting::Step(dt) => format!("dt {dt:.0e}"),
+            Setting::Tol(tol) => format!("tol {tol:.0e}"),
+        }
+    }
+}
+
+/// One line per scheme and setting: status, IAE and MIAC of both joints, and the
+/// largest relative change of those four against the next finer setting.
+fn convergence_table(
+    scenario: &Scenario,
+    schemes: &[Scheme],
+    settings: &[Setting],
+) -> Result<String, String> {
     let mut rows = Vec::new();
-    for &dt in steps {
+    for &setting in settings {
         let mut s = scenario.clone();
-        s.sim.dt = dt;
-        s.validate().map_err(|e| format!("--step {dt}: {e}"))?;
+        setting.apply(&mut s);
+        s.validate().map_err(|e| format!("{}: {e}", setting.label()))?;
         rows.push(run_all(&s, schemes)?);
     }
     let mut out = format!(
-        "{:<9} {:>8} {:<28} {:>11} {:>11} {:>11} {:>11} {:>12}\n",
-        "scheme", "dt", "status", "IAE1", "IAE2", "MIAC1", "MIAC2", "max Δ finer"
+        "{:<9} {:>9} {:<26} {:>11} {:>11} {:>11} {:>11} {:>12}\n",
+        "scheme", "setting", "status", "IAE1", "IAE2", "MIAC1", "MIAC2", "max Δ finer"
     );
     for (k, scheme) in schemes.iter().enumerate() {
         for (r, runs) in rows.iter().enumerate() {
@@ -184,14 +260,16 @@ fn convergence_table(scenario: &Scenario, schemes: &[Scheme], steps: &[f64]) -> 
                     .fold(0.0, f64::max)
             });
             let status = match run.status {
-                els_playground::Status::Ok => "ok".to_string(),
                 els_playground::Status::Barrier { t, joint } => format!("barrier t={t:.4} joint {joint}"),
-                els_playground::Status::Diverged { t } => format!("diverged t={t:.4}"),
+                other => match other.stop_time() {
+                    Some(t) => format!("{} t={t:.4}", other.name()),
+                    None => other.name().to_string(),
+                },
             };
             out.push_str(&format!(
-                "{:<9} {:>8.0e} {:<28} {:>11.5} {:>11.5} {:>11.5} {:>11.5} {:>12}\n",
+                "{:<9} {:>9} {:<26} {:>11.5} {:>11.5} {:>11.5} {:>11.5} {:>12}\n",
                 scheme.name(),
-                steps[r],
+                settings[r].label(),
                 status,
                 values[0],
                 values[1],
@@ -200,6 +278,100 @@ fn convergence_table(scenario: &Scenario, schemes: &[Scheme], steps: &[f64]) -> 
                 change.map_or("-".to_string(), |c| format!("{:.3} %", 100.0 * c))
             ));
         }
+    }
+    Ok(out)
+}
+
+/// Columns a text takes in a terminal: combining marks (the dot of q̇, the hat of
+/// Θ̂) take none.
+fn shown_width(text: &str) -> usize {
+    text.chars()
+        .filter(|c| !('\u{300}'..='\u{36f}').contains(c))
+        .count()
+}
+
+/// Every term of each scheme's law at t = 0: one column per scheme.
+fn initial_table(scenario: &Scenario, schemes: &[Scheme]) -> Result<String, String> {
+    let pair = |v: [f64; 2]| format!("{:.4}, {:.4}", v[0], v[1]);
+    let mut columns = Vec::new();
+    for &scheme in schemes {
+        let (sample, dx) =
+            els_playground::sim::initial_evaluation(scenario, scheme).map_err(|e| e.to_string())?;
+        let c = &sample.command;
+        let (e1, e2, chi) = (sample.e1, sample.e2, c.chi);
+        // (χ - e2)/e1 per joint: ψ(e1) for the constrained laws, δ without, λ|e1|^(γ-1) for SMC.
+        let gain = [0, 1].map(|i| {
+            if e1[i] == 0.0 {
+                f64::NAN
+            } else {
+                (chi[i] - e2[i]) / e1[i]
+            }
+        });
+        let chi2 = chi.norm_squared();
+        let mut cells = vec![
+            pair([e1[0], e1[1]]),
+            pair([e2[0], e2[1]]),
+            pair(gain),
+            pair([chi[0], chi[1]]),
+            format!("{:.4}", chi2),
+            pair([c.tau_c[0], c.tau_c[1]]),
+            pair([sample.tau[0], sample.tau[1]]),
+        ];
+        match c.nussbaum {
+            Some(n) => cells.extend([
+                format!("{:.4}", n.varsigma),
+                format!("{:.4}", n.eta),
+                format!("{:.4}", n.zeta),
+                format!("{:.4}", n.n_zeta),
+                format!("{:.4}", dx[4]),
+                format!("{:.4}", dx[5]),
+            ]),
+            None => {
+                let weights = dx[4..].iter().map(|w| w * w).sum::<f64>().sqrt();
+                cells.extend([
+                    "-".into(),
+                    "-".into(),
+                    "-".into(),
+                    "-".into(),
+                    "-".into(),
+                    format!("‖dŴ/dt‖ {weights:.4}"),
+                ]);
+            }
+        }
+        columns.push((scheme, cells));
+    }
+    let labels = [
+        "e1 = q - q_d [rad]",
+        "e2 = q̇ - q̇_d [rad/s]",
+        "(χ - e2)/e1: ψ, δ or λ|e1|^(γ-1)",
+        "χ (S for SMC)",
+        "χᵀχ",
+        "τ_c [N·m]",
+        "τ applied [N·m]",
+        "ς",
+        "η = k + Θ̂ς²",
+        "ζ",
+        "N(ζ)",
+        "dζ/dt = χᵀχ η [1/s]",
+        "dΘ̂/dt = ρ χᵀχ ς² - σΘ̂ [1/s]",
+    ];
+    let pad = |text: &str, w: usize| format!("{text}{}", " ".repeat(w.saturating_sub(shown_width(text))));
+    let width = labels.iter().map(|l| shown_width(l)).max().unwrap_or(0);
+    let widths: Vec<usize> = columns
+        .iter()
+        .map(|(_, cells)| cells.iter().map(|c| shown_width(c)).max().unwrap_or(0).max(8))
+        .collect();
+    let mut out = pad("t = 0", width);
+    for ((scheme, _), w) in columns.iter().zip(&widths) {
+        out.push_str(&format!(" | {}", pad(scheme.name(), *w)));
+    }
+    out.push('\n');
+    for (row, label) in labels.iter().enumerate() {
+        out.push_str(&pad(label, width));
+        for ((_, cells), w) in columns.iter().zip(&widths) {
+            out.push_str(&format!(" | {}", pad(&cells[row], *w)));
+        }
+        out.push('\n');
     }
     Ok(out)
 }
@@ -240,15 +412,52 @@ fn execute(command: Command) -> Result<(), String> {
             setup,
             schemes,
             steps,
+            tols,
         } => {
             let scenario = setup.scenario()?;
             let schemes = parse_schemes(&schemes)?;
-            let steps = if steps.is_empty() {
-                vec![1e-3, 1e-4, 1e-5]
+            let settings: Vec<Setting> = if !tols.is_empty() {
+                tols.into_iter().map(Setting::Tol).collect()
+            } else if steps.is_empty() {
+                vec![Setting::Step(1e-3), Setting::Step(1e-4), Setting::Step(1e-5)]
             } else {
-                steps
+                steps.into_iter().map(Setting::Step).collect()
             };
-            print!("{}", convergence_table(&scenario, &schemes, &steps)?);
+            print!("{}", convergence_table(&scenario, &schemes, &settings)?);
+        }
+        Command::Initial { setup, schemes } => {
+            let scenario = setup.scenario()?;
+            print!("{}", initial_table(&scenario, &parse_schemes(&schemes)?)?);
+        }
+        Command::Ensemble {
+            setup,
+            schemes,
+            seeds,
+            first_seed,
+            out,
+        } => {
+            if !(1..=100_000).contains(&seeds) {
+                return Err(format!("--seeds {seeds}: must be between 1 and 100000"));
+            }
+            let scenario = setup.scenario()?;
+            let schemes = parse_schemes(&schemes)?;
+            std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+            let start = Instant::now();
+            let lines = ensemble(&scenario, &schemes, first_seed, seeds)?;
+            write(&out.join("runs.csv"), &els_playground::ensemble::runs_csv(&lines))?;
+            let summary = els_playground::ensemble::summary(&lines);
+            write(&out.join("summary.txt"), &summary)?;
+            if !scenario.title.is_empty() {
+                println!("{}", scenario.title);
+            }
+            print!("{summary}");
+            println!(
+                "simulated {} runs in {:.1} s wall time on {} threads; wrote {}",
+                lines.len(),
+                start.elapsed().as_secs_f64(),
+                rayon::current_num_threads(),
+                out.display()
+            );
         }
         Command::Figures { setup, out } => {
             let scenario = setup.scenario()?;

@@ -8,8 +8,12 @@
 pub enum Breach {
     /// |e1,i| reached the error bound κ_i of a constrained scheme (0-based joint).
     Barrier { joint: usize },
-    /// A state or derivative turned NaN or infinite.
+    /// A state, a derivative or the control torque turned NaN or infinite.
     NonFinite,
+    /// Not a property of the state: an adaptive integrator ran out of its step
+    /// budget (steps below its smallest, or too many attempts) while the state
+    /// stayed finite and inside its domain.
+    StepBudget,
 }
 
 /// An ODE x' = f(t, x) whose domain may be bounded.

@@ -41,6 +41,18 @@ pub struct Sample {
     pub command: Command,
 }
 
+impl Sample {
+    /// Whether every value of the sample is finite (the torque and the scheme's
+    /// terms included): what the metrics take in.
+    pub fn is_finite(&self) -> bool {
+        let n = self.command.nussbaum.unwrap_or_default();
+        all_finite(self.tau.as_slice())
+            && all_finite(self.command.tau_c.as_slice())
+            && all_finite(self.command.chi.as_slice())
+            && all_finite(&[self.command.estimate, n.zeta, n.n_zeta, n.eta, n.varsigma])
+    }
+}
+
 /// Plant, actuator, disturbance and one controller, closed into x' = f(t, x).
 pub struct ClosedLoop {
     plant: TwoLinkArm,
@@ -119,14 +131,12 @@ impl ClosedLoop {
     }
 }
 
-impl System for ClosedLoop {
-    type Sample = Sample;
-
-    fn dim(&self) -> usize {
-        PLANT_STATES + self.controller.state_len()
-    }
-
-    fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<Sample, Breach> {
+impl ClosedLoop {
+    /// The sample at (t, x) with f(t, x) written into `dx`, or the breach when the
+    /// state itself is outside the domain. Values computed from an admissible state
+    /// (the torque, the derivative) are returned as they are, finite or not; a
+    /// singular M leaves NaN in the accelerations.
+    fn evaluate(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<Sample, Breach> {
         let (terms, e1, e2) = self.errors(t, x)?;
         let q = JointVector::new(x[0], x[1]);
         let dq = JointVector::new(x[2], x[3]);
@@ -139,12 +149,9 @@ impl System for ClosedLoop {
         let ddq = self
             .plant
             .acceleration(&q, &dq, &(tau + taud))
-            .ok_or(Breach::NonFinite)?;
+            .unwrap_or(JointVector::repeat(f64::NAN));
         dx[..2].copy_from_slice(dq.as_slice());
         dx[2..4].copy_from_slice(ddq.as_slice());
-        if !all_finite(dx) || !all_finite(command.tau_c.as_slice()) {
-            return Err(Breach::NonFinite);
-        }
         Ok(Sample {
             t,
             q,
@@ -155,6 +162,30 @@ impl System for ClosedLoop {
             taud,
             command,
         })
+    }
+
+    /// The sample at an admissible state whose evaluation stopped the run (a
+    /// non-finite torque or derivative, or an exhausted step budget), so that the
+    /// trace ends on the last state reached; None when the state is not admissible.
+    fn observe(&mut self, t: f64, x: &[f64]) -> Option<Sample> {
+        let mut scratch = vec![0.0; self.dim()];
+        self.evaluate(t, x, &mut scratch).ok()
+    }
+}
+
+impl System for ClosedLoop {
+    type Sample = Sample;
+
+    fn dim(&self) -> usize {
+        PLANT_STATES + self.controller.state_len()
+    }
+
+    fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<Sample, Breach> {
+        let sample = self.evaluate(t, x, dx)?;
+        if !all_finite(dx) || !all_finite(sample.command.tau_c.as_slice()) {
+            return Err(Breach::NonFinite);
+        }
+        Ok(sample)
     }
 
     fn admissible(&self, t: f64, x: &[f64]) -> Result<(), Breach> {
@@ -182,19 +213,33 @@ pub enum Status {
     /// |e1,joint| of a constrained scheme reached κ during the step that began at `t`
     /// (joint counted from 1).
     Barrier { t: f64, joint: usize },
-    /// The state turned non-finite during the step that began at `t`, or an adaptive
-    /// integrator could not meet its tolerance there within its step budget (steps
-    /// above 1e-10 s, at most 20,000 attempts per grid segment).
+    /// A quantity turned non-finite in the step that began at `t`: the state, its
+    /// derivative or the control torque (which can overflow while the state is still
+    /// finite, e.g. exp(ζ²) near ζ ≈ 27).
     Diverged { t: f64 },
+    /// The adaptive integrator could not keep its tolerance in the step that began
+    /// at `t` within its budget (steps above 1e-10 s, at most 20,000 attempts per
+    /// grid segment and 10 million per run) while the state stayed finite.
+    StepBudget { t: f64 },
 }
 
 impl Status {
-    /// The status name written to metrics.json: `ok`, `barrier` or `diverged`.
+    /// The status name written to metrics.json: `ok`, `barrier`, `diverged` or
+    /// `step_budget`.
     pub fn name(&self) -> &'static str {
         match self {
             Status::Ok => "ok",
             Status::Barrier { .. } => "barrier",
             Status::Diverged { .. } => "diverged",
+            Status::StepBudget { .. } => "step_budget",
+        }
+    }
+
+    /// The start time of the step that stopped the run; None when it ran to t_f.
+    pub fn stop_time(&self) -> Option<f64> {
+        match *self {
+            Status::Ok => None,
+            Status::Barrier { t, .. } | Status::Diverged { t } | Status::StepBudget { t } => Some(t),
         }
     }
 
@@ -206,7 +251,10 @@ impl Status {
                 format!("stopped at t = {t:.4} s: joint {joint} reached the error bound κ")
             }
             Status::Diverged { t } => {
-                format!("stopped at t = {t:.4} s: the state diverged (non-finite), or the adaptive integrator could not meet its tolerance within its step budget")
+                format!("stopped at t = {t:.4} s: the state, its derivative or the control torque turned non-finite")
+            }
+            Status::StepBudget { t } => {
+                format!("stopped at t = {t:.4} s: the adaptive integrator could not keep its tolerance within its step budget (the state was still finite)")
             }
         }
     }
@@ -247,6 +295,24 @@ impl Run {
 /// Simulates `scheme` on `scenario`: a pure function of its arguments.
 pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Result<Run, ScenarioError> {
     simulate_with(scenario, scheme, &mut |_| {})
+}
+
+/// The closed loop evaluated at its initial state, as the run's first stage sees
+/// it: the sample and the derivative of the whole state (the plant's q̇ and q̈, then
+/// the scheme's own states: ζ̇ and dΘ̂/dt, or dŴ/dt).
+pub fn initial_evaluation(scenario: &Scenario, scheme: Scheme) -> Result<(Sample, Vec<f64>), ScenarioError> {
+    scenario.validate()?;
+    let mut sys = ClosedLoop::new(scenario, scheme.controller(scenario)?);
+    let x = sys.initial_state(scenario);
+    let mut dx = vec![0.0; sys.dim()];
+    let sample = sys
+        .evaluate(0.0, &x, &mut dx)
+        .map_err(|_| ScenarioError::Invalid {
+            field: "task.q0".into(),
+            value: format!("{:?}", scenario.task.q0),
+            allowed: "must give a finite initial state inside the error bound".into(),
+        })?;
+    Ok((sample, dx))
 }
 
 /// Forward-Euler steps per grid segment for a discontinuous law under
@@ -338,6 +404,22 @@ pub fn simulate_with(
             }
         }
     }
+    // A stop in the first stage of a step leaves the state it started from
+    // unrecorded: the trace still ends on it, with the values that stopped the run.
+    if let Some(t_stop) = status.stop_time() {
+        if last.is_none_or(|(s, _)| s.t < t_stop) {
+            if let Some(sample) = sys.observe(t_stop, &x) {
+                if let Some((previous, false)) = last {
+                    trace.push(&previous);
+                }
+                if sample.is_finite() {
+                    acc.add(&sample);
+                }
+                trace.push(&sample);
+                last = Some((sample, true));
+            }
+        }
+    }
     if let Some((sample, false)) = last {
         trace.push(&sample);
     }
@@ -365,5 +447,6 @@ fn stop(t: f64, breach: Breach) -> Status {
     match breach {
         Breach::Barrier { joint } => Status::Barrier { t, joint: joint + 1 },
         Breach::NonFinite => Status::Diverged { t },
+        Breach::StepBudget => Status::StepBudget { t },
     }
 }

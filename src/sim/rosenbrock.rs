@@ -216,7 +216,7 @@ where
             work.rhs_evals += 1;
             self.attempts += 1;
             if self.attempts > MAX_RUN_ATTEMPTS {
-                return Err((t, Breach::NonFinite));
+                return Err((t, Breach::StepBudget));
             }
             match self.attempt(sys, t, h, x) {
                 Ok(norm) if norm <= 1.0 => {
@@ -235,7 +235,7 @@ where
                     }
                     t += h;
                     if work.steps > MAX_ATTEMPTS {
-                        return Err((t, Breach::NonFinite));
+                        return Err((t, Breach::StepBudget));
                     }
                     sys.accept(t);
                     work.rhs_evals += 1;
@@ -256,7 +256,9 @@ where
                         self.age = JACOBIAN_AGE;
                     }
                     if self.h < H_MIN || work.steps + work.rejected > MAX_ATTEMPTS {
-                        return Err((t, outcome.err().unwrap_or(Breach::NonFinite)));
+                        // The last attempt's own breach if it had one; a tolerance
+                        // still missed at the smallest step is the budget's.
+                        return Err((t, outcome.err().unwrap_or(Breach::StepBudget)));
                     }
                 }
             }

@@ -1,0 +1,217 @@
+//! Many runs of one scenario: the members of a seed ensemble, one result line per
+//! run, and per-scheme summaries (median and range of every metric). A run stays
+//! a pure function of its scenario; an ensemble is a list of scenarios plus this
+//! reducer, whose memory is one line per run. The native CLI maps the members over
+//! every core.
+
+use std::fmt::Write;
+
+use crate::scenario::Scenario;
+use crate::scheme::Scheme;
+use crate::sim::{Metrics, Run, Status};
+
+/// The members of a seed ensemble: `base` with the noise seeds `first..first + n`.
+pub fn seed_members(base: &Scenario, first: u64, n: u64) -> Vec<Scenario> {
+    (first..first.saturating_add(n))
+        .map(|seed| {
+            let mut s = base.clone();
+            s.disturbance.seed = seed;
+            s
+        })
+        .collect()
+}
+
+/// What an ensemble keeps of one run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunLine {
+    pub scheme: Scheme,
+    pub seed: u64,
+    pub status: Status,
+    pub t_end: f64,
+    pub metrics: Metrics,
+}
+
+impl RunLine {
+    pub fn of(run: &Run, seed: u64) -> Self {
+        Self {
+            scheme: run.scheme,
+            seed,
+            status: run.status,
+            t_end: run.t_end(),
+            metrics: run.metrics.clone(),
+        }
+    }
+}
+
+/// Reads one number of a run line, if the run has it.
+type Getter = Box<dyn Fn(&RunLine) -> Option<f64>>;
+
+/// A per-run number the summary reports, with its CSV column name.
+struct Column {
+    name: String,
+    get: Getter,
+}
+
+fn columns() -> Vec<Column> {
+    let mut out: Vec<Column> = vec![
+        Column {
+            name: "stop_t".into(),
+            get: Box::new(|l| l.status.stop_time()),
+        },
+        Column {
+            name: "t_end".into(),
+            get: Box::new(|l| Some(l.t_end)),
+        },
+    ];
+    type PerJoint = fn(&Metrics) -> &[f64; 2];
+    let per_joint: [(&str, PerJoint); 6] = [
+        ("iae", |m| &m.iae),
+        ("miac", |m| &m.miac),
+        ("max_abs_e", |m| &m.max_abs_e),
+        ("margin", |m| &m.margin),
+        ("chattering", |m| &m.chattering),
+        ("saturation", |m| &m.saturation_fraction),
+    ];
+    for (name, get) in per_joint {
+        for i in 0..2 {
+            out.push(Column {
+                name: format!("{name}{}", i + 1),
+                get: Box::new(move |l| Some(get(&l.metrics)[i])),
+            });
+        }
+    }
+    out.push(Column {
+        name: "theta_hat_final".into(),
+        get: Box::new(|l| l.metrics.theta_hat_final.or(l.metrics.weight_norm_final)),
+    });
+    out.push(Column {
+        name: "zeta_final".into(),
+        get: Box::new(|l| l.metrics.zeta_final),
+    });
+    out
+}
+
+/// runs.csv: one line per run, in the order given.
+pub fn runs_csv(lines: &[RunLine]) -> String {
+    let cols = columns();
+    let mut out = String::from("scheme,seed,status");
+    for c in &cols {
+        out.push(',');
+        out.push_str(&c.name);
+    }
+    out.push_str(",constraint_held\n");
+    for l in lines {
+        let _ = write!(out, "{},{},{}", l.scheme.name(), l.seed, l.status.name());
+        for c in &cols {
+            out.push(',');
+            if let Some(v) = (c.get)(l) {
+                let _ = write!(out, "{v}");
+            }
+        }
+        let _ = writeln!(out, ",{}", l.metrics.constraint_held);
+    }
+    out
+}
+
+/// Median, smallest and largest of a set of numbers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spread {
+    pub median: f64,
+    pub min: f64,
+    pub max: f64,
+    pub count: usize,
+}
+
+impl Spread {
+    /// The spread of `values`; None when there are none. The median of an even
+    /// count is the mean of the two middle values.
+    pub fn of(values: &[f64]) -> Option<Spread> {
+        let mut v = values.to_vec();
+        v.sort_by(f64::total_cmp);
+        let n = v.len();
+        if n == 0 {
+            return None;
+        }
+        let median = if n % 2 == 1 {
+            v[n / 2]
+        } else {
+            0.5 * (v[n / 2 - 1] + v[n / 2])
+        };
+        Some(Spread {
+            median,
+            min: v[0],
+            max: v[n - 1],
+            count: n,
+        })
+    }
+}
+
+fn number(v: f64) -> String {
+    if v == 0.0 {
+        "0".into()
+    } else if v.abs() >= 1e4 || v.abs() < 1e-3 {
+        format!("{v:.3e}")
+    } else {
+        format!("{v:.4}")
+    }
+}
+
+/// The summary of an ensemble: per scheme, how many runs reached the horizon, and
+/// each metric's median with its range over the runs.
+pub fn summary(lines: &[RunLine]) -> String {
+    let cols = columns();
+    let mut out = String::new();
+    for scheme in Scheme::ALL {
+        let of: Vec<&RunLine> = lines.iter().filter(|l| l.scheme == scheme).collect();
+        if of.is_empty() {
+            continue;
+        }
+        let ok = of.iter().filter(|l| l.status == Status::Ok).count();
+        let seeds: Vec<u64> = of.iter().map(|l| l.seed).collect();
+        let _ = writeln!(
+            out,
+            "{}: {} runs (seeds {}-{}), {} ran to the horizon",
+            scheme.name(),
+            of.len(),
+            seeds.iter().min().unwrap_or(&0),
+            seeds.iter().max().unwrap_or(&0),
+            ok
+        );
+        let mut statuses: Vec<&str> = of.iter().map(|l| l.status.name()).collect();
+        statuses.sort_unstable();
+        statuses.dedup();
+        for name in statuses {
+            let n = of.iter().filter(|l| l.status.name() == name).count();
+            let _ = writeln!(out, "  status {name}: {n}");
+        }
+        for c in &cols {
+            let values: Vec<f64> = of.iter().filter_map(|l| (c.get)(l)).collect();
+            if let Some(s) = Spread::of(&values) {
+                let _ = writeln!(
+                    out,
+                    "  {:<16} median {:>11}  range [{}, {}]  (n = {})",
+                    c.name,
+                    number(s.median),
+                    number(s.min),
+                    number(s.max),
+                    s.count
+                );
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Spread;
+
+    #[test]
+    fn spread_takes_the_middle_of_the_sorted_values() {
+        let s = Spread::of(&[3.0, 1.0, 2.0]).unwrap();
+        assert_eq!((s.median, s.min, s.max, s.count), (2.0, 1.0, 3.0, 3));
+        let s = Spread::of(&[4.0, 1.0, 3.0, 2.0]).unwrap();
+        assert_eq!(s.median, 2.5);
+        assert!(Spread::of(&[]).is_none());
+    }
+}
