@@ -33,6 +33,12 @@ run stops-ros2-no-noise run --config scenarios/paper-printed.json --tf 1 --integ
   --scheme direct --scheme indirect --out "$out/stops-ros2-no-noise"
 # One ulp of q1(0): the last bit of rounding moves the stop.
 run stops-ulp run --config docs/readings/paper-printed-ulp.json --tf 1 --scheme direct --scheme indirect --out "$out/stops-ulp"
+run stops-ulp-q2 run --config docs/readings/paper-printed-ulp-q2.json --tf 1 --scheme direct --scheme indirect --out "$out/stops-ulp-q2"
+run stops-rk4-1e-4-seed1 run --config scenarios/paper-printed.json --tf 1 --scheme direct --scheme indirect --out "$out/stops-rk4-1e-4-seed1"
+calc stops-ulp-apart -F, 'FNR == 1 { f++ } f == 1 && FNR > 1 { q[FNR] = $2; z[FNR] = $19 }
+  f == 2 && FNR > 1 && !done && $2 != q[FNR] && ($2 - q[FNR] > 1e-15 || q[FNR] - $2 > 1e-15) {
+    printf "q1 first differs by more than 1e-15 at t = %s s (ζ = %.3g and %.3g)\n", $1, z[FNR], $19; done = 1 }' \
+  "$out/stops-rk4-1e-4-seed1/direct.csv" "$out/stops-ulp/direct.csv"
 # The first 0.3 s at a 0.1-ms output step, and what the actuator makes of τ_c there.
 run paper-printed-0.3s run --config scenarios/paper-printed.json --tf 0.3 --out-dt 1e-4 --scheme direct \
   --scheme indirect --out "$out/paper-printed-0.3s"

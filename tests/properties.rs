@@ -164,7 +164,9 @@ fn finite_or_stopped(scenario: &Scenario, scheme: Scheme) -> Result<(), TestCase
             match run.status {
                 Status::Ok => prop_assert!((run.t_end() - scenario.sim.t_f).abs() < 1e-9),
                 Status::Barrier { t, .. } | Status::Diverged { t } | Status::StepBudget { t } => {
-                    prop_assert!((0.0..scenario.sim.t_f).contains(&t))
+                    // A stop at t_f itself: the final state was reached, but its
+                    // torque or derivative was not finite.
+                    prop_assert!((0.0..=scenario.sim.t_f).contains(&t))
                 }
             }
         }

@@ -221,8 +221,8 @@ impl Setting {
 
     fn label(self) -> String {
         match self {
-            Setting::Step(dt) => format!("dt {dt:.0e}"),
-            Setting::Tol(tol) => format!("tol {tol:.0e}"),
+            Setting::Step(dt) => format!("dt {dt:e}"),
+            Setting::Tol(tol) => format!("tol {tol:e}"),
         }
     }
 }
@@ -242,7 +242,7 @@ fn convergence_table(
         rows.push(run_all(&s, schemes)?);
     }
     let mut out = format!(
-        "{:<9} {:>9} {:<26} {:>11} {:>11} {:>11} {:>11} {:>12}\n",
+        "{:<9} {:>10} {:<26} {:>11} {:>11} {:>11} {:>11} {:>12}\n",
         "scheme", "setting", "status", "IAE1", "IAE2", "MIAC1", "MIAC2", "max Δ finer"
     );
     for (k, scheme) in schemes.iter().enumerate() {
@@ -267,7 +267,7 @@ fn convergence_table(
                 },
             };
             out.push_str(&format!(
-                "{:<9} {:>9} {:<26} {:>11.5} {:>11.5} {:>11.5} {:>11.5} {:>12}\n",
+                "{:<9} {:>10} {:<26} {:>11.5} {:>11.5} {:>11.5} {:>11.5} {:>12}\n",
                 scheme.name(),
                 settings[r].label(),
                 status,

@@ -32,10 +32,12 @@ async function loadModule() {
 }
 
 const PAPER_PRINTED_NOTE =
-  'As printed, the direct and indirect schemes break down within about 0.2 s. The initial error of joint 1 ' +
-  'is 91 % of its 0.22-rad bound κ = κ_c − κ_d, so at t = 0 χ ≈ [6.99, 0.78] and ς ≈ 63: ζ grows at about ' +
-  '790 per second through the lobes of N(ζ) = ζ² cos ζ, far faster than the saturated arm can follow, the torque ' +
-  'flips between ±τ_m, Θ̂ runs away and |e1| reaches κ. That is what the equations do (model spec, section 2).';
+  'As printed, the direct and indirect schemes break down within about 0.2 s (0.03-0.22 s, depending on the step ' +
+  'and the noise seed). The initial error of joint 1 is 91 % of its 0.22-rad bound κ = κ_c − κ_d, so at t = 0 ' +
+  'χ ≈ [6.99, 0.78] and ς ≈ 63: ζ grows at about 790 per second through the lobes of N(ζ) = ζ² cos ζ, far faster ' +
+  'than the saturated arm can follow; the command grows without bound while the actuator gives ±τ_m, so the ' +
+  'effective control gain tends to zero, outside what the Nussbaum argument covers. Θ̂ runs away and |e1| reaches ' +
+  'κ. That is what the equations do (model spec, section 2).';
 
 class App {
   constructor(module) {
