@@ -1,0 +1,60 @@
+//! The project's memory of its results: a digest of every preset's trace (CSV) and
+//! metrics for every scheme, recorded when they were last checked. A refactor that
+//! moves any bit of any preset's run fails here, naming the preset and scheme; a
+//! change meant to move them updates the table with the reason in its commit.
+#![cfg(not(target_arch = "wasm32"))]
+
+use els_playground::{report, simulate, Scenario, Scheme};
+
+/// FNV-1a, 64 bits: enough to tell two texts apart, and written out here so that
+/// the digests do not depend on a hashing crate's version.
+fn digest(text: &str) -> u64 {
+    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+fn preset(name: &str) -> Scenario {
+    let path = format!("{}/scenarios/{name}.json", env!("CARGO_MANIFEST_DIR"));
+    Scenario::from_json(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// (preset, scheme, digest of the CSV trace, digest of the metrics.json entry).
+const GOLDEN: &[(&str, &str, u64, u64)] = &[
+    ("paper-printed", "direct", 0x86ba32b07b85ca6e, 0x0cd1fa4d9a5446bd),
+    (
+        "paper-printed",
+        "indirect",
+        0x96ac2883f433d512,
+        0x3e1d0d20d1591254,
+    ),
+    ("paper-printed", "smc", 0x77ada2c5e0f7fe28, 0x73c8edecb4680708),
+    ("paper-printed", "damwooc", 0x96a900d63e54ea27, 0x75d2c6e8cea13eeb),
+    ("paper-printed", "iamwooc", 0xc2b8f8bb33aeb864, 0x584c189fd4ea3a54),
+    ("kappa-c", "direct", 0xeb2ec768bb60ec5e, 0x9e02be1935d95a93),
+    ("kappa-c", "indirect", 0x6497571ee31554c8, 0x0726a48b322e26bc),
+    ("kappa-c", "smc", 0x0ecf5129ffd7b516, 0x2f98857647c0b07b),
+    ("kappa-c", "damwooc", 0x04c19a2af5ffdc22, 0x15489dd2f531f87e),
+    ("kappa-c", "iamwooc", 0x2f8fc3eb2b817e99, 0xf18c6fe91a4fad4d),
+    ("gentle-start", "direct", 0xe60c0904f08ecbcc, 0x1e782f2b4c77bf42),
+    ("gentle-start", "indirect", 0x46276623730c75b0, 0x13f5e00d5d49fc81),
+    ("gentle-start", "smc", 0xde6fa86a9010d964, 0x392f20f866d80f77),
+    ("gentle-start", "damwooc", 0x91fcccaabc48e276, 0xd1d8323bea646875),
+    ("gentle-start", "iamwooc", 0xd4fa58d14aa5871f, 0xe7390a71a5e091b0),
+];
+
+#[test]
+fn every_preset_run_is_bit_for_bit_what_it_was() {
+    let mut moved = Vec::new();
+    for &(name, scheme, csv, metrics) in GOLDEN {
+        let run = simulate(&preset(name), Scheme::from_name(scheme).unwrap()).unwrap();
+        let (c, m) = (
+            digest(&run.trace.to_csv()),
+            digest(&report::metrics_json(std::slice::from_ref(&run))),
+        );
+        if (c, m) != (csv, metrics) {
+            moved.push(format!("{name}/{scheme}: trace 0x{c:016x}, metrics 0x{m:016x}"));
+        }
+    }
+    assert!(moved.is_empty(), "runs that moved:\n{}", moved.join("\n"));
+}
