@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Reruns every command of docs/reproduction.md: the printed tables go to
 # out/study/<name>.txt (with the traces and metrics beside them), the figures to
-# docs/figures/. About ten minutes on two cores.
+# docs/figures/. About four minutes on two cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --bin els
@@ -97,6 +97,12 @@ run gentle-start-rk4-1e-5 run --config scenarios/gentle-start.json --integrator 
   --out "$out/gentle-start-rk4-1e-5"
 run gentle-start-euler-1e-5 run --config scenarios/gentle-start.json --integrator euler --dt 1e-5 --no-noise \
   --out "$out/gentle-start-euler-1e-5"
+for seed in 6 9 11 16; do
+  run "gentle-start-seed-$seed-run" run --config scenarios/gentle-start.json --seed "$seed" --scheme indirect \
+    --out "$out/gentle-start-seed-$seed"
+  calc "gentle-start-seed-$seed" -F, -v s="$seed" 'NR > 1 && $19 > 4.71238898 { printf "seed %s: ζ first above 3π/2 at t = %s s\n", s, $1; exit }' \
+    "$out/gentle-start-seed-$seed/indirect.csv"
+done
 run gentle-start-40s run --config scenarios/gentle-start.json --tf 40 --scheme direct --scheme indirect \
   --out "$out/gentle-start-40s"
 run gentle-start-40s-rk4 run --config scenarios/gentle-start.json --tf 40 --integrator rk4 --dt 1e-4 \

@@ -52,7 +52,8 @@ struct Column {
     get: Getter,
 }
 
-fn columns() -> Vec<Column> {
+/// The reported numbers of runs on a plant with `dofs` degrees of freedom.
+fn columns(dofs: usize) -> Vec<Column> {
     let mut out: Vec<Column> = vec![
         Column {
             name: "stop_t".into(),
@@ -63,8 +64,8 @@ fn columns() -> Vec<Column> {
             get: Box::new(|l| Some(l.t_end)),
         },
     ];
-    type PerJoint = fn(&Metrics) -> &[f64; 2];
-    let per_joint: [(&str, PerJoint); 6] = [
+    type PerDof = fn(&Metrics) -> &[f64];
+    let per_dof: [(&str, PerDof); 6] = [
         ("iae", |m| &m.iae),
         ("miac", |m| &m.miac),
         ("max_abs_e", |m| &m.max_abs_e),
@@ -72,8 +73,8 @@ fn columns() -> Vec<Column> {
         ("chattering", |m| &m.chattering),
         ("saturation", |m| &m.saturation_fraction),
     ];
-    for (name, get) in per_joint {
-        for i in 0..2 {
+    for (name, get) in per_dof {
+        for i in 0..dofs {
             out.push(Column {
                 name: format!("{name}{}", i + 1),
                 get: Box::new(move |l| Some(get(&l.metrics)[i])),
@@ -91,9 +92,13 @@ fn columns() -> Vec<Column> {
     out
 }
 
+fn dofs(lines: &[RunLine]) -> usize {
+    lines.first().map_or(0, |l| l.metrics.iae.len())
+}
+
 /// runs.csv: one line per run, in the order given.
 pub fn runs_csv(lines: &[RunLine]) -> String {
-    let cols = columns();
+    let cols = columns(dofs(lines));
     let mut out = String::from("scheme,seed,status");
     for c in &cols {
         out.push(',');
@@ -159,7 +164,7 @@ fn number(v: f64) -> String {
 /// The summary of an ensemble: per scheme, how many runs reached the horizon, and
 /// each metric's median with its range over the runs.
 pub fn summary(lines: &[RunLine]) -> String {
-    let cols = columns();
+    let cols = columns(dofs(lines));
     let mut out = String::new();
     for scheme in Scheme::ALL {
         let of: Vec<&RunLine> = lines.iter().filter(|l| l.scheme == scheme).collect();

@@ -80,13 +80,16 @@ pub fn comparison_table(runs: &[Run]) -> String {
     let paper = |r: &Run, f: fn(&PaperMetrics) -> f64| {
         r.scheme.paper_metrics().map(|p| format!(" (paper {})", f(&p)))
     };
-    let joint_rows = |name: &'static str, get: fn(&Metrics, usize) -> String| -> [Row; 2] {
-        [0usize, 1].map(|i| -> Row {
-            (
-                if i == 0 { name } else { "" },
-                Box::new(move |r: &Run| format!("{}: {}", i + 1, get(&r.metrics, i))),
-            )
-        })
+    let dofs = runs.first().map_or(0, |r| r.trace.dofs());
+    let joint_rows = |name: &'static str, get: fn(&Metrics, usize) -> String| -> Vec<Row> {
+        (0..dofs)
+            .map(|i| -> Row {
+                (
+                    if i == 0 { name } else { "" },
+                    Box::new(move |r: &Run| format!("{}: {}", i + 1, get(&r.metrics, i))),
+                )
+            })
+            .collect()
     };
     let mut rows: Vec<Row> = vec![
         ("status", Box::new(|r: &Run| r.status.name().to_string())),

@@ -11,10 +11,9 @@ use crate::control::neuroadaptive::{DirectGains, IndirectGains};
 use crate::control::nussbaum::NussbaumParams;
 use crate::control::rbf::RbfParams;
 use crate::control::smc::SmcGains;
-use crate::control::Reference;
 use crate::model::actuator::Actuator;
 use crate::model::disturbance::DisturbanceParams;
-use crate::model::TwoLinkArm;
+use crate::model::{two_link, Plant, TwoLinkArm};
 
 /// Most integrator steps one run may take.
 pub const MAX_STEPS: f64 = 1e7;
@@ -23,41 +22,43 @@ pub const MAX_OUTPUT_POINTS: f64 = 1e6;
 /// Longest title and description, in characters.
 pub const MAX_TEXT: usize = 2000;
 
-/// Task and output constraint (model spec §2) and the design constant δ.
+/// Task and output constraint (model spec §2) and the design constant δ, one entry
+/// per degree of freedom.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Task {
     /// Initial joint angles q(0) in rad ([0.2, 1.1]).
-    pub q0: [f64; 2],
+    pub q0: Vec<f64>,
     /// Initial joint rates q̇(0) in rad/s ([0, 0]).
-    pub dq0: [f64; 2],
+    pub dq0: Vec<f64>,
     /// Output bound κ_c: |q_i| < κ_c,i, in rad ([1.22, 1.22]).
-    pub kappa_c: [f64; 2],
+    pub kappa_c: Vec<f64>,
     /// Bound κ_d on |q_d,i| in rad ([1, 1]); the error bound is κ = κ_c - κ_d, eq. (21).
-    pub kappa_d: [f64; 2],
+    pub kappa_d: Vec<f64>,
     /// Design constants δ_i of eq. (20) ([0.3, 0.3]).
-    pub delta: [f64; 2],
+    pub delta: Vec<f64>,
 }
 
 impl Default for Task {
     fn default() -> Self {
         Self {
-            q0: [0.2, 1.1],
-            dq0: [0.0, 0.0],
-            kappa_c: [1.22, 1.22],
-            kappa_d: [1.0, 1.0],
-            delta: [0.3, 0.3],
+            q0: vec![0.2, 1.1],
+            dq0: vec![0.0, 0.0],
+            kappa_c: vec![1.22, 1.22],
+            kappa_d: vec![1.0, 1.0],
+            delta: vec![0.3, 0.3],
         }
     }
 }
 
 impl Task {
     /// The error bound κ_i = κ_c,i - κ_d,i, eq. (21).
-    pub fn kappa(&self) -> [f64; 2] {
-        [
-            self.kappa_c[0] - self.kappa_d[0],
-            self.kappa_c[1] - self.kappa_d[1],
-        ]
+    pub fn kappa(&self) -> Vec<f64> {
+        self.kappa_c
+            .iter()
+            .zip(&self.kappa_d)
+            .map(|(c, d)| c - d)
+            .collect()
     }
 }
 
@@ -695,6 +696,11 @@ fn is_multiple(x: f64, step: f64) -> bool {
 }
 
 impl Scenario {
+    /// Degrees of freedom of the scenario's plant: the length of every per-DOF field.
+    pub fn dofs(&self) -> usize {
+        two_link::DOF
+    }
+
     /// Reads a scenario from JSON; omitted fields keep their defaults. The result is
     /// validated.
     pub fn from_json(text: &str) -> Result<Self, ScenarioError> {
@@ -735,6 +741,16 @@ impl Scenario {
                 Some(v) => vec![number(v)],
                 None => continue,
             };
+            if spec.per_joint && values.len() != self.dofs() {
+                return Err(ScenarioError::Invalid {
+                    field: spec.path.into(),
+                    value: tree.pointer(&pointer).map_or_else(String::new, |v| v.to_string()),
+                    allowed: format!(
+                        "needs {} values, one per degree of freedom of the plant",
+                        self.dofs()
+                    ),
+                });
+            }
             for (i, &v) in values.iter().enumerate() {
                 if !in_range(spec, v) {
                     let field = if spec.per_joint {
@@ -751,7 +767,7 @@ impl Scenario {
 
     fn validate_relations(&self) -> Result<(), ScenarioError> {
         let t = &self.task;
-        for i in 0..2 {
+        for i in 0..self.dofs() {
             if t.kappa_c[i] <= t.kappa_d[i] {
                 return Err(ScenarioError::invalid(
                     format!("task.kappa_c[{i}]"),
@@ -832,9 +848,9 @@ impl Scenario {
 
     /// Checks Assumption 3 / Lemma 7 for a constrained scheme: |e1,i(0)| < κ_i.
     pub fn validate_initial_error(&self, scheme_name: &str) -> Result<(), ScenarioError> {
-        let qd0 = Reference::at(0.0).q;
+        let qd0 = self.plant.reference(0.0).q;
         let kappa = self.task.kappa();
-        for i in 0..2 {
+        for i in 0..self.dofs() {
             let e = self.task.q0[i] - qd0[i];
             if e.abs() >= kappa[i] {
                 return Err(ScenarioError::invalid(

@@ -7,7 +7,7 @@ use crate::control::neuroadaptive::{ErrorShaping, LearningGains, Neuroadaptive};
 use crate::control::rbf::Rbf;
 use crate::control::smc::Smc;
 use crate::control::Controller;
-use crate::model::{JointVector, N};
+use crate::model::Vector;
 use crate::scenario::{Scenario, ScenarioError};
 
 /// One of the compared schemes.
@@ -114,36 +114,40 @@ impl Scheme {
         }
     }
 
-    /// The scheme's controller for `scenario`, after checking the scheme's own
-    /// precondition (Assumption 3 for a constrained scheme).
-    pub fn controller(self, scenario: &Scenario) -> Result<Box<dyn Controller>, ScenarioError> {
+    /// The scheme's controller for a plant of `N` degrees of freedom under
+    /// `scenario`, after checking the scheme's own precondition (Assumption 3 for a
+    /// constrained scheme).
+    pub fn controller<const N: usize>(
+        self,
+        scenario: &Scenario,
+    ) -> Result<Box<dyn Controller<N>>, ScenarioError> {
         if self.constrained() {
             scenario.validate_initial_error(self.name())?;
         }
-        let rbf = Rbf::new(&scenario.network);
+        let rbf = Rbf::new(&scenario.network, 2 * N);
         let task = &scenario.task;
-        let delta = JointVector::from(task.delta);
-        let kappa = JointVector::from(task.kappa());
-        let neuro = |gains: LearningGains, networks: usize, constrained: bool| -> Box<dyn Controller> {
-            Box::new(Neuroadaptive {
+        let delta = Vector::<N>::from_column_slice(&task.delta);
+        let kappa = Vector::<N>::from_column_slice(&task.kappa());
+        let neuro = |gains: LearningGains, networks: usize, constrained: bool| -> Box<dyn Controller<N>> {
+            Box::new(Neuroadaptive::new(
                 gains,
-                shaping: if constrained {
+                if constrained {
                     ErrorShaping::Constrained { delta, kappa }
                 } else {
                     ErrorShaping::Unconstrained { delta }
                 },
                 networks,
-                rbf: rbf.clone(),
-                nussbaum: scenario.nussbaum.function,
-                zeta0: scenario.nussbaum.zeta0,
-            })
+                rbf.clone(),
+                scenario.nussbaum.function,
+                scenario.nussbaum.zeta0,
+            ))
         };
         Ok(match self {
             Scheme::Direct => neuro((&scenario.direct).into(), N, true),
             Scheme::Indirect => neuro((&scenario.indirect).into(), 1, true),
             Scheme::Damwooc => neuro((&scenario.direct).into(), N, false),
             Scheme::Iamwooc => neuro((&scenario.indirect).into(), 1, false),
-            Scheme::Smc => Box::new(Smc::new(scenario.smc.clone(), rbf)),
+            Scheme::Smc => Box::new(Smc::<N>::new(scenario.smc.clone(), rbf)),
         })
     }
 }

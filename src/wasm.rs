@@ -235,7 +235,7 @@ impl RunResult {
     pub fn columns(&self) -> Result<Object, JsError> {
         let out = Object::new();
         for (name, values) in self.run.trace.columns() {
-            Reflect::set(&out, &JsValue::from_str(name), &Float64Array::from(values))
+            Reflect::set(&out, &JsValue::from_str(&name), &Float64Array::from(values))
                 .map_err(|_| JsError::new("cannot build the columns object"))?;
         }
         Ok(out)
@@ -343,8 +343,9 @@ impl Charts {
             .collect())
     }
 
-    fn signal(name: &str) -> Result<Signal, JsError> {
-        Signal::from_name(name).ok_or_else(|| JsError::new(&format!("unknown signal {name:?}")))
+    fn signal(&self, name: &str) -> Result<Signal, JsError> {
+        Signal::from_name(name, self.scenario.dofs())
+            .ok_or_else(|| JsError::new(&format!("unknown signal {name:?}")))
     }
 
     /// The y axis that `signal` needs to show every run in `schemes` (all when
@@ -353,7 +354,7 @@ impl Charts {
     #[wasm_bindgen(js_name = yRange)]
     pub fn y_range(&self, signal: &str, schemes: JsValue) -> Result<Vec<f64>, JsError> {
         let curves = self.curves(&schemes)?;
-        let axis = Self::signal(signal)?.panel(&self.scenario, &curves).y_axis();
+        let axis = self.signal(signal)?.panel(&self.scenario, &curves).y_axis();
         Ok(vec![axis.lo, axis.hi, f64::from(u8::from(axis.symlog))])
     }
 
@@ -382,7 +383,7 @@ impl Charts {
             ));
         }
         let curves = self.curves(&schemes)?;
-        let panel = Self::signal(signal)?.panel(&self.scenario, &curves);
+        let panel = self.signal(signal)?.panel(&self.scenario, &curves);
         let t_range = read_range(&t_range, "t_range")?
             .map_or_else(|| plot::time_window(&self.scenario, &curves), |v| (v[0], v[1]));
         let y_axis = read_range(&y_range, "y_range")?.map(|v| plot::YAxis {

@@ -175,17 +175,17 @@ fn the_initial_terms_the_study_quotes() {
     // Without the barrier, χ(0) = e2(0) + δ e1(0) with e2(0) = -ω = -0.1571.
     for scheme in [Scheme::Damwooc, Scheme::Iamwooc] {
         let (s, _) = initial_evaluation(&printed, scheme).unwrap();
-        assert!(close(s.e2[0], -0.05 * std::f64::consts::PI));
+        assert!(close(s.e2[0][0], -0.05 * std::f64::consts::PI));
         assert!(
-            close(s.command.chi[0], -0.0971) && close(s.command.chi[1], 0.03),
+            close(s.chi[0][0], -0.0971) && close(s.chi[1][0], 0.03),
             "{:?}",
-            s.command.chi
+            s.chi
         );
     }
     // The gain the barrier puts on e1 at t = 0, ψ_i = δ_i / (κ_i² - e1,i²).
     let psi = |scenario: &Scenario| {
         let (s, _) = initial_evaluation(scenario, Scheme::Direct).unwrap();
-        [0, 1].map(|i| (s.command.chi[i] - s.e2[i]) / s.e1[i])
+        [0, 1].map(|i| (s.chi[i][0] - s.e2[i][0]) / s.e1[i][0])
     };
     let p = psi(&printed);
     assert!(close(p[0], 35.7143) && close(p[1], 7.8125), "{p:?}");

@@ -35,7 +35,7 @@ fn empty_json_gives_the_spec_defaults() {
     assert_eq!(s.actuator.tau_m, [25.0, 25.0]);
     assert_eq!(
         (s.task.q0, s.task.kappa_c, s.task.kappa_d, s.task.delta),
-        ([0.2, 1.1], [1.22, 1.22], [1.0, 1.0], [0.3, 0.3])
+        (vec![0.2, 1.1], vec![1.22, 1.22], vec![1.0, 1.0], vec![0.3, 0.3])
     );
     assert_eq!((s.network.ell, s.network.width), (20, 2.0));
     assert_eq!((s.direct.k, s.direct.rho, s.direct.sigma), (16.0, 2.0, 0.01));
@@ -46,7 +46,7 @@ fn empty_json_gives_the_spec_defaults() {
     assert_eq!(s.nussbaum.zeta0, 0.1);
     assert_eq!(
         (s.disturbance.v, s.disturbance.h_w, s.disturbance.seed),
-        ([1.2, 1.0], 1e-3, 1)
+        (vec![1.2, 1.0], 1e-3, 1)
     );
     assert_eq!(
         (
@@ -66,7 +66,7 @@ fn empty_json_gives_the_spec_defaults() {
 fn json_round_trips() {
     let mut s = Scenario::default();
     s.plant.m2 = 0.95;
-    s.task.kappa_d = [0.0, 0.5];
+    s.task.kappa_d = vec![0.0, 0.5];
     s.disturbance.seed = 12345;
     s.title = "round trip".into();
     let back = Scenario::from_json(&s.to_json()).unwrap();

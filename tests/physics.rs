@@ -4,7 +4,8 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use els_playground::model::{JointMatrix, JointVector, Plant, TwoLinkArm};
+use els_playground::model::two_link::{JointMatrix, JointVector};
+use els_playground::model::{Plant, TwoLinkArm};
 use els_playground::sim::integrator::{Breach, Euler, FixedStep, Method, Rk4, Stepper, System, Work};
 use els_playground::sim::rosenbrock::Ros2;
 use nalgebra::{Const, Dyn};

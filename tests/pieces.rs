@@ -6,10 +6,11 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 use els_playground::control::nussbaum::Nussbaum;
 use els_playground::control::rbf::{Rbf, RbfParams};
 use els_playground::control::smc::sig;
-use els_playground::control::{terms, Reference};
+use els_playground::control::terms;
 use els_playground::model::actuator::{Actuator, ActuatorModel};
-use els_playground::model::disturbance::{deterministic, Disturbance, DisturbanceParams};
-use els_playground::model::JointVector;
+use els_playground::model::disturbance::{Disturbance, DisturbanceParams};
+use els_playground::model::two_link::JointVector;
+use els_playground::model::two_link::{deterministic, reference};
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * b.abs().max(1.0)
@@ -42,7 +43,7 @@ fn psi_psi_breve_and_chi_match_hand_values() {
 fn paper_printed_initial_chi_is_as_the_spec_reports() {
     // Model spec §2: at t = 0, χ(0) ≈ [6.99, 0.78].
     let e1 = JointVector::new(0.2, 0.1);
-    let e2 = JointVector::new(0.0, 0.0) - Reference::at(0.0).dq;
+    let e2 = JointVector::new(0.0, 0.0) - reference(0.0).dq;
     let chi = terms::chi(
         &e1,
         &e2,
@@ -79,7 +80,7 @@ fn rbf_fast_path_matches_the_direct_formula() {
             center_max: 20.0,
         },
     ] {
-        let rbf = Rbf::new(&params);
+        let rbf = Rbf::new(&params, 4);
         let (mut fast, mut direct) = (vec![0.0; params.ell], vec![0.0; params.ell]);
         for scale in [0.1, 1.0, 3.0, 30.0] {
             for _ in 0..500 {
@@ -108,7 +109,7 @@ fn rbf_fast_path_matches_the_direct_formula() {
 
 #[test]
 fn rbf_centres_and_a_hand_value() {
-    let rbf = Rbf::new(&RbfParams::default());
+    let rbf = Rbf::new(&RbfParams::default(), 4);
     assert_eq!(rbf.nodes(), 20);
     assert_eq!(rbf.center(0), -2.0);
     assert!((rbf.center(19) - 2.0).abs() < 1e-15);
@@ -145,7 +146,7 @@ fn nussbaum_functions() {
 #[test]
 fn saturation_clamps_and_erf_is_smooth_and_bounded() {
     let sat = Actuator {
-        tau_m: [25.0, 10.0],
+        tau_m: vec![25.0, 10.0],
         model: ActuatorModel::Saturation,
     };
     let t = sat.apply(&JointVector::new(40.0, -3.0));
@@ -155,7 +156,7 @@ fn saturation_clamps_and_erf_is_smooth_and_bounded() {
         sat.saturated(&JointVector::new(25.0, 0.0), 0) && !sat.saturated(&JointVector::new(24.9, 0.0), 0)
     );
     let erf = Actuator {
-        tau_m: [25.0, 10.0],
+        tau_m: vec![25.0, 10.0],
         model: ActuatorModel::Erf,
     };
     // ξ = τ_m erf(√π τ_c / (2 τ_m)): slope one at zero, never past τ_m.
@@ -203,16 +204,19 @@ fn deterministic_disturbance_is_eq_51() {
 #[test]
 fn noise_is_seeded_and_deterministic() {
     let p = DisturbanceParams::default();
-    let a = Disturbance::new(&p);
-    let b = Disturbance::new(&p);
-    let other = Disturbance::new(&DisturbanceParams { seed: 2, ..p.clone() });
+    let a = Disturbance::<2>::new(&p);
+    let b = Disturbance::<2>::new(&p);
+    let other = Disturbance::<2>::new(&DisturbanceParams { seed: 2, ..p.clone() });
     assert_eq!(a.noise(0.5234).as_slice(), b.noise(0.5234).as_slice());
     assert_ne!(a.noise(0.5234).as_slice(), other.noise(0.5234).as_slice());
     assert_eq!(a.noise(0.0).as_slice(), &[0.0, 0.0], "τ_w(0) = 0");
-    let off = Disturbance::new(&DisturbanceParams { v: [0.0, 0.0], ..p });
+    let off = Disturbance::<2>::new(&DisturbanceParams {
+        v: vec![0.0, 0.0],
+        ..p
+    });
     assert_eq!(off.noise(3.0).as_slice(), &[0.0, 0.0]);
     assert_ne!(
-        off.torque(3.0).as_slice(),
+        off.torque(3.0, deterministic).as_slice(),
         &[0.0, 0.0],
         "τ_det stays when the noise is off"
     );
@@ -224,7 +228,7 @@ fn noise_does_not_depend_on_the_step_size() {
     let probe = [0.25, 0.6667, 1.0, 1.2345];
     let mut values = Vec::new();
     for dt in [1e-3, 2.5e-4, 1e-4, 3e-3] {
-        let mut d = Disturbance::new(&p);
+        let mut d = Disturbance::<2>::new(&p);
         let mut seen = Vec::new();
         let mut t = 0.0;
         for &target in &probe {
@@ -247,7 +251,7 @@ fn noise_does_not_depend_on_the_step_size() {
     }
     // A cold query (no cursor moves) agrees too.
     assert_eq!(
-        Disturbance::new(&p).noise(1.2345).as_slice(),
+        Disturbance::<2>::new(&p).noise(1.2345).as_slice(),
         values[0][3].as_slice()
     );
 }
@@ -258,7 +262,7 @@ fn noise_has_the_variance_the_filter_implies() {
         h_w: 1e-3,
         ..DisturbanceParams::default()
     };
-    let mut d = Disturbance::new(&p);
+    let mut d = Disturbance::<2>::new(&p);
     let (mut n, mut sum, mut sum2) = (0.0, [0.0; 2], [0.0; 2]);
     // Sample every 0.5 s (past the 1-s filter memory, nearly independent) over 4000 s.
     for k in 1..=8000u32 {

@@ -131,19 +131,12 @@ fn finite_or_stopped(scenario: &Scenario, scheme: Scheme) -> Result<(), TestCase
             let diverged = matches!(run.status, Status::Diverged { .. });
             let rows = run.trace.len();
             for (name, column) in run.trace.columns() {
-                let state = matches!(
-                    name,
-                    "t" | "q1"
-                        | "q2"
-                        | "qd1"
-                        | "qd2"
-                        | "e1_1"
-                        | "e1_2"
-                        | "e2_1"
-                        | "e2_2"
-                        | "theta_hat"
-                        | "zeta"
-                );
+                // q, q_d, e1, e2 and the scheme's own state are computed from the state.
+                let state = ["t", "theta_hat", "zeta"].contains(&name.as_str())
+                    || ["q", "e1_", "e2_"].iter().any(|stem| {
+                        name.strip_prefix(stem)
+                            .is_some_and(|i| i.parse::<usize>().is_ok())
+                    });
                 let checked = if diverged && !state {
                     rows.saturating_sub(1)
                 } else {

@@ -145,7 +145,7 @@ impl Setup {
             s.disturbance.seed = seed;
         }
         if self.no_noise {
-            s.disturbance.v = [0.0, 0.0];
+            s.disturbance.v = vec![0.0; s.dofs()];
         }
         s.validate().map_err(|e| e.to_string())?;
         Ok(s)
@@ -292,42 +292,45 @@ fn shown_width(text: &str) -> usize {
 
 /// Every term of each scheme's law at t = 0: one column per scheme.
 fn initial_table(scenario: &Scenario, schemes: &[Scheme]) -> Result<String, String> {
-    let pair = |v: [f64; 2]| format!("{:.4}, {:.4}", v[0], v[1]);
+    let list = |v: &[f64]| v.iter().map(|x| format!("{x:.4}")).collect::<Vec<_>>().join(", ");
+    let at_start = |columns: &[Vec<f64>]| columns.iter().map(|c| c[0]).collect::<Vec<f64>>();
     let mut columns = Vec::new();
     for &scheme in schemes {
-        let (sample, dx) =
+        let (trace, dx) =
             els_playground::sim::initial_evaluation(scenario, scheme).map_err(|e| e.to_string())?;
-        let c = &sample.command;
-        let (e1, e2, chi) = (sample.e1, sample.e2, c.chi);
-        // (χ - e2)/e1 per joint: ψ(e1) for the constrained laws, δ without, λ|e1|^(γ-1) for SMC.
-        let gain = [0, 1].map(|i| {
-            if e1[i] == 0.0 {
-                f64::NAN
-            } else {
-                (chi[i] - e2[i]) / e1[i]
-            }
-        });
-        let chi2 = chi.norm_squared();
+        let (e1, e2, chi) = (at_start(&trace.e1), at_start(&trace.e2), at_start(&trace.chi));
+        // (χ - e2)/e1 per DOF: ψ(e1) for the constrained laws, δ without, λ|e1|^(γ-1) for SMC.
+        let gain: Vec<f64> = (0..e1.len())
+            .map(|i| {
+                if e1[i] == 0.0 {
+                    f64::NAN
+                } else {
+                    (chi[i] - e2[i]) / e1[i]
+                }
+            })
+            .collect();
+        let chi2: f64 = chi.iter().map(|c| c * c).sum();
+        let own = 2 * trace.dofs();
         let mut cells = vec![
-            pair([e1[0], e1[1]]),
-            pair([e2[0], e2[1]]),
-            pair(gain),
-            pair([chi[0], chi[1]]),
+            list(&e1),
+            list(&e2),
+            list(&gain),
+            list(&chi),
             format!("{:.4}", chi2),
-            pair([c.tau_c[0], c.tau_c[1]]),
-            pair([sample.tau[0], sample.tau[1]]),
+            list(&at_start(&trace.tau_c)),
+            list(&at_start(&trace.tau)),
         ];
-        match c.nussbaum {
-            Some(n) => cells.extend([
-                format!("{:.4}", n.varsigma),
-                format!("{:.4}", n.eta),
-                format!("{:.4}", n.zeta),
-                format!("{:.4}", n.n_zeta),
-                format!("{:.4}", dx[4]),
-                format!("{:.4}", dx[5]),
+        match trace.zeta.first() {
+            Some(zeta) => cells.extend([
+                format!("{:.4}", trace.varsigma[0]),
+                format!("{:.4}", trace.eta[0]),
+                format!("{zeta:.4}"),
+                format!("{:.4}", trace.n_zeta[0]),
+                format!("{:.4}", dx[own]),
+                format!("{:.4}", dx[own + 1]),
             ]),
             None => {
-                let weights = dx[4..].iter().map(|w| w * w).sum::<f64>().sqrt();
+                let weights = dx[own..].iter().map(|w| w * w).sum::<f64>().sqrt();
                 cells.extend([
                     "-".into(),
                     "-".into(),

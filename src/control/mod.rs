@@ -1,5 +1,5 @@
-//! What a scheme decides: the controller interface, the reference trajectory, the
-//! terms every scheme shares, and the five schemes.
+//! What a scheme decides: the controller interface, the terms every scheme shares,
+//! and the five schemes, for a plant of any number N of degrees of freedom.
 
 pub mod neuroadaptive;
 pub mod nussbaum;
@@ -7,54 +7,27 @@ pub mod rbf;
 pub mod smc;
 pub mod terms;
 
-use crate::model::JointVector;
-
-/// The desired trajectory of model spec §2: q_d = [sin(ω t), cos(ω t)], ω = 0.05 π.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Reference {
-    /// q_d in rad.
-    pub q: JointVector,
-    /// q̇_d in rad/s.
-    pub dq: JointVector,
-    /// q̈_d in rad/s².
-    pub ddq: JointVector,
-}
-
-impl Reference {
-    /// Angular frequency ω of the desired trajectory in rad/s.
-    pub const OMEGA: f64 = 0.05 * core::f64::consts::PI;
-
-    /// The reference and its analytic derivatives at time `t`.
-    pub fn at(t: f64) -> Self {
-        let w = Self::OMEGA;
-        let (s, c) = (libm::sin(w * t), libm::cos(w * t));
-        Self {
-            q: JointVector::new(s, c),
-            dq: JointVector::new(w * c, -w * s),
-            ddq: JointVector::new(-w * w * s, -w * w * c),
-        }
-    }
-}
+use crate::model::Vector;
 
 /// What a controller sees at one instant.
 #[derive(Clone, Copy, Debug)]
-pub struct Context {
+pub struct Context<const N: usize> {
     pub t: f64,
-    pub q: JointVector,
-    pub dq: JointVector,
+    pub q: Vector<N>,
+    pub dq: Vector<N>,
     /// Tracking error e1 = q - q_d.
-    pub e1: JointVector,
+    pub e1: Vector<N>,
     /// Velocity error e2 = q̇ - q̇_d.
-    pub e2: JointVector,
+    pub e2: Vector<N>,
 }
 
 /// What a controller decides at one instant, besides the derivative of its state.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Command {
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Command<const N: usize> {
     /// Commanded torque τ_c in N·m (before the actuator).
-    pub tau_c: JointVector,
+    pub tau_c: Vector<N>,
     /// The filtered error the scheme drives to zero (χ; S for the sliding-mode law).
-    pub chi: JointVector,
+    pub chi: Vector<N>,
     /// The learned scalar: Θ̂ or θ̂; ||Ŵ|| (Frobenius) for the sliding-mode law.
     pub estimate: f64,
     /// The terms of a Nussbaum-gain law, for schemes that have one.
@@ -76,14 +49,14 @@ pub struct NussbaumTerms {
 
 /// A control scheme: gains plus its own adaptive state, which lives in the
 /// closed loop's state vector so that the integrator advances it with the plant.
-pub trait Controller {
+pub trait Controller<const N: usize> {
     /// Length of the scheme's state vector.
     fn state_len(&self) -> usize;
     /// Writes the initial state into `z` (of length [`Controller::state_len`]).
     fn initial_state(&self, z: &mut [f64]);
     /// The bound κ on |e1,i| that the scheme needs respected, if it is constrained.
-    fn error_bound(&self) -> Option<JointVector>;
+    fn error_bound(&self) -> Option<Vector<N>>;
     /// The command and the state derivative `dz` at context `ctx` and state `z`.
     /// `ctx.e1` is inside [`Controller::error_bound`] when the scheme has one.
-    fn command(&mut self, ctx: &Context, z: &[f64], dz: &mut [f64]) -> Command;
+    fn command(&mut self, ctx: &Context<N>, z: &[f64], dz: &mut [f64]) -> Command<N>;
 }

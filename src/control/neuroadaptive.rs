@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use super::nussbaum::Nussbaum;
 use super::rbf::Rbf;
 use super::{terms, Command, Context, Controller, NussbaumTerms};
-use crate::model::JointVector;
+use crate::model::Vector;
 
 /// Gains of the virtual-parameter learning law.
 #[derive(Clone, Debug, PartialEq)]
@@ -100,16 +100,16 @@ impl From<&IndirectGains> for LearningGains {
 
 /// How the tracking errors are combined into χ and the e2 term of ς.
 #[derive(Clone, Debug, PartialEq)]
-pub enum ErrorShaping {
+pub enum ErrorShaping<const N: usize> {
     /// χ = e2 + ψ(e1) e1 and ||ψ̆(e1) e2||, eqs. (19), (23), (26): keeps |e1,i| < κ_i.
-    Constrained { delta: JointVector, kappa: JointVector },
+    Constrained { delta: Vector<N>, kappa: Vector<N> },
     /// χ = e2 + δ e1 and ||δ e2||: the comparison of paper Fig. 6.
-    Unconstrained { delta: JointVector },
+    Unconstrained { delta: Vector<N> },
 }
 
-impl ErrorShaping {
+impl<const N: usize> ErrorShaping<N> {
     /// (χ, the e2 term of ς).
-    fn shape(&self, e1: &JointVector, e2: &JointVector) -> (JointVector, f64) {
+    fn shape(&self, e1: &Vector<N>, e2: &Vector<N>) -> (Vector<N>, f64) {
         match self {
             ErrorShaping::Constrained { delta, kappa } => (
                 terms::chi(e1, e2, delta, kappa),
@@ -124,17 +124,48 @@ impl ErrorShaping {
 
 /// One neuroadaptive scheme. State: [ζ, Θ̂].
 #[derive(Clone, Debug)]
-pub struct Neuroadaptive {
+pub struct Neuroadaptive<const N: usize> {
     pub gains: LearningGains,
-    pub shaping: ErrorShaping,
+    pub shaping: ErrorShaping<N>,
     /// Number of RBF networks whose bases enter ς: n (direct) or 1 (indirect).
     pub networks: usize,
+    /// The basis on Z = [q, q̇], of input dimension 2N.
     pub rbf: Rbf,
     pub nussbaum: Nussbaum,
     pub zeta0: f64,
+    /// Scratch for Z, sized once.
+    z: Vec<f64>,
 }
 
-impl Controller for Neuroadaptive {
+impl<const N: usize> Neuroadaptive<N> {
+    pub fn new(
+        gains: LearningGains,
+        shaping: ErrorShaping<N>,
+        networks: usize,
+        rbf: Rbf,
+        nussbaum: Nussbaum,
+        zeta0: f64,
+    ) -> Self {
+        Self {
+            gains,
+            shaping,
+            networks,
+            rbf,
+            nussbaum,
+            zeta0,
+            z: Vec::with_capacity(2 * N),
+        }
+    }
+}
+
+/// Fills `z` with the network input Z = [q, q̇].
+pub(crate) fn network_input<const N: usize>(z: &mut Vec<f64>, q: &Vector<N>, dq: &Vector<N>) {
+    z.clear();
+    z.extend_from_slice(q.as_slice());
+    z.extend_from_slice(dq.as_slice());
+}
+
+impl<const N: usize> Controller<N> for Neuroadaptive<N> {
     fn state_len(&self) -> usize {
         2
     }
@@ -144,19 +175,19 @@ impl Controller for Neuroadaptive {
         z[1] = self.gains.theta0;
     }
 
-    fn error_bound(&self) -> Option<JointVector> {
+    fn error_bound(&self) -> Option<Vector<N>> {
         match &self.shaping {
             ErrorShaping::Constrained { kappa, .. } => Some(*kappa),
             ErrorShaping::Unconstrained { .. } => None,
         }
     }
 
-    fn command(&mut self, ctx: &Context, z: &[f64], dz: &mut [f64]) -> Command {
+    fn command(&mut self, ctx: &Context<N>, z: &[f64], dz: &mut [f64]) -> Command<N> {
         let (zeta, theta) = (z[0], z[1]);
         let (chi, e2_term) = self.shaping.shape(&ctx.e1, &ctx.e2);
-        let x = [ctx.q[0], ctx.q[1], ctx.dq[0], ctx.dq[1]];
+        network_input(&mut self.z, &ctx.q, &ctx.dq);
         // ς(Z) of (26) / ς̄(Z) of (39).
-        let varsigma = libm::sqrt(self.networks as f64) * self.rbf.norm(&x) + e2_term + 1.0;
+        let varsigma = libm::sqrt(self.networks as f64) * self.rbf.norm(&self.z) + e2_term + 1.0;
         let varsigma2 = varsigma * varsigma;
         let eta = self.gains.k + theta * varsigma2; // (32) / (43)
         let n_zeta = self.nussbaum.value(zeta);

@@ -1,15 +1,13 @@
-//! Gaussian RBF network basis, eq. (13), on Z = x = [q1, q2, q̇1, q̇2].
+//! Gaussian RBF network basis, eq. (13), on Z = x = [q, q̇] (2n coordinates for a
+//! plant of n degrees of freedom).
 //!
-//! Node j has the centre c_j = a_j [1, 1, 1, 1] with a_j evenly spaced over
+//! Node j has the centre c_j = a_j [1, …, 1] with a_j evenly spaced over
 //! [center_min, center_max], and one width b for all nodes (model spec §3).
 //! Because the centres lie on a line, ||x - a_j 1||² is quadratic in a_j and the
 //! basis values form a sequence with geometric ratios: starting from the node
 //! nearest the point, three exponentials give every node (see [`Rbf::visit`]).
 
 use serde::{Deserialize, Serialize};
-
-/// Dimension of the network input Z.
-pub const INPUT_DIM: usize = 4;
 
 /// RBF network settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -40,6 +38,8 @@ impl Default for RbfParams {
 #[derive(Clone, Debug)]
 pub struct Rbf {
     ell: usize,
+    /// Dimension d of the input Z.
+    dim: usize,
     a0: f64,
     spacing: f64,
     inv_b2: f64,
@@ -48,16 +48,23 @@ pub struct Rbf {
 }
 
 impl Rbf {
-    pub fn new(p: &RbfParams) -> Self {
+    /// The basis of `p` for inputs of dimension `dim`.
+    pub fn new(p: &RbfParams, dim: usize) -> Self {
         let spacing = (p.center_max - p.center_min) / (p.ell - 1) as f64;
         let inv_b2 = 1.0 / (p.width * p.width);
         Self {
             ell: p.ell,
+            dim,
             a0: p.center_min,
             spacing,
             inv_b2,
-            ratio_step: libm::exp(-2.0 * INPUT_DIM as f64 * spacing * spacing * inv_b2),
+            ratio_step: libm::exp(-2.0 * dim as f64 * spacing * spacing * inv_b2),
         }
+    }
+
+    /// Dimension of the input Z.
+    pub fn input_dim(&self) -> usize {
+        self.dim
     }
 
     /// Number of nodes ℓ.
@@ -70,15 +77,17 @@ impl Rbf {
         self.a0 + j as f64 * self.spacing
     }
 
-    /// Calls `f(j, β_j(x))` for every node, in no particular order.
+    /// Calls `f(j, β_j(x))` for every node, in no particular order; `x` has
+    /// [`Rbf::input_dim`] coordinates.
     ///
     /// With s = Σ x_k and E_j = ||x - a_j 1||², E_{j±1} - E_j = ∓2Δs + d(±2a_jΔ + Δ²),
     /// so β_{j±1} = β_j u_j with neighbour ratios u that change by the constant
     /// factor exp(-2dΔ²/b²) from node to node. Walking outward from the node nearest
     /// the peak a = s/d keeps every factor below one after the first, so nothing
     /// overflows and an underflow to zero is exact to the last representable bit.
-    pub fn visit(&self, x: &[f64; INPUT_DIM], mut f: impl FnMut(usize, f64)) {
-        let d = INPUT_DIM as f64;
+    pub fn visit(&self, x: &[f64], mut f: impl FnMut(usize, f64)) {
+        debug_assert_eq!(x.len(), self.dim);
+        let d = self.dim as f64;
         let s: f64 = x.iter().sum();
         let energy = |a: f64| x.iter().map(|xk| (xk - a) * (xk - a)).sum::<f64>();
         let peak = ((s / d - self.a0) / self.spacing).round();
@@ -107,12 +116,12 @@ impl Rbf {
     }
 
     /// The basis vector β(x) written into `out` (length ℓ).
-    pub fn basis(&self, x: &[f64; INPUT_DIM], out: &mut [f64]) {
+    pub fn basis(&self, x: &[f64], out: &mut [f64]) {
         self.visit(x, |j, b| out[j] = b);
     }
 
     /// The norm ||β(x)|| of one network's basis vector.
-    pub fn norm(&self, x: &[f64; INPUT_DIM]) -> f64 {
+    pub fn norm(&self, x: &[f64]) -> f64 {
         let mut sum = 0.0;
         self.visit(x, |_, b| sum += b * b);
         libm::sqrt(sum)
@@ -120,7 +129,7 @@ impl Rbf {
 
     /// β_j(x) straight from eq. (13), one exponential per node: the reference the
     /// fast path is tested against.
-    pub fn basis_direct(&self, x: &[f64; INPUT_DIM], out: &mut [f64]) {
+    pub fn basis_direct(&self, x: &[f64], out: &mut [f64]) {
         for (j, o) in out.iter_mut().enumerate().take(self.ell) {
             let a = self.center(j);
             let e: f64 = x.iter().map(|xk| (xk - a) * (xk - a)).sum();

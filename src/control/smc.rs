@@ -3,9 +3,10 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::neuroadaptive::network_input;
 use super::rbf::Rbf;
 use super::{Command, Context, Controller};
-use crate::model::{JointVector, N};
+use crate::model::Vector;
 
 /// Gains of the sliding-mode law (the project's choice; the paper gives none).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -44,7 +45,7 @@ impl Default for SmcGains {
 ///
 /// |x|^γ is taken as 2^(γ log2 |x|): within a few ulp of `pow` and less than half its
 /// cost, which matters because four of these are the sliding-mode law's costliest terms.
-pub fn sig(x: &JointVector, gamma: f64) -> JointVector {
+pub fn sig<const N: usize>(x: &Vector<N>, gamma: f64) -> Vector<N> {
     x.map(|v| {
         if v == 0.0 {
             0.0
@@ -54,24 +55,31 @@ pub fn sig(x: &JointVector, gamma: f64) -> JointVector {
     })
 }
 
-/// The sliding-mode scheme. State: Ŵ ∈ R^{ℓ×n}, stored row by row (node j, joint i
-/// at `j * n + i`).
+/// The sliding-mode scheme. State: Ŵ ∈ R^{ℓ×n}, stored row by row (node j, degree
+/// of freedom i at `j * n + i`).
 #[derive(Clone, Debug)]
-pub struct Smc {
+pub struct Smc<const N: usize> {
     pub gains: SmcGains,
+    /// The basis on Z = [q, q̇], of input dimension 2N.
     pub rbf: Rbf,
-    /// Scratch for β_1(x), sized once.
+    /// Scratch for β_1(x) and for Z, sized once.
     beta: Vec<f64>,
+    z: Vec<f64>,
 }
 
-impl Smc {
+impl<const N: usize> Smc<N> {
     pub fn new(gains: SmcGains, rbf: Rbf) -> Self {
         let beta = vec![0.0; rbf.nodes()];
-        Self { gains, rbf, beta }
+        Self {
+            gains,
+            rbf,
+            beta,
+            z: Vec::with_capacity(2 * N),
+        }
     }
 }
 
-impl Controller for Smc {
+impl<const N: usize> Controller<N> for Smc<N> {
     fn state_len(&self) -> usize {
         self.rbf.nodes() * N
     }
@@ -80,16 +88,16 @@ impl Controller for Smc {
         z.fill(0.0);
     }
 
-    fn error_bound(&self) -> Option<JointVector> {
+    fn error_bound(&self) -> Option<Vector<N>> {
         None
     }
 
-    fn command(&mut self, ctx: &Context, z: &[f64], dz: &mut [f64]) -> Command {
+    fn command(&mut self, ctx: &Context<N>, z: &[f64], dz: &mut [f64]) -> Command<N> {
         let g = &self.gains;
         let s = ctx.e2 + g.lambda * sig(&ctx.e1, g.gamma);
-        let x = [ctx.q[0], ctx.q[1], ctx.dq[0], ctx.dq[1]];
-        self.rbf.basis(&x, &mut self.beta);
-        let mut compensation = JointVector::zeros(); // Ŵᵀ β
+        network_input(&mut self.z, &ctx.q, &ctx.dq);
+        self.rbf.basis(&self.z, &mut self.beta);
+        let mut compensation = Vector::<N>::zeros(); // Ŵᵀ β
         let mut weight_norm2 = 0.0;
         let rows = z.chunks_exact(N).zip(dz.chunks_exact_mut(N));
         for (&b, (w, dw)) in self.beta.iter().zip(rows) {
@@ -103,7 +111,7 @@ impl Controller for Smc {
         let robust = if s_norm > 0.0 {
             (g.b_delta / s_norm) * s
         } else {
-            JointVector::zeros()
+            Vector::<N>::zeros()
         };
         Command {
             tau_c: -g.a * sig(&s, g.h) - compensation - robust, // (52)

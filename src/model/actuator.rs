@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::JointVector;
+use super::Vector;
 
 /// Which actuator model turns the command τ_c into the applied torque τ.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -20,8 +20,8 @@ pub enum ActuatorModel {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Actuator {
-    /// Torque limits τ_m,i in N·m ([25, 25]).
-    pub tau_m: [f64; 2],
+    /// Torque limits τ_m,i in N·m, one per degree of freedom ([25, 25]).
+    pub tau_m: Vec<f64>,
     /// The actuator model (`saturation`).
     pub model: ActuatorModel,
 }
@@ -29,7 +29,7 @@ pub struct Actuator {
 impl Default for Actuator {
     fn default() -> Self {
         Self {
-            tau_m: [25.0, 25.0],
+            tau_m: vec![25.0, 25.0],
             model: ActuatorModel::Saturation,
         }
     }
@@ -37,8 +37,8 @@ impl Default for Actuator {
 
 impl Actuator {
     /// The torque the plant receives for the command `tau_c`.
-    pub fn apply(&self, tau_c: &JointVector) -> JointVector {
-        JointVector::from_fn(|i, _| {
+    pub fn apply<const N: usize>(&self, tau_c: &Vector<N>) -> Vector<N> {
+        Vector::<N>::from_fn(|i, _| {
             let (c, m) = (tau_c[i], self.tau_m[i]);
             match self.model {
                 ActuatorModel::Saturation => c.clamp(-m, m),
@@ -48,7 +48,7 @@ impl Actuator {
     }
 
     /// Whether the command to joint `i` is at or beyond its limit.
-    pub fn saturated(&self, tau_c: &JointVector, i: usize) -> bool {
+    pub fn saturated<const N: usize>(&self, tau_c: &Vector<N>, i: usize) -> bool {
         tau_c[i].abs() >= self.tau_m[i]
     }
 }

@@ -1,4 +1,6 @@
-//! External disturbance τ_d = τ_det(t) + τ_w(t), eq. (51) and model spec §1.
+//! External disturbance τ_d = τ_det(t) + τ_w(t), eq. (51) and model spec §1. The
+//! deterministic part τ_det belongs to the plant ([`super::Plant`]); this module
+//! holds the noise and its settings.
 //!
 //! τ_w is Gaussian white noise through the first-order filter τ̇_w + τ_w = v w. The
 //! white noise is held constant on each cell of a fixed grid of period h_w, drawn
@@ -10,16 +12,17 @@ use rand_chacha::ChaCha8Rng;
 use rand_core::{RngCore, SeedableRng};
 use serde::{Deserialize, Serialize};
 
-use super::JointVector;
+use super::Vector;
 
 /// Disturbance settings (model spec §1).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct DisturbanceParams {
-    /// Whether the deterministic part τ_det of eq. (51) acts (true).
+    /// Whether the plant's deterministic part τ_det (eq. (51) for the arm) acts (true).
     pub deterministic: bool,
-    /// Noise amplitudes v_i in N·m (v = [1.2, 1.0]); zero switches the noise off.
-    pub v: [f64; 2],
+    /// Noise amplitudes v_i in N·m, one per degree of freedom (v = [1.2, 1.0]); zero
+    /// switches the noise off.
+    pub v: Vec<f64>,
     /// Period of the noise grid in s (0.001).
     pub h_w: f64,
     /// Seed of the noise generator (1).
@@ -30,41 +33,42 @@ impl Default for DisturbanceParams {
     fn default() -> Self {
         Self {
             deterministic: true,
-            v: [1.2, 1.0],
+            v: vec![1.2, 1.0],
             h_w: 1e-3,
             seed: 1,
         }
     }
 }
 
-/// The deterministic part τ_det(t) of eq. (51).
-pub fn deterministic(t: f64) -> JointVector {
-    use core::f64::consts::PI;
-    JointVector::new(
-        0.25 * libm::cos(0.1 * PI * t) * libm::sin(0.5 * t),
-        0.125 * libm::sin(0.15 * t) * libm::sin(t / 3.0) * libm::cos(0.02 * t),
-    )
+/// Standard normal pairs for noise cell `k`: Box-Muller on uniforms taken from the
+/// generator's stream at a position fixed by `k` (four 32-bit words per pair, `pairs`
+/// pairs per cell), so any cell can be drawn directly.
+fn standard_normals(seed: u64, k: u64, pairs: usize, mut each: impl FnMut(f64, f64)) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_word_pos(u128::from(k) * 4 * pairs as u128);
+    let unit = |bits: u64| (bits >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
+    for _ in 0..pairs {
+        let u1 = 1.0 - unit(rng.next_u64()); // in (0, 1], so the logarithm is finite
+        let u2 = unit(rng.next_u64());
+        let r = libm::sqrt(-2.0 * libm::log(u1));
+        let angle = 2.0 * core::f64::consts::PI * u2;
+        each(r * libm::cos(angle), r * libm::sin(angle));
+    }
 }
 
-/// Standard normal pair for noise cell `k`: Box-Muller on two uniforms taken from the
-/// generator's stream at a position fixed by `k`, so any cell can be drawn directly.
-pub fn standard_normals(seed: u64, k: u64) -> (f64, f64) {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    rng.set_word_pos(u128::from(k) * 4);
-    let unit = |bits: u64| (bits >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
-    let u1 = 1.0 - unit(rng.next_u64()); // in (0, 1], so the logarithm is finite
-    let u2 = unit(rng.next_u64());
-    let r = libm::sqrt(-2.0 * libm::log(u1));
-    let angle = 2.0 * core::f64::consts::PI * u2;
-    (r * libm::cos(angle), r * libm::sin(angle))
+/// The standard normals that drive degrees of freedom 1 and 2 in noise cell `k`.
+pub fn first_normals(seed: u64, k: u64) -> (f64, f64) {
+    let mut pair = (0.0, 0.0);
+    standard_normals(seed, k, 1, |a, b| pair = (a, b));
+    pair
 }
 
 /// One cell of the noise grid: τ_w at its start and the forcing v∘w on it.
 #[derive(Clone, Copy, Debug)]
-struct Cell {
+struct Cell<const N: usize> {
     index: u64,
-    start: JointVector,
-    forcing: JointVector,
+    start: Vector<N>,
+    forcing: Vector<N>,
 }
 
 /// The disturbance of one run: a forward cursor over the noise grid.
@@ -73,15 +77,15 @@ struct Cell {
 /// the next are answered in O(1), which is every query of an integrator whose steps
 /// are no longer than h_w once [`Disturbance::advance_to`] follows accepted steps.
 #[derive(Clone, Debug)]
-pub struct Disturbance {
+pub struct Disturbance<const N: usize> {
     params: DisturbanceParams,
     decay: f64,
     noise: bool,
-    current: Cell,
-    next: Cell,
+    current: Cell<N>,
+    next: Cell<N>,
 }
 
-impl Disturbance {
+impl<const N: usize> Disturbance<N> {
     pub fn new(params: &DisturbanceParams) -> Self {
         let noise = params.v.iter().any(|&v| v != 0.0);
         let mut d = Self {
@@ -90,13 +94,13 @@ impl Disturbance {
             noise,
             current: Cell {
                 index: 0,
-                start: JointVector::zeros(),
-                forcing: JointVector::zeros(),
+                start: Vector::<N>::zeros(),
+                forcing: Vector::<N>::zeros(),
             },
             next: Cell {
                 index: 1,
-                start: JointVector::zeros(),
-                forcing: JointVector::zeros(),
+                start: Vector::<N>::zeros(),
+                forcing: Vector::<N>::zeros(),
             },
         };
         d.current.forcing = d.forcing(0);
@@ -104,16 +108,25 @@ impl Disturbance {
         d
     }
 
-    fn forcing(&self, k: u64) -> JointVector {
+    fn forcing(&self, k: u64) -> Vector<N> {
         if !self.noise {
-            return JointVector::zeros();
+            return Vector::<N>::zeros();
         }
-        let (z1, z2) = standard_normals(self.params.seed, k);
+        let mut z = Vector::<N>::zeros();
+        let mut i = 0;
+        standard_normals(self.params.seed, k, N.div_ceil(2), |a, b| {
+            for v in [a, b] {
+                if i < N {
+                    z[i] = v;
+                }
+                i += 1;
+            }
+        });
         let scale = 1.0 / libm::sqrt(self.params.h_w);
-        JointVector::new(self.params.v[0] * z1 * scale, self.params.v[1] * z2 * scale)
+        Vector::<N>::from_fn(|i, _| self.params.v[i] * z[i] * scale)
     }
 
-    fn following(&self, cell: &Cell) -> Cell {
+    fn following(&self, cell: &Cell<N>) -> Cell<N> {
         let index = cell.index + 1;
         Cell {
             index,
@@ -128,12 +141,12 @@ impl Disturbance {
     }
 
     /// The filtered noise τ_w(t) in N·m.
-    pub fn noise(&self, t: f64) -> JointVector {
+    pub fn noise(&self, t: f64) -> Vector<N> {
         if !self.noise {
-            return JointVector::zeros();
+            return Vector::<N>::zeros();
         }
         let k = self.cell_index(t);
-        let in_cell = |cell: &Cell| {
+        let in_cell = |cell: &Cell<N>| {
             let a = libm::exp(-(t - cell.index as f64 * self.params.h_w));
             a * cell.start + (1.0 - a) * cell.forcing
         };
@@ -146,25 +159,26 @@ impl Disturbance {
         }
     }
 
-    /// The whole disturbance τ_d(t) = τ_det(t) + τ_w(t) in N·m.
-    pub fn torque(&self, t: f64) -> JointVector {
+    /// The whole disturbance τ_d(t) = τ_det(t) + τ_w(t) in N·m, given the plant's
+    /// τ_det(t) (which is left out when the settings switch it off).
+    pub fn torque(&self, t: f64, deterministic: impl FnOnce(f64) -> Vector<N>) -> Vector<N> {
         let det = if self.params.deterministic {
             deterministic(t)
         } else {
-            JointVector::zeros()
+            Vector::<N>::zeros()
         };
         det + self.noise(t)
     }
 
     /// The cell with index `k`, reached from the cursor (or from the start of the
     /// grid for a cell behind it).
-    fn walk(&self, k: u64) -> Cell {
+    fn walk(&self, k: u64) -> Cell<N> {
         let mut cell = if k >= self.current.index {
             self.current
         } else {
             Cell {
                 index: 0,
-                start: JointVector::zeros(),
+                start: Vector::<N>::zeros(),
                 forcing: self.forcing(0),
             }
         };

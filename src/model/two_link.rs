@@ -1,8 +1,40 @@
-//! The paper's two-link planar manipulator, eqs. (47)-(50) as read in model spec §1, §7.
+//! The paper's two-link planar manipulator, eqs. (47)-(50) as read in model spec §1,
+//! §7, with the paper's task for it: the desired trajectory of model spec §2 and the
+//! deterministic disturbance of eq. (51).
 
 use serde::{Deserialize, Serialize};
 
-use super::{JointMatrix, JointVector, Plant};
+use super::{Matrix, Plant, Reference, Vector};
+
+/// Degrees of freedom of the arm: its two joint angles.
+pub const DOF: usize = 2;
+/// A vector with one entry per joint.
+pub type JointVector = Vector<DOF>;
+/// A matrix acting on joint vectors.
+pub type JointMatrix = Matrix<DOF>;
+
+/// Angular frequency ω of the desired trajectory q_d = [sin(ω t), cos(ω t)] in rad/s.
+pub const OMEGA: f64 = 0.05 * core::f64::consts::PI;
+
+/// The desired trajectory of model spec §2 and its analytic derivatives at `t`.
+pub fn reference(t: f64) -> Reference<DOF> {
+    let w = OMEGA;
+    let (s, c) = (libm::sin(w * t), libm::cos(w * t));
+    Reference {
+        q: JointVector::new(s, c),
+        dq: JointVector::new(w * c, -w * s),
+        ddq: JointVector::new(-w * w * s, -w * w * c),
+    }
+}
+
+/// The deterministic part τ_det(t) of eq. (51), in N·m.
+pub fn deterministic(t: f64) -> JointVector {
+    use core::f64::consts::PI;
+    JointVector::new(
+        0.25 * libm::cos(0.1 * PI * t) * libm::sin(0.5 * t),
+        0.125 * libm::sin(0.15 * t) * libm::sin(t / 3.0) * libm::cos(0.02 * t),
+    )
+}
 
 /// Physical parameters of the two-link arm (paper Section IV).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -100,7 +132,7 @@ impl TwoLinkArm {
     }
 }
 
-impl Plant for TwoLinkArm {
+impl Plant<DOF> for TwoLinkArm {
     fn mass_matrix(&self, q: &JointVector) -> JointMatrix {
         self.mass(&Angles::of(q))
     }
@@ -130,5 +162,13 @@ impl Plant for TwoLinkArm {
             (m[(1, 1)] * rhs[0] - m[(0, 1)] * rhs[1]) / det,
             (m[(0, 0)] * rhs[1] - m[(1, 0)] * rhs[0]) / det,
         ))
+    }
+
+    fn reference(&self, t: f64) -> Reference<DOF> {
+        reference(t)
+    }
+
+    fn deterministic_disturbance(&self, t: f64) -> JointVector {
+        deterministic(t)
     }
 }

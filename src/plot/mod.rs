@@ -283,18 +283,16 @@ pub enum Signal {
 }
 
 impl Signal {
-    /// Every signal, in the page's order.
-    pub const ALL: [Signal; 9] = [
-        Signal::Tracking(0),
-        Signal::Tracking(1),
-        Signal::Error(0),
-        Signal::Error(1),
-        Signal::Torque(0),
-        Signal::Torque(1),
-        Signal::Estimate,
-        Signal::Zeta,
-        Signal::NZeta,
-    ];
+    /// Every signal of a plant with `dofs` degrees of freedom, in the page's order:
+    /// tracking, error and torque per degree of freedom, then the adaptive signals.
+    pub fn all(dofs: usize) -> Vec<Signal> {
+        let per_dof = [Signal::Tracking, Signal::Error, Signal::Torque];
+        per_dof
+            .iter()
+            .flat_map(|make| (0..dofs).map(make))
+            .chain([Signal::Estimate, Signal::Zeta, Signal::NZeta])
+            .collect()
+    }
 
     /// The name used by the page and in URLs (`tracking1`, `error2`, `theta`, …).
     pub fn name(self) -> String {
@@ -308,9 +306,9 @@ impl Signal {
         }
     }
 
-    /// The signal called `name`.
-    pub fn from_name(name: &str) -> Option<Signal> {
-        Signal::ALL.into_iter().find(|s| s.name() == name)
+    /// The signal called `name` for a plant with `dofs` degrees of freedom.
+    pub fn from_name(name: &str, dofs: usize) -> Option<Signal> {
+        Signal::all(dofs).into_iter().find(|s| s.name() == name)
     }
 
     /// The panel of this signal for `curves`.
@@ -432,14 +430,15 @@ impl Figure {
         }
     }
 
-    /// The panels of the figure, top to bottom.
-    pub fn signals(self) -> &'static [Signal] {
+    /// The panels of the figure for a plant with `dofs` degrees of freedom, top to
+    /// bottom.
+    pub fn signals(self, dofs: usize) -> Vec<Signal> {
         match self {
-            Figure::Tracking | Figure::Constraint => &[Signal::Tracking(0), Signal::Tracking(1)],
-            Figure::Errors => &[Signal::Error(0), Signal::Error(1)],
-            Figure::Torques => &[Signal::Torque(0), Signal::Torque(1)],
-            Figure::Estimates => &[Signal::Estimate],
-            Figure::Nussbaum => &[Signal::Zeta, Signal::NZeta],
+            Figure::Tracking | Figure::Constraint => (0..dofs).map(Signal::Tracking).collect(),
+            Figure::Errors => (0..dofs).map(Signal::Error).collect(),
+            Figure::Torques => (0..dofs).map(Signal::Torque).collect(),
+            Figure::Estimates => vec![Signal::Estimate],
+            Figure::Nussbaum => vec![Signal::Zeta, Signal::NZeta],
         }
     }
 
@@ -470,7 +469,7 @@ pub fn draw_figure<DB: DrawingBackend>(
         .filter(|c| figure.shows(c.scheme))
         .collect();
     let panels: Vec<Panel> = figure
-        .signals()
+        .signals(scenario.dofs())
         .iter()
         .map(|s| s.panel(scenario, &curves))
         .collect();
@@ -479,7 +478,7 @@ pub fn draw_figure<DB: DrawingBackend>(
 
 /// `figure` as an SVG document.
 pub fn figure_svg(figure: Figure, scenario: &Scenario, runs: &[Run]) -> Result<String, String> {
-    let panels = figure.signals().len() as u32;
+    let panels = figure.signals(scenario.dofs()).len() as u32;
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (900, 300 * panels)).into_drawing_area();

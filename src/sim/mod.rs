@@ -1,5 +1,7 @@
 //! The closed loop as one ODE (plant state plus the scheme's own state), the run
-//! loop with its early stop (model spec §5), and the run's result.
+//! loop with its early stop (model spec §5), and the run's result. The loop is
+//! generic over the plant and its number N of degrees of freedom; [`simulate`]
+//! picks the scenario's plant and runs the loop compiled for it.
 
 pub mod integrator;
 pub mod metrics;
@@ -11,8 +13,8 @@ use std::cell::Cell;
 use nalgebra::{Const, Dyn};
 use serde::Serialize;
 
-use crate::control::{Command, Context, Controller, Reference};
-use crate::model::{Actuator, Disturbance, JointVector, Plant, TwoLinkArm};
+use crate::control::{Command, Context, Controller};
+use crate::model::{two_link, Actuator, Disturbance, Plant, Reference, Vector};
 use crate::scenario::{Integrator, Scenario, ScenarioError};
 use crate::scheme::Scheme;
 use integrator::{Breach, Euler, FixedStep, Rk4, Stepper, System, Work};
@@ -20,28 +22,22 @@ pub use metrics::Metrics;
 use rosenbrock::Ros2;
 pub use trace::Trace;
 
-/// Plant state entries at the front of the closed-loop state: [q1, q2, q̇1, q̇2].
-const PLANT_STATES: usize = 4;
-/// Closed-loop dimension of a neuroadaptive scheme (plant, ζ, Θ̂): its ROS2 runs
-/// on fixed-size matrices.
-const NEUROADAPTIVE_DIM: usize = PLANT_STATES + 2;
-
 /// Everything one evaluation of the closed loop knows about an instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Sample {
+pub struct Sample<const N: usize> {
     pub t: f64,
-    pub q: JointVector,
-    pub qd: JointVector,
-    pub e1: JointVector,
-    pub e2: JointVector,
+    pub q: Vector<N>,
+    pub qd: Vector<N>,
+    pub e1: Vector<N>,
+    pub e2: Vector<N>,
     /// Applied torque τ in N·m.
-    pub tau: JointVector,
+    pub tau: Vector<N>,
     /// Disturbance τ_d in N·m.
-    pub taud: JointVector,
-    pub command: Command,
+    pub taud: Vector<N>,
+    pub command: Command<N>,
 }
 
-impl Sample {
+impl<const N: usize> Sample<N> {
     /// Whether every value of the sample is finite (the torque and the scheme's
     /// terms included): what the metrics take in.
     pub fn is_finite(&self) -> bool {
@@ -53,32 +49,36 @@ impl Sample {
     }
 }
 
-/// Plant, actuator, disturbance and one controller, closed into x' = f(t, x).
-pub struct ClosedLoop {
-    plant: TwoLinkArm,
+/// Plant, actuator, disturbance and one controller, closed into x' = f(t, x). The
+/// state is [q, q̇, the scheme's own states].
+pub struct ClosedLoop<const N: usize, P: Plant<N>> {
+    plant: P,
     actuator: Actuator,
-    disturbance: Disturbance,
-    controller: Box<dyn Controller>,
-    bound: Option<JointVector>,
+    disturbance: Disturbance<N>,
+    controller: Box<dyn Controller<N>>,
+    bound: Option<Vector<N>>,
     /// The terms that depend on time alone, at the last time asked for: integrators
     /// evaluate several stages, a domain check and the next step's first stage at one
     /// time, and these terms are pure functions of it.
-    time_terms: Cell<Option<TimeTerms>>,
+    time_terms: Cell<Option<TimeTerms<N>>>,
 }
 
 /// The reference and the disturbance at time `t`.
 #[derive(Clone, Copy)]
-struct TimeTerms {
+struct TimeTerms<const N: usize> {
     t: f64,
-    reference: Reference,
-    taud: JointVector,
+    reference: Reference<N>,
+    taud: Vector<N>,
 }
 
-impl ClosedLoop {
-    pub fn new(scenario: &Scenario, controller: Box<dyn Controller>) -> Self {
+impl<const N: usize, P: Plant<N>> ClosedLoop<N, P> {
+    /// Plant states at the front of the closed-loop state: q and q̇.
+    const PLANT_STATES: usize = 2 * N;
+
+    pub fn new(plant: P, scenario: &Scenario, controller: Box<dyn Controller<N>>) -> Self {
         let bound = controller.error_bound();
         Self {
-            plant: scenario.plant.clone(),
+            plant,
             actuator: scenario.actuator.clone(),
             disturbance: Disturbance::new(&scenario.disturbance),
             controller,
@@ -90,21 +90,23 @@ impl ClosedLoop {
     /// The initial closed-loop state.
     pub fn initial_state(&self, scenario: &Scenario) -> Vec<f64> {
         let mut x = vec![0.0; self.dim()];
-        x[..2].copy_from_slice(&scenario.task.q0);
-        x[2..4].copy_from_slice(&scenario.task.dq0);
-        self.controller.initial_state(&mut x[PLANT_STATES..]);
+        x[..N].copy_from_slice(&scenario.task.q0);
+        x[N..2 * N].copy_from_slice(&scenario.task.dq0);
+        self.controller.initial_state(&mut x[Self::PLANT_STATES..]);
         x
     }
 
     /// The reference and the disturbance at `t`, from the cache when `t` is its time.
-    fn time_terms(&self, t: f64) -> TimeTerms {
+    fn time_terms(&self, t: f64) -> TimeTerms<N> {
         match self.time_terms.get() {
             Some(terms) if terms.t == t => terms,
             _ => {
                 let terms = TimeTerms {
                     t,
-                    reference: Reference::at(t),
-                    taud: self.disturbance.torque(t),
+                    reference: self.plant.reference(t),
+                    taud: self
+                        .disturbance
+                        .torque(t, |t| self.plant.deterministic_disturbance(t)),
                 };
                 self.time_terms.set(Some(terms));
                 terms
@@ -112,46 +114,44 @@ impl ClosedLoop {
         }
     }
 
-    fn errors(&self, t: f64, x: &[f64]) -> Result<(TimeTerms, JointVector, JointVector), Breach> {
+    fn errors(&self, t: f64, x: &[f64]) -> Result<(TimeTerms<N>, Vector<N>, Vector<N>), Breach> {
         if !all_finite(x) {
             return Err(Breach::NonFinite);
         }
         let terms = self.time_terms(t);
         let r = &terms.reference;
-        let e1 = JointVector::new(x[0], x[1]) - r.q;
-        let e2 = JointVector::new(x[2], x[3]) - r.dq;
+        let e1 = Vector::<N>::from_column_slice(&x[..N]) - r.q;
+        let e2 = Vector::<N>::from_column_slice(&x[N..2 * N]) - r.dq;
         if let Some(kappa) = &self.bound {
             // Written so that a NaN error also counts as reaching the bound.
             #[allow(clippy::neg_cmp_op_on_partial_ord)]
-            if let Some(joint) = (0..2).find(|&i| !(e1[i].abs() < kappa[i])) {
+            if let Some(joint) = (0..N).find(|&i| !(e1[i].abs() < kappa[i])) {
                 return Err(Breach::Barrier { joint });
             }
         }
         Ok((terms, e1, e2))
     }
-}
 
-impl ClosedLoop {
     /// The sample at (t, x) with f(t, x) written into `dx`, or the breach when the
     /// state itself is outside the domain. Values computed from an admissible state
     /// (the torque, the derivative) are returned as they are, finite or not; a
     /// singular M leaves NaN in the accelerations.
-    fn evaluate(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<Sample, Breach> {
+    fn evaluate(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<Sample<N>, Breach> {
         let (terms, e1, e2) = self.errors(t, x)?;
-        let q = JointVector::new(x[0], x[1]);
-        let dq = JointVector::new(x[2], x[3]);
+        let q = Vector::<N>::from_column_slice(&x[..N]);
+        let dq = Vector::<N>::from_column_slice(&x[N..2 * N]);
         let ctx = Context { t, q, dq, e1, e2 };
         let command = self
             .controller
-            .command(&ctx, &x[PLANT_STATES..], &mut dx[PLANT_STATES..]);
+            .command(&ctx, &x[Self::PLANT_STATES..], &mut dx[Self::PLANT_STATES..]);
         let tau = self.actuator.apply(&command.tau_c);
         let taud = terms.taud;
         let ddq = self
             .plant
             .acceleration(&q, &dq, &(tau + taud))
-            .unwrap_or(JointVector::repeat(f64::NAN));
-        dx[..2].copy_from_slice(dq.as_slice());
-        dx[2..4].copy_from_slice(ddq.as_slice());
+            .unwrap_or(Vector::<N>::repeat(f64::NAN));
+        dx[..N].copy_from_slice(dq.as_slice());
+        dx[N..2 * N].copy_from_slice(ddq.as_slice());
         Ok(Sample {
             t,
             q,
@@ -167,20 +167,20 @@ impl ClosedLoop {
     /// The sample at an admissible state whose evaluation stopped the run (a
     /// non-finite torque or derivative, or an exhausted step budget), so that the
     /// trace ends on the last state reached; None when the state is not admissible.
-    fn observe(&mut self, t: f64, x: &[f64]) -> Option<Sample> {
+    fn observe(&mut self, t: f64, x: &[f64]) -> Option<Sample<N>> {
         let mut scratch = vec![0.0; self.dim()];
         self.evaluate(t, x, &mut scratch).ok()
     }
 }
 
-impl System for ClosedLoop {
-    type Sample = Sample;
+impl<const N: usize, P: Plant<N>> System for ClosedLoop<N, P> {
+    type Sample = Sample<N>;
 
     fn dim(&self) -> usize {
-        PLANT_STATES + self.controller.state_len()
+        Self::PLANT_STATES + self.controller.state_len()
     }
 
-    fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<Sample, Breach> {
+    fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<Sample<N>, Breach> {
         let sample = self.evaluate(t, x, dx)?;
         if !all_finite(dx) || !all_finite(sample.command.tau_c.as_slice()) {
             return Err(Breach::NonFinite);
@@ -298,11 +298,19 @@ pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Result<Run, ScenarioErro
 }
 
 /// The closed loop evaluated at its initial state, as the run's first stage sees
-/// it: the sample and the derivative of the whole state (the plant's q̇ and q̈, then
-/// the scheme's own states: ζ̇ and dΘ̂/dt, or dŴ/dt).
-pub fn initial_evaluation(scenario: &Scenario, scheme: Scheme) -> Result<(Sample, Vec<f64>), ScenarioError> {
+/// it: a one-point trace of every signal at t = 0, and the derivative of the whole
+/// state (the plant's q̇ and q̈, then the scheme's own states: ζ̇ and dΘ̂/dt, or dŴ/dt).
+pub fn initial_evaluation(scenario: &Scenario, scheme: Scheme) -> Result<(Trace, Vec<f64>), ScenarioError> {
     scenario.validate()?;
-    let mut sys = ClosedLoop::new(scenario, scheme.controller(scenario)?);
+    initial_evaluation_of::<{ two_link::DOF }, _>(scenario.plant.clone(), scenario, scheme)
+}
+
+fn initial_evaluation_of<const N: usize, P: Plant<N>>(
+    plant: P,
+    scenario: &Scenario,
+    scheme: Scheme,
+) -> Result<(Trace, Vec<f64>), ScenarioError> {
+    let mut sys = ClosedLoop::new(plant, scenario, scheme.controller::<N>(scenario)?);
     let x = sys.initial_state(scenario);
     let mut dx = vec![0.0; sys.dim()];
     let sample = sys
@@ -312,7 +320,9 @@ pub fn initial_evaluation(scenario: &Scenario, scheme: Scheme) -> Result<(Sample
             value: format!("{:?}", scenario.task.q0),
             allowed: "must give a finite initial state inside the error bound".into(),
         })?;
-    Ok((sample, dx))
+    let mut trace = Trace::with_capacity(1, N);
+    trace.push(&sample);
+    Ok((trace, dx))
 }
 
 /// Forward-Euler steps per grid segment for a discontinuous law under
@@ -335,8 +345,41 @@ pub fn simulate_with(
     progress: &mut dyn FnMut(f64),
 ) -> Result<Run, ScenarioError> {
     scenario.validate()?;
-    let controller = scheme.controller(scenario)?;
-    let mut sys = ClosedLoop::new(scenario, controller);
+    run::<{ two_link::DOF }, _>(scenario.plant.clone(), scenario, scheme, progress)
+}
+
+/// The integrator for a closed loop of dimension `dim`: a neuroadaptive law's
+/// (2N + 2 states) runs ROS2 on fixed-size matrices.
+fn stepper<const N: usize, P: Plant<N>>(
+    integrator: Integrator,
+    substeps: u32,
+    dim: usize,
+    sim: &crate::scenario::SimParams,
+) -> Box<dyn Stepper<ClosedLoop<N, P>>> {
+    let ros2 = |dim| -> Box<dyn Stepper<ClosedLoop<N, P>>> {
+        match dim {
+            6 => Box::new(Ros2::<Const<6>>::new(dim, sim.rtol, sim.atol, sim.dt)),
+            8 => Box::new(Ros2::<Const<8>>::new(dim, sim.rtol, sim.atol, sim.dt)),
+            _ => Box::new(Ros2::<Dyn>::new(dim, sim.rtol, sim.atol, sim.dt)),
+        }
+    };
+    match integrator {
+        Integrator::Rk4 => Box::new(FixedStep::new(Rk4::new(dim), dim, substeps)),
+        Integrator::Euler => Box::new(FixedStep::new(Euler::new(dim), dim, substeps)),
+        // `for_law` has resolved `Auto`.
+        Integrator::Ros2 | Integrator::Auto => ros2(dim),
+    }
+}
+
+/// The run loop for the plant `plant` of N degrees of freedom.
+fn run<const N: usize, P: Plant<N>>(
+    plant: P,
+    scenario: &Scenario,
+    scheme: Scheme,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Run, ScenarioError> {
+    let controller = scheme.controller::<N>(scenario)?;
+    let mut sys = ClosedLoop::new(plant, scenario, controller);
     let dim = sys.dim();
     let sim = &scenario.sim;
     let integrator = sim.integrator.for_law(scheme.discontinuous());
@@ -346,25 +389,15 @@ pub fn simulate_with(
     } else {
         1
     };
-    let mut stepper: Box<dyn Stepper<ClosedLoop>> = match integrator {
-        Integrator::Rk4 => Box::new(FixedStep::new(Rk4::new(dim), dim, substeps)),
-        Integrator::Euler => Box::new(FixedStep::new(Euler::new(dim), dim, substeps)),
-        // `for_law` has resolved `Auto`.
-        Integrator::Ros2 | Integrator::Auto if dim == NEUROADAPTIVE_DIM => {
-            Box::new(Ros2::<Const<NEUROADAPTIVE_DIM>>::new(
-                dim, sim.rtol, sim.atol, sim.dt,
-            ))
-        }
-        Integrator::Ros2 | Integrator::Auto => Box::new(Ros2::<Dyn>::new(dim, sim.rtol, sim.atol, sim.dt)),
-    };
+    let mut stepper = stepper::<N, P>(integrator, substeps, dim, sim);
     let mut x = sys.initial_state(scenario);
     let mut k1 = vec![0.0; dim];
     let (steps, every) = (sim.steps(), sim.output_every());
-    let mut trace = Trace::with_capacity((steps / every + 2) as usize);
-    let mut acc = metrics::Accumulator::new(scenario.task.kappa_c, scenario.actuator.tau_m);
+    let mut trace = Trace::with_capacity((steps / every + 2) as usize, N);
+    let mut acc = metrics::Accumulator::<N>::new(&scenario.task.kappa_c, &scenario.actuator.tau_m);
     let mut status = Status::Ok;
     let mut work = Work::default();
-    let mut last: Option<(Sample, bool)> = None; // last step point, and whether it is in the trace
+    let mut last: Option<(Sample<N>, bool)> = None; // last step point, and whether it is in the trace
     let report_every = (steps / PROGRESS_REPORTS).max(1);
     // n t_f / N rather than n dt: the grid times are then the correctly rounded
     // decimals (144.98, not 144.98000000000002) and the last one is t_f exactly.
@@ -392,7 +425,7 @@ pub fn simulate_with(
         if n == steps {
             break;
         }
-        let mut visit = |s: &Sample| {
+        let mut visit = |s: &Sample<N>| {
             acc.add(s);
             last = Some((*s, false));
         };

@@ -1,5 +1,7 @@
 //! Named trajectories on the output grid, struct of arrays: the one result type
-//! that charts, CSV export and the JS boundary all read.
+//! that charts, CSV export and the JS boundary all read. Per-DOF signals hold one
+//! column per degree of freedom, named with the degree of freedom counted from 1
+//! (`q1`, `q2`, …, `e1_1`, `e1_2`, …).
 
 use serde::Serialize;
 
@@ -9,14 +11,14 @@ use super::Sample;
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct Trace {
     pub t: Vec<f64>,
-    pub q: [Vec<f64>; 2],
-    pub qd: [Vec<f64>; 2],
-    pub e1: [Vec<f64>; 2],
-    pub e2: [Vec<f64>; 2],
-    pub chi: [Vec<f64>; 2],
-    pub tau_c: [Vec<f64>; 2],
-    pub tau: [Vec<f64>; 2],
-    pub taud: [Vec<f64>; 2],
+    pub q: Vec<Vec<f64>>,
+    pub qd: Vec<Vec<f64>>,
+    pub e1: Vec<Vec<f64>>,
+    pub e2: Vec<Vec<f64>>,
+    pub chi: Vec<Vec<f64>>,
+    pub tau_c: Vec<Vec<f64>>,
+    pub tau: Vec<Vec<f64>>,
+    pub taud: Vec<Vec<f64>>,
     /// Θ̂ / θ̂, or ||Ŵ|| for the sliding-mode law.
     pub theta_hat: Vec<f64>,
     /// ζ; empty for a scheme without a Nussbaum gain.
@@ -29,21 +31,37 @@ pub struct Trace {
     pub varsigma: Vec<f64>,
 }
 
+/// Where a trace keeps one per-DOF signal.
+type PerDof = fn(&Trace) -> &Vec<Vec<f64>>;
+
+/// The per-DOF signals: CSV stem, and where the trace keeps them.
+const PER_DOF: [(&str, PerDof); 8] = [
+    ("q", |t| &t.q),
+    ("qd", |t| &t.qd),
+    ("e1_", |t| &t.e1),
+    ("e2_", |t| &t.e2),
+    ("chi", |t| &t.chi),
+    ("tau_c", |t| &t.tau_c),
+    ("tau", |t| &t.tau),
+    ("taud", |t| &t.taud),
+];
+
 impl Trace {
-    /// An empty trace with room for `points` samples.
-    pub fn with_capacity(points: usize) -> Self {
+    /// An empty trace of a plant with `dofs` degrees of freedom, with room for
+    /// `points` samples.
+    pub fn with_capacity(points: usize, dofs: usize) -> Self {
         let v = || Vec::with_capacity(points);
-        let pair = || [v(), v()];
+        let per_dof = || (0..dofs).map(|_| v()).collect::<Vec<_>>();
         Self {
             t: v(),
-            q: pair(),
-            qd: pair(),
-            e1: pair(),
-            e2: pair(),
-            chi: pair(),
-            tau_c: pair(),
-            tau: pair(),
-            taud: pair(),
+            q: per_dof(),
+            qd: per_dof(),
+            e1: per_dof(),
+            e2: per_dof(),
+            chi: per_dof(),
+            tau_c: per_dof(),
+            tau: per_dof(),
+            taud: per_dof(),
             theta_hat: v(),
             zeta: v(),
             n_zeta: v(),
@@ -60,14 +78,19 @@ impl Trace {
         self.t.is_empty()
     }
 
+    /// Degrees of freedom of the plant the trace records.
+    pub fn dofs(&self) -> usize {
+        self.q.len()
+    }
+
     /// Time of the last recorded sample.
     pub fn last_time(&self) -> Option<f64> {
         self.t.last().copied()
     }
 
-    pub(crate) fn push(&mut self, s: &Sample) {
+    pub(crate) fn push<const N: usize>(&mut self, s: &Sample<N>) {
         self.t.push(s.t);
-        for i in 0..2 {
+        for i in 0..N {
             self.q[i].push(s.q[i]);
             self.qd[i].push(s.qd[i]);
             self.e1[i].push(s.e1[i]);
@@ -88,34 +111,25 @@ impl Trace {
 
     /// Every column with its CSV name, in CSV order. Columns a scheme does not have
     /// are empty.
-    pub fn columns(&self) -> Vec<(&'static str, &[f64])> {
-        vec![
-            ("t", &self.t),
-            ("q1", &self.q[0]),
-            ("q2", &self.q[1]),
-            ("qd1", &self.qd[0]),
-            ("qd2", &self.qd[1]),
-            ("e1_1", &self.e1[0]),
-            ("e1_2", &self.e1[1]),
-            ("e2_1", &self.e2[0]),
-            ("e2_2", &self.e2[1]),
-            ("chi1", &self.chi[0]),
-            ("chi2", &self.chi[1]),
-            ("tau_c1", &self.tau_c[0]),
-            ("tau_c2", &self.tau_c[1]),
-            ("tau1", &self.tau[0]),
-            ("tau2", &self.tau[1]),
-            ("taud1", &self.taud[0]),
-            ("taud2", &self.taud[1]),
-            ("theta_hat", &self.theta_hat),
-            ("zeta", &self.zeta),
-            ("n_zeta", &self.n_zeta),
-            ("eta", &self.eta),
-            ("varsigma", &self.varsigma),
-        ]
+    pub fn columns(&self) -> Vec<(String, &[f64])> {
+        let mut out: Vec<(String, &[f64])> = vec![("t".into(), &self.t)];
+        for (stem, get) in PER_DOF {
+            for (i, column) in get(self).iter().enumerate() {
+                out.push((format!("{stem}{}", i + 1), column));
+            }
+        }
+        out.extend([
+            ("theta_hat".into(), &self.theta_hat[..]),
+            ("zeta".into(), &self.zeta[..]),
+            ("n_zeta".into(), &self.n_zeta[..]),
+            ("eta".into(), &self.eta[..]),
+            ("varsigma".into(), &self.varsigma[..]),
+        ]);
+        out
     }
 
     /// Rebuilds a trace from named columns, as [`Trace::columns`] names them; the
+    /// degrees of freedom are those with a `q` column (`q1`, `q2`, …), and the
     /// columns of a Nussbaum gain may be missing. Every column given must have the
     /// length of `t`.
     pub fn from_columns(mut column: impl FnMut(&str) -> Option<Vec<f64>>) -> Result<Trace, String> {
@@ -132,24 +146,40 @@ impl Trace {
                 None => Err(format!("the column {name} is missing")),
             }
         };
-        let mut pair =
-            |a: &str, b: &str| -> Result<[Vec<f64>; 2], String> { Ok([take(a, false)?, take(b, false)?]) };
-        Ok(Trace {
-            q: pair("q1", "q2")?,
-            qd: pair("qd1", "qd2")?,
-            e1: pair("e1_1", "e1_2")?,
-            e2: pair("e2_1", "e2_2")?,
-            chi: pair("chi1", "chi2")?,
-            tau_c: pair("tau_c1", "tau_c2")?,
-            tau: pair("tau1", "tau2")?,
-            taud: pair("taud1", "taud2")?,
-            theta_hat: take("theta_hat", false)?,
-            zeta: take("zeta", true)?,
-            n_zeta: take("n_zeta", true)?,
-            eta: take("eta", true)?,
-            varsigma: take("varsigma", true)?,
-            t,
-        })
+        let mut q = Vec::new();
+        while let Ok(v) = take(&format!("q{}", q.len() + 1), false) {
+            q.push(v);
+        }
+        if q.is_empty() {
+            return Err("the column q1 is missing".into());
+        }
+        let dofs = q.len();
+        let mut trace = Trace {
+            t: Vec::new(),
+            q,
+            ..Trace::default()
+        };
+        for (stem, _) in &PER_DOF[1..] {
+            let columns = (1..=dofs)
+                .map(|i| take(&format!("{stem}{i}"), false))
+                .collect::<Result<Vec<_>, _>>()?;
+            match *stem {
+                "qd" => trace.qd = columns,
+                "e1_" => trace.e1 = columns,
+                "e2_" => trace.e2 = columns,
+                "chi" => trace.chi = columns,
+                "tau_c" => trace.tau_c = columns,
+                "tau" => trace.tau = columns,
+                _ => trace.taud = columns,
+            }
+        }
+        trace.theta_hat = take("theta_hat", false)?;
+        trace.zeta = take("zeta", true)?;
+        trace.n_zeta = take("n_zeta", true)?;
+        trace.eta = take("eta", true)?;
+        trace.varsigma = take("varsigma", true)?;
+        trace.t = t;
+        Ok(trace)
     }
 
     /// The trace as CSV with a header row; an empty column gives empty fields.
@@ -159,7 +189,7 @@ impl Trace {
         use std::fmt::Write;
         let cols = self.columns();
         let mut out = String::with_capacity(self.len() * cols.len() * 12);
-        let names: Vec<&str> = cols.iter().map(|c| c.0).collect();
+        let names: Vec<&str> = cols.iter().map(|c| c.0.as_str()).collect();
         out.push_str(&names.join(","));
         out.push('\n');
         for row in 0..self.len() {

@@ -51,7 +51,7 @@ test('hostile values give a JS Error naming the field, and the module stays usab
     [{ plant: { m1: null } }, /^plant\.m1: invalid type: null/],
     [{ plant: { g: NaN } }, /^plant\.g: invalid type: null/],
     [{ sim: { t_f: Infinity } }, /^sim\.t_f: invalid type: null/],
-    [{ task: { q0: [0.2] } }, /^task\.q0: invalid length 1/],
+    [{ task: { q0: [0.2] } }, /^task\.q0 = \[0\.2\] is not allowed: needs 2 values, one per degree of freedom/],
     [{ task: { q0: [0.2, 1.1, 3] } }, /^task\.q0/],
     [{ plant: { get m1() { throw new Error('getter says no'); } } }, /^scenario: the object cannot be read as JSON: getter says no/],
     [cyclic, /^scenario: the object cannot be read as JSON/],
