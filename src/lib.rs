@@ -11,6 +11,7 @@
 //! runs into tables, CSV and charts. Nothing here touches files or JS except the
 //! boundary module `wasm`.
 
+pub mod catalog;
 pub mod control;
 pub mod ensemble;
 pub mod model;

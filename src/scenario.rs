@@ -13,7 +13,8 @@ use crate::control::rbf::RbfParams;
 use crate::control::smc::SmcGains;
 use crate::model::actuator::Actuator;
 use crate::model::disturbance::DisturbanceParams;
-use crate::model::{two_link, Plant, TwoLinkArm};
+use crate::model::vessel::Vessel;
+use crate::model::{two_link, vessel, Plant, TwoLinkArm};
 
 /// Most integrator steps one run may take.
 pub const MAX_STEPS: f64 = 1e7;
@@ -133,6 +134,92 @@ impl SimParams {
     }
 }
 
+/// The plant a scenario simulates, picked by `plant.model`, with its parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "model", rename_all = "snake_case")]
+pub enum PlantModel {
+    /// The paper's two-link arm (the default).
+    TwoLinkArm(TwoLinkArm),
+    /// A three-degree-of-freedom surface vessel (CyberShip II).
+    Vessel(Vessel),
+}
+
+impl Default for PlantModel {
+    fn default() -> Self {
+        PlantModel::TwoLinkArm(TwoLinkArm::default())
+    }
+}
+
+impl PlantModel {
+    /// The names `plant.model` takes, in the order the page lists them.
+    pub const NAMES: [&'static str; 2] = ["two_link_arm", "vessel"];
+
+    /// The name of this plant in files and URLs.
+    pub fn name(&self) -> &'static str {
+        match self {
+            PlantModel::TwoLinkArm(_) => Self::NAMES[0],
+            PlantModel::Vessel(_) => Self::NAMES[1],
+        }
+    }
+
+    /// The plant called `name` with its default parameters.
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "two_link_arm" => Some(PlantModel::TwoLinkArm(TwoLinkArm::default())),
+            "vessel" => Some(PlantModel::Vessel(Vessel::default())),
+            _ => None,
+        }
+    }
+
+    /// Reads the plant from its JSON object, naming the field of any error as
+    /// `plant.<key>`.
+    fn from_tree(tree: serde_json::Value) -> Result<Self, ScenarioError> {
+        let parse = |field: &str, message: String| ScenarioError::Parse {
+            field: field.into(),
+            message,
+        };
+        let serde_json::Value::Object(mut fields) = tree else {
+            return Err(parse(
+                "plant",
+                format!("invalid type: {tree}, expected an object"),
+            ));
+        };
+        let model = match fields.remove("model") {
+            Some(serde_json::Value::String(name)) => name,
+            other => {
+                return Err(parse(
+                    "plant.model",
+                    format!(
+                        "expected one of {}, got {}",
+                        Self::NAMES.join(", "),
+                        other.unwrap_or_default()
+                    ),
+                ))
+            }
+        };
+        let body = serde_json::Value::Object(fields);
+        match model.as_str() {
+            "two_link_arm" => Ok(PlantModel::TwoLinkArm(read_plant(body)?)),
+            "vessel" => Ok(PlantModel::Vessel(read_plant(body)?)),
+            _ => Err(parse(
+                "plant.model",
+                format!(
+                    "unknown plant {model:?}; choose one of {}",
+                    Self::NAMES.join(", ")
+                ),
+            )),
+        }
+    }
+
+    /// Degrees of freedom of the plant.
+    pub fn dofs(&self) -> usize {
+        match self {
+            PlantModel::TwoLinkArm(_) => two_link::DOF,
+            PlantModel::Vessel(_) => vessel::DOF,
+        }
+    }
+}
+
 /// Everything a run depends on.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -141,7 +228,7 @@ pub struct Scenario {
     pub title: String,
     /// What the scenario is for, in a paragraph.
     pub description: String,
-    pub plant: TwoLinkArm,
+    pub plant: PlantModel,
     pub actuator: Actuator,
     pub disturbance: DisturbanceParams,
     pub task: Task,
@@ -193,67 +280,7 @@ fn format_value(v: f64) -> String {
     }
 }
 
-/// One end of an allowed range.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(tag = "kind", content = "value", rename_all = "snake_case")]
-pub enum Limit {
-    /// The value may equal the limit.
-    Inclusive(f64),
-    /// The value must stay strictly beyond the limit.
-    Exclusive(f64),
-}
-
-/// What kind of value a field holds.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum FieldKind {
-    Number,
-    Integer,
-    Bool,
-    /// One of the listed names.
-    Choice(&'static [&'static str]),
-}
-
-/// Description of one scenario field, for validation and for building controls.
-#[derive(Clone, Copy, Debug, Serialize)]
-pub struct FieldSpec {
-    /// Dotted path in the JSON (`plant.m1`); array fields hold one value per joint.
-    pub path: &'static str,
-    /// The group of controls it belongs to.
-    pub group: &'static str,
-    /// The paper's symbol and meaning.
-    pub label: &'static str,
-    /// SI unit, empty when dimensionless.
-    pub unit: &'static str,
-    pub kind: FieldKind,
-    /// Lowest allowed value (numbers only).
-    pub min: Option<Limit>,
-    /// Highest allowed value (numbers only).
-    pub max: Option<Limit>,
-    /// Whether the field is a per-joint pair.
-    pub per_joint: bool,
-}
-
-const fn num(
-    path: &'static str,
-    group: &'static str,
-    label: &'static str,
-    unit: &'static str,
-    min: Limit,
-    max: Limit,
-    per_joint: bool,
-) -> FieldSpec {
-    FieldSpec {
-        path,
-        group,
-        label,
-        unit,
-        kind: FieldKind::Number,
-        min: Some(min),
-        max: Some(max),
-        per_joint,
-    }
-}
+pub use crate::catalog::{num, FieldKind, FieldSpec, Limit};
 
 use Limit::{Exclusive as Gt, Inclusive as Ge};
 
@@ -696,22 +723,90 @@ fn is_multiple(x: f64, step: f64) -> bool {
 }
 
 impl Scenario {
-    /// Degrees of freedom of the scenario's plant: the length of every per-DOF field.
-    pub fn dofs(&self) -> usize {
-        two_link::DOF
+    /// Every field of this scenario, for its plant: the shared groups and the
+    /// plant's own.
+    pub fn fields(&self) -> impl Iterator<Item = &'static FieldSpec> {
+        let own: &'static [FieldSpec] = match self.plant {
+            PlantModel::TwoLinkArm(_) => &[],
+            PlantModel::Vessel(_) => vessel::FIELDS,
+        };
+        let arm = matches!(self.plant, PlantModel::TwoLinkArm(_));
+        FIELDS
+            .iter()
+            .filter(move |f| arm || !f.path.starts_with("plant."))
+            .chain(own)
     }
 
-    /// Reads a scenario from JSON; omitted fields keep their defaults. The result is
+    /// Degrees of freedom of the scenario's plant: the length of every per-DOF field.
+    pub fn dofs(&self) -> usize {
+        self.plant.dofs()
+    }
+
+    /// The default scenario of `plant`: the paper's Section IV for the arm; for
+    /// another plant, its own parameters, task and limits with the paper's gains.
+    pub fn default_for(plant: PlantModel) -> Scenario {
+        match plant {
+            PlantModel::TwoLinkArm(_) => Scenario {
+                plant,
+                ..Scenario::default()
+            },
+            PlantModel::Vessel(_) => {
+                let d = vessel::DEFAULTS;
+                Scenario {
+                    plant,
+                    actuator: Actuator {
+                        tau_m: d.tau_m.to_vec(),
+                        ..Actuator::default()
+                    },
+                    disturbance: DisturbanceParams {
+                        v: d.noise.to_vec(),
+                        ..DisturbanceParams::default()
+                    },
+                    task: Task {
+                        q0: d.q0.to_vec(),
+                        dq0: vec![0.0; vessel::DOF],
+                        kappa_c: d.kappa_c.to_vec(),
+                        kappa_d: d.kappa_d.to_vec(),
+                        delta: vec![0.3; vessel::DOF],
+                    },
+                    sim: SimParams {
+                        t_f: d.t_f,
+                        ..SimParams::default()
+                    },
+                    ..Scenario::default()
+                }
+            }
+        }
+    }
+
+    /// Reads a scenario from JSON; omitted fields keep the defaults of the plant
+    /// the JSON names in `plant.model` (the arm when it names none). The result is
     /// validated.
     pub fn from_json(text: &str) -> Result<Self, ScenarioError> {
-        let de = &mut serde_json::Deserializer::from_str(text);
-        let scenario: Scenario = serde_path_to_error::deserialize(de).map_err(|e| {
+        let located = |e: serde_path_to_error::Error<serde_json::Error>| {
             let path = e.path().to_string();
             ScenarioError::Parse {
                 field: if path == "." { "scenario".into() } else { path },
                 message: e.into_inner().to_string(),
             }
-        })?;
+        };
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let given: serde_json::Value = serde_path_to_error::deserialize(de).map_err(located)?;
+        let plant = given
+            .pointer("/plant/model")
+            .and_then(serde_json::Value::as_str)
+            .and_then(PlantModel::from_name)
+            .unwrap_or_default();
+        let mut tree =
+            serde_json::to_value(Scenario::default_for(plant)).expect("a scenario always serialises");
+        merge(&mut tree, given);
+        // The plant is read on its own: serde reads a tagged enum through a buffer
+        // that forgets where inside it an error was.
+        let plant = tree.as_object_mut().and_then(|fields| fields.remove("plant"));
+        let mut scenario: Scenario = serde_path_to_error::deserialize(tree).map_err(located)?;
+        if let Some(plant) = plant {
+            scenario.plant = PlantModel::from_tree(plant)?;
+        }
         scenario.validate()?;
         Ok(scenario)
     }
@@ -734,7 +829,7 @@ impl Scenario {
             }
         }
         let tree = serde_json::to_value(self).expect("a scenario always serialises");
-        for spec in FIELDS.iter().filter(|s| s.min.is_some() || s.max.is_some()) {
+        for spec in self.fields().filter(|s| s.min.is_some() || s.max.is_some()) {
             let pointer = format!("/{}", spec.path.replace('.', "/"));
             let values: Vec<f64> = match tree.pointer(&pointer) {
                 Some(serde_json::Value::Array(items)) => items.iter().map(number).collect(),
@@ -777,6 +872,15 @@ impl Scenario {
                         t.kappa_d[i]
                     ),
                 ));
+            }
+        }
+        if let PlantModel::Vessel(v) = &self.plant {
+            if let Some((field, why)) = v.inertia_problem() {
+                return Err(ScenarioError::Invalid {
+                    field: field.into(),
+                    value: "this value".into(),
+                    allowed: why,
+                });
             }
         }
         let n = &self.network;
@@ -848,7 +952,10 @@ impl Scenario {
 
     /// Checks Assumption 3 / Lemma 7 for a constrained scheme: |e1,i(0)| < κ_i.
     pub fn validate_initial_error(&self, scheme_name: &str) -> Result<(), ScenarioError> {
-        let qd0 = self.plant.reference(0.0).q;
+        let qd0: Vec<f64> = match &self.plant {
+            PlantModel::TwoLinkArm(p) => p.reference(0.0).q.iter().copied().collect(),
+            PlantModel::Vessel(p) => p.reference(0.0).q.iter().copied().collect(),
+        };
         let kappa = self.task.kappa();
         for i in 0..self.dofs() {
             let e = self.task.q0[i] - qd0[i];
@@ -865,6 +972,38 @@ impl Scenario {
             }
         }
         Ok(())
+    }
+}
+
+/// A plant's parameters from the JSON object of `plant` (without its `model`).
+fn read_plant<T: serde::de::DeserializeOwned>(body: serde_json::Value) -> Result<T, ScenarioError> {
+    serde_path_to_error::deserialize(body).map_err(|e| {
+        let path = e.path().to_string();
+        ScenarioError::Parse {
+            field: if path == "." {
+                "plant".into()
+            } else {
+                format!("plant.{path}")
+            },
+            message: e.into_inner().to_string(),
+        }
+    })
+}
+
+/// Lays `given` over `base`: objects key by key, anything else replaced whole.
+fn merge(base: &mut serde_json::Value, given: serde_json::Value) {
+    match (base, given) {
+        (serde_json::Value::Object(base), serde_json::Value::Object(given)) => {
+            for (key, value) in given {
+                match base.get_mut(&key) {
+                    Some(slot) => merge(slot, value),
+                    None => {
+                        base.insert(key, value);
+                    }
+                }
+            }
+        }
+        (slot, given) => *slot = given,
     }
 }
 

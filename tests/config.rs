@@ -3,7 +3,7 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use els_playground::scenario::{ScenarioError, FIELDS};
+use els_playground::scenario::{PlantModel, ScenarioError, FIELDS};
 use els_playground::{simulate, Scenario, Scheme};
 
 fn rejects(json: &str, field: &str) -> ScenarioError {
@@ -21,15 +21,11 @@ fn rejects(json: &str, field: &str) -> ScenarioError {
 fn empty_json_gives_the_spec_defaults() {
     let s = Scenario::from_json("{}").unwrap();
     assert_eq!(s, Scenario::default());
+    let PlantModel::TwoLinkArm(arm) = &s.plant else {
+        panic!("the default plant is the arm")
+    };
     assert_eq!(
-        (
-            s.plant.m1,
-            s.plant.m2,
-            s.plant.big_l1,
-            s.plant.l2,
-            s.plant.mu1,
-            s.plant.g
-        ),
+        (arm.m1, arm.m2, arm.big_l1, arm.l2, arm.mu1, arm.g),
         (1.6, 0.8, 0.4, 0.15, 0.0853, 9.81)
     );
     assert_eq!(s.actuator.tau_m, [25.0, 25.0]);
@@ -65,7 +61,9 @@ fn empty_json_gives_the_spec_defaults() {
 #[test]
 fn json_round_trips() {
     let mut s = Scenario::default();
-    s.plant.m2 = 0.95;
+    if let PlantModel::TwoLinkArm(arm) = &mut s.plant {
+        arm.m2 = 0.95;
+    }
     s.task.kappa_d = vec![0.0, 0.5];
     s.disturbance.seed = 12345;
     s.title = "round trip".into();
@@ -162,7 +160,9 @@ fn wrong_types_name_the_field() {
 #[test]
 fn non_finite_numbers_are_rejected() {
     let mut s = Scenario::default();
-    s.plant.g = f64::NAN;
+    if let PlantModel::TwoLinkArm(arm) = &mut s.plant {
+        arm.g = f64::NAN;
+    }
     assert_eq!(s.validate().unwrap_err().field(), "plant.g");
     let mut s = Scenario::default();
     s.task.q0[1] = f64::INFINITY;

@@ -8,6 +8,7 @@
 pub mod actuator;
 pub mod disturbance;
 pub mod two_link;
+pub mod vessel;
 
 pub use actuator::Actuator;
 pub use disturbance::Disturbance;

@@ -14,8 +14,8 @@ use nalgebra::{Const, Dyn};
 use serde::Serialize;
 
 use crate::control::{Command, Context, Controller};
-use crate::model::{two_link, Actuator, Disturbance, Plant, Reference, Vector};
-use crate::scenario::{Integrator, Scenario, ScenarioError};
+use crate::model::{two_link, vessel, Actuator, Disturbance, Plant, Reference, Vector};
+use crate::scenario::{Integrator, PlantModel, Scenario, ScenarioError};
 use crate::scheme::Scheme;
 use integrator::{Breach, Euler, FixedStep, Rk4, Stepper, System, Work};
 pub use metrics::Metrics;
@@ -302,7 +302,12 @@ pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Result<Run, ScenarioErro
 /// state (the plant's q̇ and q̈, then the scheme's own states: ζ̇ and dΘ̂/dt, or dŴ/dt).
 pub fn initial_evaluation(scenario: &Scenario, scheme: Scheme) -> Result<(Trace, Vec<f64>), ScenarioError> {
     scenario.validate()?;
-    initial_evaluation_of::<{ two_link::DOF }, _>(scenario.plant.clone(), scenario, scheme)
+    match &scenario.plant {
+        PlantModel::TwoLinkArm(p) => {
+            initial_evaluation_of::<{ two_link::DOF }, _>(p.clone(), scenario, scheme)
+        }
+        PlantModel::Vessel(p) => initial_evaluation_of::<{ vessel::DOF }, _>(p.clone(), scenario, scheme),
+    }
 }
 
 fn initial_evaluation_of<const N: usize, P: Plant<N>>(
@@ -345,7 +350,10 @@ pub fn simulate_with(
     progress: &mut dyn FnMut(f64),
 ) -> Result<Run, ScenarioError> {
     scenario.validate()?;
-    run::<{ two_link::DOF }, _>(scenario.plant.clone(), scenario, scheme, progress)
+    match &scenario.plant {
+        PlantModel::TwoLinkArm(p) => run::<{ two_link::DOF }, _>(p.clone(), scenario, scheme, progress),
+        PlantModel::Vessel(p) => run::<{ vessel::DOF }, _>(p.clone(), scenario, scheme, progress),
+    }
 }
 
 /// The integrator for a closed loop of dimension `dim`: a neuroadaptive law's

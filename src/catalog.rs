@@ -1,0 +1,82 @@
+//! The names the page and the CLI show for scenario fields: what a field holds, its
+//! label, unit and allowed range. Each parameter struct keeps the entries of its
+//! own fields beside it; the scenario assembles them.
+
+use serde::Serialize;
+
+/// One end of an allowed range.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", content = "value", rename_all = "snake_case")]
+pub enum Limit {
+    /// The value may equal the limit.
+    Inclusive(f64),
+    /// The value must stay strictly beyond the limit.
+    Exclusive(f64),
+}
+
+/// What kind of value a field holds.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FieldKind {
+    Number,
+    Integer,
+    Bool,
+    /// One of the listed names.
+    Choice(&'static [&'static str]),
+}
+
+/// Description of one scenario field, for validation and for building controls.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct FieldSpec {
+    /// Dotted path in the JSON (`plant.m1`); array fields hold one value per joint.
+    pub path: &'static str,
+    /// The group of controls it belongs to.
+    pub group: &'static str,
+    /// The paper's symbol and meaning.
+    pub label: &'static str,
+    /// SI unit, empty when dimensionless.
+    pub unit: &'static str,
+    pub kind: FieldKind,
+    /// Lowest allowed value (numbers only).
+    pub min: Option<Limit>,
+    /// Highest allowed value (numbers only).
+    pub max: Option<Limit>,
+    /// Whether the field is a per-joint pair.
+    pub per_joint: bool,
+}
+
+/// A numeric field with its range.
+pub const fn num(
+    path: &'static str,
+    group: &'static str,
+    label: &'static str,
+    unit: &'static str,
+    min: Limit,
+    max: Limit,
+    per_joint: bool,
+) -> FieldSpec {
+    FieldSpec {
+        path,
+        group,
+        label,
+        unit,
+        kind: FieldKind::Number,
+        min: Some(min),
+        max: Some(max),
+        per_joint,
+    }
+}
+
+/// A true/false field.
+pub const fn flag(path: &'static str, group: &'static str, label: &'static str) -> FieldSpec {
+    FieldSpec {
+        path,
+        group,
+        label,
+        unit: "",
+        kind: FieldKind::Bool,
+        min: None,
+        max: None,
+        per_joint: false,
+    }
+}
