@@ -109,7 +109,20 @@ run gentle-start-40s-rk4 run --config scenarios/gentle-start.json --tf 40 --inte
   --scheme direct --scheme indirect --out "$out/gentle-start-40s-dt1e-4"
 "$els" figures --config scenarios/gentle-start.json --out docs/figures/gentle-start
 
-# 4. Other readings.
+# 4. The surface vessel: the paper's gains on a second Euler-Lagrange system.
+run initial-vessel-figure-eight initial --config scenarios/vessel-figure-eight.json
+run vessel-figure-eight run --config scenarios/vessel-figure-eight.json --out "$out/vessel-figure-eight"
+run vessel-figure-eight-no-noise run --config scenarios/vessel-figure-eight.json --no-noise --out "$out/vessel-figure-eight-no-noise"
+run vessel-figure-eight-seeds ensemble --config scenarios/vessel-figure-eight.json --seeds 20 --out "$out/vessel-figure-eight-seeds"
+run vessel-figure-eight-tol convergence --config scenarios/vessel-figure-eight.json --scheme direct --scheme indirect \
+  --scheme damwooc --scheme iamwooc --tolerance 1e-5 --tolerance 1e-6 --tolerance 1e-8
+run vessel-figure-eight-dt convergence --config scenarios/vessel-figure-eight.json --integrator rk4 --step 1e-3 --step 1e-4
+run vessel-at-rest run --config scenarios/vessel-at-rest.json --out "$out/vessel-at-rest"
+run vessel-at-rest-seeds ensemble --config scenarios/vessel-at-rest.json --seeds 20 --scheme direct --scheme indirect \
+  --out "$out/vessel-at-rest-seeds"
+"$els" figures --config scenarios/vessel-figure-eight.json --out docs/figures/vessel-figure-eight
+
+# 5. Other readings.
 run kappa-c-erf run --config docs/readings/kappa-c-erf.json --out "$out/kappa-c-erf"
 run tight-bound run --config docs/readings/tight-bound.json --out "$out/tight-bound"
 echo "study outputs in $out, figures in docs/figures"
