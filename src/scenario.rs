@@ -14,7 +14,7 @@ use crate::control::smc::SmcGains;
 use crate::model::actuator::Actuator;
 use crate::model::disturbance::DisturbanceParams;
 use crate::model::vessel::Vessel;
-use crate::model::{two_link, vessel, Plant, TwoLinkArm};
+use crate::model::{two_link, vessel, Plant, PlantVisitor, TwoLinkArm};
 
 /// Most integrator steps one run may take.
 pub const MAX_STEPS: f64 = 1e7;
@@ -208,6 +208,14 @@ impl PlantModel {
                     Self::NAMES.join(", ")
                 ),
             )),
+        }
+    }
+
+    /// Hands the plant to `visitor` as the type it is, with its N.
+    pub fn accept<V: PlantVisitor>(&self, visitor: V) -> V::Output {
+        match self {
+            PlantModel::TwoLinkArm(p) => visitor.visit::<{ two_link::DOF }, _>(p),
+            PlantModel::Vessel(p) => visitor.visit::<{ vessel::DOF }, _>(p),
         }
     }
 
@@ -952,10 +960,14 @@ impl Scenario {
 
     /// Checks Assumption 3 / Lemma 7 for a constrained scheme: |e1,i(0)| < κ_i.
     pub fn validate_initial_error(&self, scheme_name: &str) -> Result<(), ScenarioError> {
-        let qd0: Vec<f64> = match &self.plant {
-            PlantModel::TwoLinkArm(p) => p.reference(0.0).q.iter().copied().collect(),
-            PlantModel::Vessel(p) => p.reference(0.0).q.iter().copied().collect(),
-        };
+        struct Start;
+        impl PlantVisitor for Start {
+            type Output = Vec<f64>;
+            fn visit<const N: usize, P: Plant<N> + Clone>(self, plant: &P) -> Vec<f64> {
+                plant.reference(0.0).q.as_slice().to_vec()
+            }
+        }
+        let qd0 = self.plant.accept(Start);
         let kappa = self.task.kappa();
         for i in 0..self.dofs() {
             let e = self.task.q0[i] - qd0[i];

@@ -41,6 +41,56 @@ const GOLDEN: &[(&str, &str, u64, u64)] = &[
     ("gentle-start", "smc", 0xde6fa86a9010d964, 0x392f20f866d80f77),
     ("gentle-start", "damwooc", 0x91fcccaabc48e276, 0xd1d8323bea646875),
     ("gentle-start", "iamwooc", 0xd4fa58d14aa5871f, 0xe7390a71a5e091b0),
+    (
+        "vessel-figure-eight",
+        "direct",
+        0x60be63604e00eb5b,
+        0xe092cb6d3a887f68,
+    ),
+    (
+        "vessel-figure-eight",
+        "indirect",
+        0x26fb0626a3e87742,
+        0xec7ab14c915bfaf8,
+    ),
+    (
+        "vessel-figure-eight",
+        "smc",
+        0xc4b54bfeb6c2f2f6,
+        0x7d3a2013e08504a0,
+    ),
+    (
+        "vessel-figure-eight",
+        "damwooc",
+        0xde3a56cf8cb0a06d,
+        0xcefb8b084139dbfc,
+    ),
+    (
+        "vessel-figure-eight",
+        "iamwooc",
+        0xce943669ebd4d5e2,
+        0x34339395228f8ea2,
+    ),
+    ("vessel-at-rest", "direct", 0xb2040b181f249ecc, 0x66ab7c4a30dce000),
+    (
+        "vessel-at-rest",
+        "indirect",
+        0xb5222d0113ce03e3,
+        0x4277c12693bae8d4,
+    ),
+    ("vessel-at-rest", "smc", 0x9fe7d1545f4cafe1, 0x688564f6af305291),
+    (
+        "vessel-at-rest",
+        "damwooc",
+        0xb2f811193e496419,
+        0xe98ea3232fb28c57,
+    ),
+    (
+        "vessel-at-rest",
+        "iamwooc",
+        0xaf9861cd0cddb659,
+        0x8c759d4c26928641,
+    ),
 ];
 
 #[test]

@@ -259,3 +259,30 @@ fn a_scenario_picks_the_vessel_with_one_field_and_gets_its_defaults() {
         assert_eq!(run.metrics.iae.len(), 3);
     }
 }
+
+#[test]
+fn the_vessel_presets_do_what_the_study_says() {
+    use els_playground::{simulate, Scenario, Scheme, Status};
+    let eight = Scenario::from_json(include_str!("../scenarios/vessel-figure-eight.json")).unwrap();
+    for scheme in Scheme::ALL {
+        let run = simulate(&eight, scheme).unwrap();
+        assert_eq!(run.status, Status::Ok, "{scheme} runs the minute");
+        if scheme != Scheme::Smc {
+            assert!(run.metrics.constraint_held, "{scheme}");
+            let zeta = run.metrics.zeta_final.unwrap();
+            assert!(
+                zeta > 2.5 && zeta < 3.5,
+                "{scheme}: ζ settles in the stabilising lobe, {zeta}"
+            );
+        }
+    }
+    let rest = Scenario::from_json(include_str!("../scenarios/vessel-at-rest.json")).unwrap();
+    for scheme in [Scheme::Direct, Scheme::Indirect] {
+        let run = simulate(&rest, scheme).unwrap();
+        assert!(
+            matches!(run.status, Status::StepBudget { t } if t < 2.0),
+            "{scheme}: {:?}",
+            run.status
+        );
+    }
+}

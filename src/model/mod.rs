@@ -59,3 +59,11 @@ pub trait Plant<const N: usize> {
     /// The deterministic part τ_det(t) of the disturbance.
     fn deterministic_disturbance(&self, t: f64) -> Vector<N>;
 }
+
+/// Something done with a plant whatever its number of degrees of freedom, such as the
+/// simulation compiled for the plant's N: the list of plants
+/// ([`crate::scenario::PlantModel::accept`]) hands each plant to it.
+pub trait PlantVisitor {
+    type Output;
+    fn visit<const N: usize, P: Plant<N> + Clone>(self, plant: &P) -> Self::Output;
+}

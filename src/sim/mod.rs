@@ -14,8 +14,8 @@ use nalgebra::{Const, Dyn};
 use serde::Serialize;
 
 use crate::control::{Command, Context, Controller};
-use crate::model::{two_link, vessel, Actuator, Disturbance, Plant, Reference, Vector};
-use crate::scenario::{Integrator, PlantModel, Scenario, ScenarioError};
+use crate::model::{Actuator, Disturbance, Plant, PlantVisitor, Reference, Vector};
+use crate::scenario::{Integrator, Scenario, ScenarioError};
 use crate::scheme::Scheme;
 use integrator::{Breach, Euler, FixedStep, Rk4, Stepper, System, Work};
 pub use metrics::Metrics;
@@ -302,12 +302,14 @@ pub fn simulate(scenario: &Scenario, scheme: Scheme) -> Result<Run, ScenarioErro
 /// state (the plant's q̇ and q̈, then the scheme's own states: ζ̇ and dΘ̂/dt, or dŴ/dt).
 pub fn initial_evaluation(scenario: &Scenario, scheme: Scheme) -> Result<(Trace, Vec<f64>), ScenarioError> {
     scenario.validate()?;
-    match &scenario.plant {
-        PlantModel::TwoLinkArm(p) => {
-            initial_evaluation_of::<{ two_link::DOF }, _>(p.clone(), scenario, scheme)
+    struct Initial<'a>(&'a Scenario, Scheme);
+    impl PlantVisitor for Initial<'_> {
+        type Output = Result<(Trace, Vec<f64>), ScenarioError>;
+        fn visit<const N: usize, P: Plant<N> + Clone>(self, plant: &P) -> Self::Output {
+            initial_evaluation_of::<N, P>(plant.clone(), self.0, self.1)
         }
-        PlantModel::Vessel(p) => initial_evaluation_of::<{ vessel::DOF }, _>(p.clone(), scenario, scheme),
     }
+    scenario.plant.accept(Initial(scenario, scheme))
 }
 
 fn initial_evaluation_of<const N: usize, P: Plant<N>>(
@@ -350,10 +352,14 @@ pub fn simulate_with(
     progress: &mut dyn FnMut(f64),
 ) -> Result<Run, ScenarioError> {
     scenario.validate()?;
-    match &scenario.plant {
-        PlantModel::TwoLinkArm(p) => run::<{ two_link::DOF }, _>(p.clone(), scenario, scheme, progress),
-        PlantModel::Vessel(p) => run::<{ vessel::DOF }, _>(p.clone(), scenario, scheme, progress),
+    struct Simulation<'a, 'b>(&'a Scenario, Scheme, &'b mut dyn FnMut(f64));
+    impl PlantVisitor for Simulation<'_, '_> {
+        type Output = Result<Run, ScenarioError>;
+        fn visit<const N: usize, P: Plant<N> + Clone>(self, plant: &P) -> Self::Output {
+            run::<N, P>(plant.clone(), self.0, self.1, self.2)
+        }
     }
+    scenario.plant.accept(Simulation(scenario, scheme, progress))
 }
 
 /// The integrator for a closed loop of dimension `dim`: a neuroadaptive law's

@@ -12,7 +12,7 @@ import { wasm, repo } from './wasm.mjs';
 const els = join(repo, 'target/release/els');
 const schemes = ['direct', 'indirect', 'smc', 'damwooc', 'iamwooc'];
 
-for (const preset of ['paper-printed', 'kappa-c', 'gentle-start']) {
+for (const preset of ['paper-printed', 'kappa-c', 'gentle-start', 'vessel-figure-eight', 'vessel-at-rest']) {
   test(`native and WASM traces are identical: ${preset}`, () => {
     const out = mkdtempSync(join(tmpdir(), 'els-bits-'));
     try {
