@@ -4,6 +4,23 @@
 
 use serde::Serialize;
 
+/// How the page and the CLI name one degree of freedom of a plant.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Dof {
+    /// In words, for titles and tables ("joint 1", "heading").
+    pub name: &'static str,
+    /// Its index in the paper's notation e1,i ("1", "x").
+    pub index: &'static str,
+    /// Its coordinate's symbol ("q1", "ψ").
+    pub symbol: &'static str,
+    /// The coordinate's unit ("rad", "m").
+    pub unit: &'static str,
+    /// The symbol of the generalised force on it ("τ1", "X").
+    pub effort: &'static str,
+    /// That force's unit ("N·m", "N").
+    pub effort_unit: &'static str,
+}
+
 /// One end of an allowed range.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 #[serde(tag = "kind", content = "value", rename_all = "snake_case")]

@@ -40,7 +40,7 @@ impl<'a> Summary<'a> {
             t_end: run.t_end(),
             metrics: &run.metrics,
             stats: run.stats,
-            paper: run.scheme.paper_metrics(),
+            paper: run.in_the_paper.then(|| run.scheme.paper_metrics()).flatten(),
         }
     }
 }
@@ -57,7 +57,9 @@ pub fn metrics_json(runs: &[Run]) -> String {
     serde_json::to_string_pretty(&map).expect("a map always serialises")
 }
 
-fn num(v: f64) -> String {
+/// A number as every table prints it: four decimals, or three significant digits
+/// in exponent form outside [1e-3, 1e4).
+pub fn num(v: f64) -> String {
     if v == 0.0 {
         "0".into()
     } else if v.abs() >= 1e4 || v.abs() < 1e-3 {
@@ -71,89 +73,168 @@ fn opt(v: Option<f64>) -> String {
     v.map_or_else(|| "-".into(), num)
 }
 
-/// One row label and how to read its cell from a run.
-type Row = (&'static str, Box<dyn Fn(&Run) -> String>);
+/// One cell of the metrics table: our number, and the paper's where its Table 1 has
+/// one.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Cell {
+    pub text: String,
+    pub paper: Option<String>,
+}
 
-/// The comparison of every metric of model spec §6, one column per scheme, with
-/// the paper's Table 1 numbers beside ours where it reports them.
-pub fn comparison_table(runs: &[Run]) -> String {
-    let paper = |r: &Run, f: fn(&PaperMetrics) -> f64| {
-        r.scheme.paper_metrics().map(|p| format!(" (paper {})", f(&p)))
-    };
-    let dofs = runs.first().map_or(0, |r| r.trace.dofs());
-    let joint_rows = |name: &'static str, get: fn(&Metrics, usize) -> String| -> Vec<Row> {
-        (0..dofs)
-            .map(|i| -> Row {
-                (
-                    if i == 0 { name } else { "" },
-                    Box::new(move |r: &Run| format!("{}: {}", i + 1, get(&r.metrics, i))),
-                )
-            })
-            .collect()
-    };
-    let mut rows: Vec<Row> = vec![
-        ("status", Box::new(|r: &Run| r.status.name().to_string())),
-        ("t_end [s]", Box::new(|r: &Run| num(r.t_end()))),
+/// One row of the metrics table: its label with the unit, one cell per run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Row {
+    pub label: String,
+    pub cells: Vec<Cell>,
+}
+
+/// "[rad]" when every degree of freedom shares the unit, "[m, m, rad]" when not.
+fn units(dofs: &[crate::catalog::Dof], unit: impl Fn(&crate::catalog::Dof) -> String) -> String {
+    let all: Vec<String> = dofs.iter().map(unit).collect();
+    if all.windows(2).all(|w| w[0] == w[1]) {
+        format!("[{}]", all.first().cloned().unwrap_or_default())
+    } else {
+        format!("[{}]", all.join(", "))
+    }
+}
+
+/// How one row reads a run: the cell text and the paper's number, if any.
+type Read = Box<dyn Fn(&Run) -> (String, Option<f64>)>;
+
+/// Every metric of model spec §6 as table rows, one cell per run, the paper's Table 1
+/// numbers beside ours where it reports them: what the CLI prints and the page shows.
+pub fn metric_rows(runs: &[Run]) -> Vec<Row> {
+    let dofs = runs.first().map_or(&[][..], |r| r.dofs);
+    let paper = |r: &Run| r.in_the_paper.then(|| r.scheme.paper_metrics()).flatten();
+    let list = |values: &[f64]| values.iter().map(|&v| num(v)).collect::<Vec<_>>().join(", ");
+    let mut rows: Vec<(String, Read)> = vec![
         (
-            "IAE e1,1 [rad·s]",
-            Box::new(move |r: &Run| num(r.metrics.iae[0]) + &paper(r, |p| p.iae[0]).unwrap_or_default()),
+            "status".into(),
+            Box::new(|r: &Run| (r.status.name().to_string(), None)),
         ),
-        (
-            "IAE e1,2 [rad·s]",
-            Box::new(move |r: &Run| num(r.metrics.iae[1]) + &paper(r, |p| p.iae[1]).unwrap_or_default()),
-        ),
-        (
-            "MIAC τ1 [N·m]",
-            Box::new(move |r: &Run| num(r.metrics.miac[0]) + &paper(r, |p| p.miac[0]).unwrap_or_default()),
-        ),
-        (
-            "MIAC τ2 [N·m]",
-            Box::new(move |r: &Run| num(r.metrics.miac[1]) + &paper(r, |p| p.miac[1]).unwrap_or_default()),
-        ),
+        ("t_end [s]".into(), Box::new(|r: &Run| (num(r.t_end()), None))),
     ];
-    rows.extend(joint_rows("max |e1| [rad]", |m, i| num(m.max_abs_e[i])));
-    rows.extend(joint_rows("max |q| [rad]", |m, i| num(m.max_abs_q[i])));
-    rows.extend(joint_rows("margin κc-max|q|", |m, i| num(m.margin[i])));
-    rows.extend(joint_rows("settling [s]", |m, i| opt(m.settling_time[i])));
-    rows.extend(joint_rows("chattering [N·m/s]", |m, i| num(m.chattering[i])));
-    rows.extend(joint_rows("saturated [frac]", |m, i| {
-        num(m.saturation_fraction[i])
-    }));
-    rows.push((
-        "constraint held",
-        Box::new(|r: &Run| r.metrics.constraint_held.to_string()),
-    ));
-    rows.push((
-        "Θ̂ final / peak",
-        Box::new(
-            |r: &Run| match (r.metrics.theta_hat_final, r.metrics.theta_hat_peak) {
-                (Some(f), Some(p)) => format!("{} / {}", num(f), num(p)),
-                _ => format!(
-                    "||Ŵ|| {} / {}",
-                    opt(r.metrics.weight_norm_final),
-                    opt(r.metrics.weight_norm_peak)
-                ),
-            },
+    for (i, d) in dofs.iter().enumerate() {
+        rows.push((
+            format!("IAE e1,{} [{}·s]", d.index, d.unit),
+            Box::new(move |r: &Run| {
+                (
+                    num(r.metrics.iae[i]),
+                    paper(r).and_then(|p| p.iae.get(i).copied()),
+                )
+            }),
+        ));
+    }
+    for (i, d) in dofs.iter().enumerate() {
+        rows.push((
+            format!("MIAC {} [{}]", d.effort, d.effort_unit),
+            Box::new(move |r: &Run| {
+                (
+                    num(r.metrics.miac[i]),
+                    paper(r).and_then(|p| p.miac.get(i).copied()),
+                )
+            }),
+        ));
+    }
+    let per_dof =
+        |get: fn(&Metrics) -> &[f64]| -> Read { Box::new(move |r: &Run| (list(get(&r.metrics)), None)) };
+    rows.extend([
+        (
+            format!("max |e1| {}", units(dofs, |d| d.unit.into())),
+            per_dof(|m| &m.max_abs_e),
         ),
-    ));
-    rows.push(("ζ final", Box::new(|r: &Run| opt(r.metrics.zeta_final))));
-    rows.push(("peak |N(ζ)|", Box::new(|r: &Run| opt(r.metrics.n_zeta_peak))));
-    rows.push((
-        "integrator, dt [s]",
-        Box::new(|r: &Run| format!("{:?} {}", r.stats.integrator, num(r.stats.dt)).to_lowercase()),
-    ));
-    rows.push((
-        "steps / rhs evals",
-        Box::new(|r: &Run| format!("{} / {}", r.stats.steps, r.stats.rhs_evals)),
-    ));
+        (
+            format!("max |q| {}", units(dofs, |d| d.unit.into())),
+            per_dof(|m| &m.max_abs_q),
+        ),
+        (
+            format!("margin κ_c − max|q| {}", units(dofs, |d| d.unit.into())),
+            per_dof(|m| &m.margin),
+        ),
+        (
+            "settling time (|e1| < 0.02) [s]".into(),
+            Box::new(|r: &Run| {
+                let t: Vec<String> = r.metrics.settling_time.iter().map(|&t| opt(t)).collect();
+                (t.join(", "), None)
+            }),
+        ),
+        (
+            format!("chattering {}", units(dofs, |d| format!("{}/s", d.effort_unit))),
+            per_dof(|m| &m.chattering),
+        ),
+        ("saturated fraction".into(), per_dof(|m| &m.saturation_fraction)),
+        (
+            "constraint held".into(),
+            Box::new(|r: &Run| {
+                (
+                    (if r.metrics.constraint_held { "yes" } else { "no" }).into(),
+                    None,
+                )
+            }),
+        ),
+        (
+            "Θ̂ final / peak".into(),
+            Box::new(|r: &Run| {
+                let m = &r.metrics;
+                let text = match (m.theta_hat_final, m.theta_hat_peak) {
+                    (Some(f), Some(p)) => format!("{} / {}", num(f), num(p)),
+                    _ => format!("‖Ŵ‖ {} / {}", opt(m.weight_norm_final), opt(m.weight_norm_peak)),
+                };
+                (text, None)
+            }),
+        ),
+        (
+            "ζ final".into(),
+            Box::new(|r: &Run| (opt(r.metrics.zeta_final), None)),
+        ),
+        (
+            "peak |N(ζ)|".into(),
+            Box::new(|r: &Run| (opt(r.metrics.n_zeta_peak), None)),
+        ),
+        (
+            "integrator, step [s]".into(),
+            Box::new(|r: &Run| {
+                (
+                    format!("{:?} {}", r.stats.integrator, num(r.stats.dt)).to_lowercase(),
+                    None,
+                )
+            }),
+        ),
+        (
+            "steps / rhs evals".into(),
+            Box::new(|r: &Run| (format!("{} / {}", r.stats.steps, r.stats.rhs_evals), None)),
+        ),
+    ]);
+    rows.into_iter()
+        .map(|(label, read)| Row {
+            label,
+            cells: runs
+                .iter()
+                .map(|r| {
+                    let (text, paper) = read(r);
+                    Cell {
+                        text,
+                        paper: paper.map(|p| p.to_string()),
+                    }
+                })
+                .collect(),
+        })
+        .collect()
+}
 
+/// The comparison of every metric, one column per scheme, with the paper's Table 1
+/// numbers beside ours where it reports them.
+pub fn comparison_table(runs: &[Run]) -> String {
     let mut cells: Vec<Vec<String>> = vec![std::iter::once("metric".to_string())
         .chain(runs.iter().map(|r| r.scheme.name().to_string()))
         .collect()];
-    for (label, get) in &rows {
+    for row in metric_rows(runs) {
         cells.push(
-            std::iter::once(label.to_string())
-                .chain(runs.iter().map(get))
+            std::iter::once(row.label)
+                .chain(row.cells.into_iter().map(|c| match c.paper {
+                    Some(p) => format!("{} (paper {p})", c.text),
+                    None => c.text,
+                }))
                 .collect(),
         );
     }

@@ -219,6 +219,27 @@ impl PlantModel {
         }
     }
 
+    /// The plant in words, for the page's selector.
+    pub fn label(&self) -> &'static str {
+        match self {
+            PlantModel::TwoLinkArm(_) => "Two-link arm (the paper's)",
+            PlantModel::Vessel(_) => "Surface vessel (CyberShip II)",
+        }
+    }
+
+    /// How its degrees of freedom are named.
+    pub fn dof_names(&self) -> &'static [crate::catalog::Dof] {
+        match self {
+            PlantModel::TwoLinkArm(_) => &two_link::DOFS,
+            PlantModel::Vessel(_) => &vessel::DOFS,
+        }
+    }
+
+    /// Whether the paper's Table 1 speaks of this plant (the arm only).
+    pub fn in_the_paper(&self) -> bool {
+        matches!(self, PlantModel::TwoLinkArm(_))
+    }
+
     /// Degrees of freedom of the plant.
     pub fn dofs(&self) -> usize {
         match self {

@@ -1,8 +1,10 @@
 //! The JS boundary: the only file with `#[wasm_bindgen]`. Scenarios come in as JS
 //! objects of the CLI's JSON shape; runs go out as status, metrics and traces
 //! copied into owned `Float64Array`s; charts go out as SVG text drawn by the same
-//! chart functions the CLI uses. Every failure reaches JS as an `Error` carrying
-//! the Rust message.
+//! chart functions the CLI uses; the names the page shows (fields, plants, signals
+//! and their titles, metric rows with their numbers) come from the same Rust
+//! sources as the CLI's. Every failure reaches JS as an `Error` carrying the Rust
+//! message and, for a scenario's, a `field` property with the field's dotted path.
 
 use js_sys::{Float64Array, Function, Object, Reflect, JSON};
 use serde::Serialize;
@@ -10,7 +12,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::plot::{self, Curves, Signal};
 use crate::report::Summary;
-use crate::scenario::{Scenario, ScenarioError, FIELDS};
+use crate::scenario::{PlantModel, Scenario, ScenarioError};
 use crate::scheme::Scheme;
 use crate::sim::{simulate_with, Run, Trace};
 
@@ -34,8 +36,18 @@ fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
         .map_err(|e| JsError::new(&e.to_string()))
 }
 
-fn scenario_error(e: ScenarioError) -> JsError {
-    JsError::new(&e.to_string())
+/// A JS `Error` whose `field` property names the scenario field it is about, so
+/// that the page never has to read the field out of the message.
+fn field_error(field: &str, message: &str) -> JsValue {
+    let error = js_sys::Error::new(message);
+    let _ = Reflect::set(&error, &"field".into(), &field.into());
+    error.into()
+}
+
+fn scenario_error(e: ScenarioError) -> JsValue {
+    // Line and column point into a JSON text the caller never saw.
+    let message = e.to_string();
+    field_error(e.field(), message.split(" at line ").next().unwrap_or(&message))
 }
 
 /// Reads and validates a scenario from a JS object; omitted fields keep defaults.
@@ -45,7 +57,7 @@ fn scenario_error(e: ScenarioError) -> JsError {
 /// refused with the field named, exactly as in a file (NaN and ±Infinity become
 /// null there and are refused as "invalid type: null"). A getter that throws or a
 /// cyclic object is refused as unreadable.
-fn read_scenario(value: JsValue) -> Result<Scenario, JsError> {
+fn read_scenario(value: JsValue) -> Result<Scenario, JsValue> {
     if value.is_undefined() || value.is_null() {
         return Ok(Scenario::default());
     }
@@ -55,15 +67,14 @@ fn read_scenario(value: JsValue) -> Result<Scenario, JsError> {
                 .ok()
                 .and_then(|m| m.as_string())
                 .unwrap_or_default();
-            JsError::new(&format!("scenario: the object cannot be read as JSON: {why}"))
+            field_error(
+                "scenario",
+                &format!("scenario: the object cannot be read as JSON: {why}"),
+            )
         })?
         .as_string()
-        .ok_or_else(|| JsError::new("scenario: expected an object"))?;
-    Scenario::from_json(&text).map_err(|e| {
-        // Line and column point into a JSON text the caller never saw.
-        let message = e.to_string();
-        JsError::new(message.split(" at line ").next().unwrap_or(&message))
-    })
+        .ok_or_else(|| field_error("scenario", "scenario: expected an object"))?;
+    Scenario::from_json(&text).map_err(scenario_error)
 }
 
 fn read_scheme(name: &str) -> Result<Scheme, JsError> {
@@ -109,18 +120,53 @@ pub fn schemes() -> Result<JsValue, JsError> {
     to_js(&list)
 }
 
-/// Every scenario field with its group, label, unit, kind, allowed range and default.
+/// The plants: name, label and how their degrees of freedom are named.
 #[wasm_bindgen]
-pub fn fields() -> Result<JsValue, JsError> {
+pub fn plants() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct PlantInfo {
+        name: &'static str,
+        label: &'static str,
+        dofs: &'static [crate::catalog::Dof],
+    }
+    let list: Vec<PlantInfo> = PlantModel::NAMES
+        .iter()
+        .filter_map(|&n| PlantModel::from_name(n))
+        .map(|p| PlantInfo {
+            name: p.name(),
+            label: p.label(),
+            dofs: p.dof_names(),
+        })
+        .collect();
+    to_js(&list)
+}
+
+/// Every field of a scenario of `plant` (the arm when undefined) with its group,
+/// label, unit, kind, allowed range and the plant's default.
+#[wasm_bindgen]
+pub fn fields(plant: Option<String>) -> Result<JsValue, JsValue> {
     #[derive(Serialize)]
     struct Field<'a> {
         #[serde(flatten)]
         spec: &'a crate::scenario::FieldSpec,
         default: serde_json::Value,
     }
-    let defaults = serde_json::to_value(Scenario::default()).map_err(|e| JsError::new(&e.to_string()))?;
-    let list: Vec<Field> = FIELDS
-        .iter()
+    let model = match plant.as_deref() {
+        None => PlantModel::default(),
+        Some(name) => PlantModel::from_name(name).ok_or_else(|| {
+            field_error(
+                "plant.model",
+                &format!(
+                    "plant.model: unknown plant {name:?}; choose one of {}",
+                    PlantModel::NAMES.join(", ")
+                ),
+            )
+        })?,
+    };
+    let scenario = Scenario::default_for(model);
+    let defaults = serde_json::to_value(&scenario).map_err(|e| JsError::new(&e.to_string()))?;
+    let list: Vec<Field> = scenario
+        .fields()
         .map(|spec| Field {
             spec,
             default: defaults
@@ -129,7 +175,7 @@ pub fn fields() -> Result<JsValue, JsError> {
                 .unwrap_or_default(),
         })
         .collect();
-    to_js(&list)
+    Ok(to_js(&list)?)
 }
 
 /// The full default scenario (the paper as printed).
@@ -141,12 +187,13 @@ pub fn default_scenario() -> Result<JsValue, JsError> {
 /// The shipped presets: name, title, description, the fields they change
 /// (`overrides`) and the full scenario.
 #[wasm_bindgen]
-pub fn presets() -> Result<JsValue, JsError> {
+pub fn presets() -> Result<JsValue, JsValue> {
     #[derive(Serialize)]
     struct Preset {
         name: &'static str,
         title: String,
         description: String,
+        plant: &'static str,
         overrides: serde_json::Value,
         scenario: Scenario,
     }
@@ -163,22 +210,23 @@ pub fn presets() -> Result<JsValue, JsError> {
             name,
             title: scenario.title.clone(),
             description: scenario.description.clone(),
+            plant: scenario.plant.name(),
             overrides,
             scenario,
         });
     }
-    to_js(&list)
+    Ok(to_js(&list)?)
 }
 
 /// Validates a scenario object and returns it in full, defaults filled in.
 #[wasm_bindgen(js_name = validateScenario)]
-pub fn validate_scenario(scenario: JsValue) -> Result<JsValue, JsError> {
-    to_js(&read_scenario(scenario)?)
+pub fn validate_scenario(scenario: JsValue) -> Result<JsValue, JsValue> {
+    Ok(to_js(&read_scenario(scenario)?)?)
 }
 
 /// Simulates one scheme. `progress`, if given, is called with the fraction done.
 #[wasm_bindgen(js_name = runScheme)]
-pub fn run_scheme(scenario: JsValue, scheme: &str, progress: Option<Function>) -> Result<RunResult, JsError> {
+pub fn run_scheme(scenario: JsValue, scheme: &str, progress: Option<Function>) -> Result<RunResult, JsValue> {
     let scenario = read_scenario(scenario)?;
     let scheme = read_scheme(scheme)?;
     let mut report = |fraction: f64| {
@@ -203,6 +251,13 @@ impl RunResult {
     #[wasm_bindgen(getter)]
     pub fn scheme(&self) -> String {
         self.run.scheme.name().into()
+    }
+
+    /// The metrics table's rows for this run, as the CLI prints them: a label and one
+    /// cell with our number and, where Table 1 has one, the paper's.
+    #[wasm_bindgen(js_name = metricRows)]
+    pub fn metric_rows(&self) -> Result<JsValue, JsError> {
+        to_js(&crate::report::metric_rows(std::slice::from_ref(&self.run)))
     }
 
     /// The metrics summary, as one entry of the CLI's metrics.json.
@@ -258,6 +313,8 @@ impl RunResult {
 #[wasm_bindgen(getter_with_clone)]
 pub struct Chart {
     pub svg: String,
+    /// The chart's title, as drawn in the SVG.
+    pub title: String,
     pub left: i32,
     pub right: i32,
     pub top: i32,
@@ -291,7 +348,7 @@ fn read_range(value: &JsValue, name: &str) -> Result<Option<Vec<f64>>, JsError> 
 impl Charts {
     /// Charts for `scenario`, with no runs yet.
     #[wasm_bindgen(constructor)]
-    pub fn new(scenario: JsValue) -> Result<Charts, JsError> {
+    pub fn new(scenario: JsValue) -> Result<Charts, JsValue> {
         Ok(Charts {
             scenario: read_scenario(scenario)?,
             traces: Vec::new(),
@@ -321,6 +378,24 @@ impl Charts {
         let scheme = read_scheme(scheme)?;
         self.traces.retain(|(s, _)| *s != scheme);
         Ok(())
+    }
+
+    /// The signals a chart can show for this scenario's plant, in the page's order:
+    /// name (as `svg` takes it and permalinks hold it) and title.
+    pub fn signals(&self) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        struct SignalInfo {
+            name: String,
+            title: String,
+        }
+        let list: Vec<SignalInfo> = Signal::all(self.scenario.dofs())
+            .into_iter()
+            .map(|s| SignalInfo {
+                name: s.name(),
+                title: s.panel(&self.scenario, &[]).title,
+            })
+            .collect();
+        to_js(&list)
     }
 
     fn curves(&self, only: &JsValue) -> Result<Vec<Curves<'_>>, JsError> {
@@ -403,6 +478,7 @@ impl Charts {
         };
         Ok(Chart {
             svg,
+            title: panel.title.clone(),
             left: area.left,
             right: area.right,
             top: area.top,

@@ -45,13 +45,13 @@ const GOLDEN: &[(&str, &str, u64, u64)] = &[
         "vessel-figure-eight",
         "direct",
         0x60be63604e00eb5b,
-        0xe092cb6d3a887f68,
+        0x7317d8dc1edcdb32,
     ),
     (
         "vessel-figure-eight",
         "indirect",
         0x26fb0626a3e87742,
-        0xec7ab14c915bfaf8,
+        0x1a8896eb16a36f92,
     ),
     (
         "vessel-figure-eight",
@@ -71,12 +71,12 @@ const GOLDEN: &[(&str, &str, u64, u64)] = &[
         0xce943669ebd4d5e2,
         0x34339395228f8ea2,
     ),
-    ("vessel-at-rest", "direct", 0xb2040b181f249ecc, 0x66ab7c4a30dce000),
+    ("vessel-at-rest", "direct", 0xb2040b181f249ecc, 0x83469b36408be210),
     (
         "vessel-at-rest",
         "indirect",
         0xb5222d0113ce03e3,
-        0x4277c12693bae8d4,
+        0xea8a9689aaf6ced2,
     ),
     ("vessel-at-rest", "smc", 0x9fe7d1545f4cafe1, 0x688564f6af305291),
     (

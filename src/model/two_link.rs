@@ -5,9 +5,29 @@
 use serde::{Deserialize, Serialize};
 
 use super::{Matrix, Plant, Reference, Vector};
+use crate::catalog::Dof;
 
 /// Degrees of freedom of the arm: its two joint angles.
 pub const DOF: usize = 2;
+/// The joints as the page and the CLI name them.
+pub const DOFS: [Dof; DOF] = [
+    Dof {
+        name: "joint 1",
+        index: "1",
+        symbol: "q1",
+        unit: "rad",
+        effort: "τ1",
+        effort_unit: "N·m",
+    },
+    Dof {
+        name: "joint 2",
+        index: "2",
+        symbol: "q2",
+        unit: "rad",
+        effort: "τ2",
+        effort_unit: "N·m",
+    },
+];
 /// A vector with one entry per joint.
 pub type JointVector = Vector<DOF>;
 /// A matrix acting on joint vectors.

@@ -24,10 +24,37 @@
 use serde::{Deserialize, Serialize};
 
 use super::{Matrix, Plant, Reference, Vector};
-use crate::catalog::{flag, num, FieldSpec, Limit::Exclusive as Gt, Limit::Inclusive as Ge};
+use crate::catalog::{flag, num, Dof, FieldSpec, Limit::Exclusive as Gt, Limit::Inclusive as Ge};
 
 /// Degrees of freedom of the vessel: x, y (north, east positions) and the heading ψ.
 pub const DOF: usize = 3;
+/// The degrees of freedom as the page and the CLI name them.
+pub const DOFS: [Dof; DOF] = [
+    Dof {
+        name: "x position",
+        index: "x",
+        symbol: "x",
+        unit: "m",
+        effort: "X",
+        effort_unit: "N",
+    },
+    Dof {
+        name: "y position",
+        index: "y",
+        symbol: "y",
+        unit: "m",
+        effort: "Y",
+        effort_unit: "N",
+    },
+    Dof {
+        name: "heading",
+        index: "ψ",
+        symbol: "ψ",
+        unit: "rad",
+        effort: "N",
+        effort_unit: "N·m",
+    },
+];
 /// A vector in the vessel's coordinates (x, y, ψ) or (u, v, r).
 pub type Vector3 = Vector<DOF>;
 /// A matrix acting on such vectors.

@@ -315,6 +315,7 @@ impl Signal {
     pub fn panel<'a>(self, scenario: &Scenario, curves: &[Curves<'a>]) -> Panel<'a> {
         let task = &scenario.task;
         let kappa = task.kappa();
+        let dofs = scenario.plant.dof_names();
         let lines = |pick: &dyn Fn(&'a Trace) -> &'a [f64], only_nussbaum: bool| -> Vec<Line<'a>> {
             curves
                 .iter()
@@ -330,11 +331,12 @@ impl Signal {
         };
         match self {
             Signal::Tracking(i) => {
+                let d = &dofs[i];
                 let mut l = lines(&|t| &t.q[i], false);
                 let longest = curves.iter().max_by_key(|c| c.trace.len());
                 if let Some(c) = longest {
                     let reference = Line {
-                        label: format!("q_d,{}", i + 1),
+                        label: format!("{}_d", d.symbol),
                         color: REFERENCE,
                         t: &c.trace.t,
                         y: &c.trace.qd[i],
@@ -343,33 +345,41 @@ impl Signal {
                 }
                 Panel {
                     title: format!(
-                        "Joint {} tracking q{} and q_d,{}, bounds ±κ_c = ±{}",
-                        i + 1,
-                        i + 1,
-                        i + 1,
+                        "{}: {} and {}_d, bounds ±κ_c = ±{}",
+                        capitalised(d.name),
+                        d.symbol,
+                        d.symbol,
                         task.kappa_c[i]
                     ),
-                    y_label: format!("q{} [rad]", i + 1),
+                    y_label: format!("{} [{}]", d.symbol, d.unit),
                     lines: l,
                     bounds: vec![task.kappa_c[i], -task.kappa_c[i]],
                 }
             }
-            Signal::Error(i) => Panel {
-                title: format!("Tracking error e1,{}, bounds ±κ = ±{:.3}", i + 1, kappa[i]),
-                y_label: format!("e1,{} [rad]", i + 1),
-                lines: lines(&|t| &t.e1[i], false),
-                bounds: vec![kappa[i], -kappa[i]],
-            },
-            Signal::Torque(i) => Panel {
-                title: format!(
-                    "Applied torque τ{}, limits ±τ_m = ±{}",
-                    i + 1,
-                    scenario.actuator.tau_m[i]
-                ),
-                y_label: format!("τ{} [N·m]", i + 1),
-                lines: lines(&|t| &t.tau[i], false),
-                bounds: vec![scenario.actuator.tau_m[i], -scenario.actuator.tau_m[i]],
-            },
+            Signal::Error(i) => {
+                let d = &dofs[i];
+                Panel {
+                    title: format!(
+                        "Tracking error e1,{} of {}, bounds ±κ = ±{:.3}",
+                        d.index, d.name, kappa[i]
+                    ),
+                    y_label: format!("e1,{} [{}]", d.index, d.unit),
+                    lines: lines(&|t| &t.e1[i], false),
+                    bounds: vec![kappa[i], -kappa[i]],
+                }
+            }
+            Signal::Torque(i) => {
+                let d = &dofs[i];
+                Panel {
+                    title: format!(
+                        "Applied {} on {}, limits ±τ_m = ±{}",
+                        d.effort, d.name, scenario.actuator.tau_m[i]
+                    ),
+                    y_label: format!("{} [{}]", d.effort, d.effort_unit),
+                    lines: lines(&|t| &t.tau[i], false),
+                    bounds: vec![scenario.actuator.tau_m[i], -scenario.actuator.tau_m[i]],
+                }
+            }
             Signal::Estimate => Panel {
                 title: "Virtual-parameter estimate Θ̂ (direct) / θ̂ (indirect)".into(),
                 y_label: "Θ̂, θ̂".into(),
@@ -390,6 +400,14 @@ impl Signal {
             },
         }
     }
+}
+
+/// `text` with its first letter in upper case.
+fn capitalised(text: &str) -> String {
+    let mut chars = text.chars();
+    chars
+        .next()
+        .map_or_else(String::new, |c| c.to_uppercase().chain(chars).collect())
 }
 
 /// The paper's figures.

@@ -279,6 +279,12 @@ pub struct Stats {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Run {
     pub scheme: Scheme,
+    /// The plant's name (`plant.model`).
+    pub plant: &'static str,
+    /// How the plant's degrees of freedom are named.
+    pub dofs: &'static [crate::catalog::Dof],
+    /// Whether the paper's Table 1 speaks of this plant.
+    pub in_the_paper: bool,
     pub status: Status,
     pub trace: Trace,
     pub metrics: Metrics,
@@ -472,6 +478,9 @@ fn run<const N: usize, P: Plant<N>>(
     }
     Ok(Run {
         scheme,
+        plant: scenario.plant.name(),
+        dofs: scenario.plant.dof_names(),
+        in_the_paper: scenario.plant.in_the_paper(),
         status,
         trace,
         metrics: acc.finish(),

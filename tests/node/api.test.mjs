@@ -18,6 +18,22 @@ test('fields carry label, unit, range and the paper default', () => {
   assert.equal(groups.size, 8);
 });
 
+test('plants, their fields and the metric rows of a run come from the module', () => {
+  assert.deepEqual(wasm.plants().map((p) => p.name), ['two_link_arm', 'vessel']);
+  assert.deepEqual(wasm.plants()[1].dofs.map((d) => d.symbol), ['x', 'y', 'ψ']);
+  const vessel = wasm.fields('vessel');
+  assert.ok(vessel.some((f) => f.path === 'plant.Iz' && f.default === 1.76));
+  assert.ok(!vessel.some((f) => f.path === 'plant.m1'), 'no arm field on the vessel');
+  assert.deepEqual(vessel.find((f) => f.path === 'task.q0').default.length, 3);
+  assert.throws(() => wasm.fields('raft'), (err) => err.field === 'plant.model');
+  const run = wasm.runScheme(short, 'direct');
+  const rows = run.metricRows();
+  run.free();
+  const iae = rows.find((r) => r.label === 'IAE e1,1 [rad·s]');
+  assert.equal(iae.cells[0].paper, '0.782');
+  assert.match(iae.cells[0].text, /^\d\.\d{4}$/);
+});
+
 test('schemes and presets', () => {
   assert.deepEqual(wasm.schemes().map((s) => s.name), ['direct', 'indirect', 'smc', 'damwooc', 'iamwooc']);
   const presets = wasm.presets();
@@ -63,6 +79,8 @@ test('hostile values give a JS Error naming the field, and the module stays usab
   for (const [scenario, pattern] of cases) {
     assert.throws(() => wasm.runScheme(scenario, 'direct'), (err) => err instanceof Error && pattern.test(err.message), String(pattern));
   }
+  assert.throws(() => wasm.runScheme({ plant: { m1: -1 } }, 'direct'), (err) => err.field === 'plant.m1' && /must be > 0/.test(err.message), 'errors name their field');
+  assert.throws(() => wasm.runScheme({ task: { kappa_d: [0, 1.5] } }, 'direct'), (err) => err.field === 'task.kappa_c[1]');
   assert.throws(() => wasm.runScheme(short, 'pid'), /scheme: unknown scheme "pid"/);
   assert.throws(() => new wasm.Charts(short).svg('tracking1', 600, 300), /charts are drawn on a page/);
   const ok = wasm.runScheme(short, 'indirect');

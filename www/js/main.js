@@ -2,7 +2,7 @@
 // the scenario and view in the URL, runs the schemes in workers and draws the
 // results. Nothing from the URL, a file or a run is ever inserted as HTML.
 import init, { schemes as schemeList, fields as fieldList, presets as presetList, validateScenario, Charts } from '../pkg/els_playground.js';
-import { readState, writeHash, setPath, getPath, SIGNALS } from './state.js';
+import { readState, writeHash, setPath, getPath } from './state.js';
 import { buildControls, parseField, fieldText } from './controls.js';
 import { Runner } from './runner.js';
 import { Plots, download } from './plots.js';
@@ -31,14 +31,6 @@ async function loadModule() {
   }
 }
 
-const PAPER_PRINTED_NOTE =
-  'As printed, the direct and indirect schemes break down within about 0.2 s (0.03-0.22 s, depending on the step ' +
-  'and the noise seed). The initial error of joint 1 is 91 % of its 0.22-rad bound κ = κ_c − κ_d, so at t = 0 ' +
-  'χ ≈ [6.99, 0.78] and ς ≈ 63: ζ grows at about 790 per second through the lobes of N(ζ) = ζ² cos ζ, far faster ' +
-  'than the saturated arm can follow; the command grows without bound while the actuator gives ±τ_m, so the ' +
-  'effective control gain tends to zero, outside what the Nussbaum argument covers. Θ̂ runs away and |e1| reaches ' +
-  'κ. That is what the equations do (model spec, section 2).';
-
 class App {
   constructor(module) {
     this.module = module;
@@ -46,10 +38,14 @@ class App {
     this.fields = fieldList();
     this.presets = presetList();
     this.fieldByPath = new Map(this.fields.map((f) => [f.path, f]));
+    const probe = new Charts(this.presets[0].scenario);
+    this.signals = probe.signals().map((s) => s.name);
+    probe.free();
     this.state = readState(location, {
       fieldPaths: this.fields.map((f) => f.path),
       schemeNames: this.schemes.map((s) => s.name),
       presetNames: this.presets.map((p) => p.name),
+      signalNames: this.signals,
     });
     this.results = new Map();
     // The last good run of each scheme with the inputs it read: a change elsewhere
@@ -203,9 +199,9 @@ class App {
       try {
         return { scenario: validateScenario(scenario), errors };
       } catch (err) {
-        const message = String(err.message ?? err);
-        const path = message.match(/^([a-z_]+\.[A-Za-z_0-9]+)/)?.[1];
-        errors[this.fieldByPath.has(path) ? path : 'sim.t_f'] = message;
+        // The module names the field; an element of a per-DOF field is shown at the field.
+        const path = String(err.field ?? '').replace(/\[\d+\]$/, '');
+        errors[this.fieldByPath.has(path) ? path : 'sim.t_f'] = String(err.message ?? err);
       }
     }
     return { scenario: null, errors };
@@ -221,14 +217,10 @@ class App {
     const note = $('preset-note');
     note.hidden = false;
     note.replaceChildren();
-    if (p.name === 'paper-printed') {
-      const link = document.createElement('a');
-      link.href = 'docs/reproduction.md';
-      link.textContent = 'Read the reproduction study.';
-      note.append(PAPER_PRINTED_NOTE + ' ', link);
-    } else {
-      note.append(p.description);
-    }
+    const link = document.createElement('a');
+    link.href = 'docs/reproduction.md';
+    link.textContent = 'Read the reproduction study.';
+    note.append(p.description + ' ', link);
     $('preset').value = p.name;
     const { scenario, errors } = this.scenario();
     this.errors = errors;
@@ -352,7 +344,7 @@ class App {
     if (!this.charts) return;
     const shown = this.enabledWithResults();
     const names = shown.map((s) => s.name);
-    const signals = this.state.embed && this.state.plots ? this.state.plots.filter((p) => SIGNALS.includes(p)) : SIGNALS;
+    const signals = this.state.embed && this.state.plots ? this.state.plots.filter((p) => this.signals.includes(p)) : this.signals;
     this.plots.render(this.charts, { signals, schemes: names, view: this.state.view, window: this.timeWindow() });
     this.plotWidth = $('plots').clientWidth;
     renderMetrics($('metrics'), shown, this.results);

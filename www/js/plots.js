@@ -1,17 +1,6 @@
 // The charts: SVG drawn by the WASM module's plotters code, shown as images (inert:
 // an image never runs script), with a time cursor laid over each plotting area.
-
-const TITLES = {
-  tracking1: 'Joint 1 tracking q1 against q_d,1 with ±κ_c,1',
-  tracking2: 'Joint 2 tracking q2 against q_d,2 with ±κ_c,2',
-  error1: 'Tracking error e1,1 with ±κ_1',
-  error2: 'Tracking error e1,2 with ±κ_2',
-  torque1: 'Applied torque τ1 with ±τ_m,1',
-  torque2: 'Applied torque τ2 with ±τ_m,2',
-  theta: 'Virtual-parameter estimates Θ̂ and θ̂',
-  zeta: 'Nussbaum variable ζ',
-  nzeta: 'Nussbaum gain N(ζ)',
-};
+// Titles come with the chart from the module, the same text the SVG shows.
 
 const HEIGHT = 250;
 
@@ -100,7 +89,7 @@ export class Plots {
     const frame = document.createElement('div');
     frame.className = 'frame';
     const img = document.createElement('img');
-    img.alt = TITLES[signal] + (scheme ? ` (${scheme})` : '');
+    img.alt = chart.title + (scheme ? ` (${scheme})` : '');
     img.width = width;
     img.height = HEIGHT;
     img.decoding = 'async';

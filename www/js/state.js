@@ -5,7 +5,6 @@
 // values stay text here: they are validated like typed input by the controls, and
 // never inserted as HTML.
 
-export const SIGNALS = ['tracking1', 'tracking2', 'error1', 'error2', 'torque1', 'torque2', 'theta', 'zeta', 'nzeta'];
 export const SECTIONS = ['arm', 'metrics', 'status'];
 const MAX_PARAM = 200;
 const MAX_PARAMS = 100;
@@ -34,10 +33,10 @@ function list(value, allowed) {
 }
 
 /**
- * The state a URL asks for. `fieldPaths` and `schemeNames` say what exists;
- * `presetNames` which presets do. Unknown keys are reported in `ignored`.
+ * The state a URL asks for. `fieldPaths`, `schemeNames` and `signalNames` say what
+ * exists; `presetNames` which presets do. Unknown keys are reported in `ignored`.
  */
-export function readState(location, { fieldPaths, schemeNames, presetNames }) {
+export function readState(location, { fieldPaths, schemeNames, presetNames, signalNames }) {
   const p = params(location);
   const ignored = [];
   const state = {
@@ -64,7 +63,7 @@ export function readState(location, { fieldPaths, schemeNames, presetNames }) {
     } else if (key === 'embed') {
       state.embed = value === '1' || value === 'true';
     } else if (key === 'plots') {
-      state.plots = list(value, [...SIGNALS, ...SECTIONS]);
+      state.plots = list(value, [...signalNames, ...SECTIONS]);
     } else if (key === 'controls') {
       state.controls = list(value, ['schemes', ...fieldPaths]);
     } else if (fieldPaths.includes(key)) {

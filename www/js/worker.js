@@ -26,10 +26,11 @@ self.onmessage = ({ data: msg }) => {
     const started = performance.now();
     const result = runScheme(scenario, scheme, progress);
     const metrics = result.metrics();
+    const rows = result.metricRows();
     const columns = result.columns();
     result.free();
     const ms = performance.now() - started;
-    self.postMessage({ type: 'done', id, scheme, metrics, columns, ms }, Object.values(columns).map((a) => a.buffer));
+    self.postMessage({ type: 'done', id, scheme, metrics, rows, columns, ms }, Object.values(columns).map((a) => a.buffer));
   } catch (err) {
     self.postMessage({ type: 'failed', id, scheme, message: text(err) });
   }
