@@ -51,7 +51,10 @@ pub struct FieldSpec {
     pub group: &'static str,
     /// The paper's symbol and meaning.
     pub label: &'static str,
-    /// SI unit, empty when dimensionless.
+    /// SI unit, empty when dimensionless; for a per-DOF field one of [`COORDINATE`],
+    /// [`RATE`] or [`EFFORT`] when the unit is the plant's. Exported resolved for the
+    /// plant ([`FieldSpec::unit_label`]), not as written here.
+    #[serde(skip)]
     pub unit: &'static str,
     pub kind: FieldKind,
     /// Lowest allowed value (numbers only).
@@ -60,6 +63,42 @@ pub struct FieldSpec {
     pub max: Option<Limit>,
     /// Whether the field is a per-joint pair.
     pub per_joint: bool,
+}
+
+/// The unit of a per-DOF field whose unit is each degree of freedom's coordinate's.
+pub const COORDINATE: &str = "@coordinate";
+/// … its coordinate's rate's.
+pub const RATE: &str = "@rate";
+/// … the generalised force's on it.
+pub const EFFORT: &str = "@effort";
+
+impl FieldSpec {
+    /// The unit of element `i` on a plant whose degrees of freedom are `dofs`.
+    pub fn unit_of(&self, dofs: &[Dof], i: usize) -> String {
+        let Some(d) = dofs.get(i) else {
+            return self.unit.into();
+        };
+        match self.unit {
+            COORDINATE => d.unit.into(),
+            RATE => format!("{}/s", d.unit),
+            EFFORT => d.effort_unit.into(),
+            unit => unit.into(),
+        }
+    }
+
+    /// The unit as a label shows it: one unit, or one per degree of freedom
+    /// ("m, m, rad") when they differ.
+    pub fn unit_label(&self, dofs: &[Dof]) -> String {
+        if !self.per_joint {
+            return self.unit.into();
+        }
+        let all: Vec<String> = (0..dofs.len()).map(|i| self.unit_of(dofs, i)).collect();
+        if all.windows(2).all(|w| w[0] == w[1]) {
+            all.first().cloned().unwrap_or_default()
+        } else {
+            all.join(", ")
+        }
+    }
 }
 
 /// A numeric field with its range.

@@ -309,7 +309,7 @@ fn format_value(v: f64) -> String {
     }
 }
 
-pub use crate::catalog::{num, FieldKind, FieldSpec, Limit};
+pub use crate::catalog::{num, FieldKind, FieldSpec, Limit, COORDINATE, EFFORT, RATE};
 
 use Limit::{Exclusive as Gt, Inclusive as Ge};
 
@@ -408,8 +408,8 @@ pub const FIELDS: &[FieldSpec] = &[
     num(
         "actuator.tau_m",
         PLANT,
-        "τ_m, torque limit",
-        "N·m",
+        "τ_m, force or torque limit",
+        EFFORT,
         Gt(0.0),
         Ge(1e4),
         true,
@@ -427,8 +427,8 @@ pub const FIELDS: &[FieldSpec] = &[
     num(
         "task.q0",
         TASK,
-        "q(0), initial angle",
-        "rad",
+        "q(0), initial position",
+        COORDINATE,
         Ge(-3.2),
         Ge(3.2),
         true,
@@ -437,7 +437,7 @@ pub const FIELDS: &[FieldSpec] = &[
         "task.dq0",
         TASK,
         "q̇(0), initial rate",
-        "rad/s",
+        RATE,
         Ge(-100.0),
         Ge(100.0),
         true,
@@ -446,7 +446,7 @@ pub const FIELDS: &[FieldSpec] = &[
         "task.kappa_c",
         TASK,
         "κ_c, output bound |q| < κ_c",
-        "rad",
+        COORDINATE,
         Gt(0.0),
         Ge(3.2),
         true,
@@ -455,7 +455,7 @@ pub const FIELDS: &[FieldSpec] = &[
         "task.kappa_d",
         TASK,
         "κ_d, bound on |q_d|",
-        "rad",
+        COORDINATE,
         Ge(0.0),
         Ge(3.2),
         true,
@@ -641,7 +641,7 @@ pub const FIELDS: &[FieldSpec] = &[
         "disturbance.v",
         DISTURBANCE,
         "v, noise amplitude",
-        "N·m",
+        EFFORT,
         Ge(0.0),
         Ge(100.0),
         true,
@@ -706,7 +706,7 @@ pub const FIELDS: &[FieldSpec] = &[
     ),
 ];
 
-fn describe_range(spec: &FieldSpec) -> String {
+fn describe_range(spec: &FieldSpec, unit: &str) -> String {
     let lo = match spec.min {
         Some(Ge(v)) => format!("≥ {v}"),
         Some(Gt(v)) => format!("> {v}"),
@@ -717,10 +717,10 @@ fn describe_range(spec: &FieldSpec) -> String {
         Some(Gt(v)) => format!("< {v}"),
         None => String::new(),
     };
-    let unit = if spec.unit.is_empty() {
+    let unit = if unit.is_empty() {
         String::new()
     } else {
-        format!(" {}", spec.unit)
+        format!(" {unit}")
     };
     let whole = if spec.kind == FieldKind::Integer {
         "a whole number "
@@ -882,7 +882,8 @@ impl Scenario {
                     } else {
                         spec.path.to_string()
                     };
-                    return Err(ScenarioError::invalid(field, v, describe_range(spec)));
+                    let unit = spec.unit_of(self.plant.dof_names(), i);
+                    return Err(ScenarioError::invalid(field, v, describe_range(spec, &unit)));
                 }
             }
         }

@@ -23,10 +23,15 @@ pub fn start() {
 }
 
 /// The presets shipped in `scenarios/`, embedded at build time.
-const PRESETS: [(&str, &str); 3] = [
+const PRESETS: [(&str, &str); 5] = [
     ("kappa-c", include_str!("../scenarios/kappa-c.json")),
     ("paper-printed", include_str!("../scenarios/paper-printed.json")),
     ("gentle-start", include_str!("../scenarios/gentle-start.json")),
+    (
+        "vessel-figure-eight",
+        include_str!("../scenarios/vessel-figure-eight.json"),
+    ),
+    ("vessel-at-rest", include_str!("../scenarios/vessel-at-rest.json")),
 ];
 
 fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
@@ -149,6 +154,8 @@ pub fn fields(plant: Option<String>) -> Result<JsValue, JsValue> {
     struct Field<'a> {
         #[serde(flatten)]
         spec: &'a crate::scenario::FieldSpec,
+        /// The unit on this plant (it replaces the spec's).
+        unit: String,
         default: serde_json::Value,
     }
     let model = match plant.as_deref() {
@@ -169,6 +176,7 @@ pub fn fields(plant: Option<String>) -> Result<JsValue, JsValue> {
         .fields()
         .map(|spec| Field {
             spec,
+            unit: spec.unit_label(scenario.plant.dof_names()),
             default: defaults
                 .pointer(&format!("/{}", spec.path.replace('.', "/")))
                 .cloned()

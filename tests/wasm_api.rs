@@ -11,13 +11,23 @@ fn js(text: &str) -> JsValue {
     JSON::parse(text).unwrap()
 }
 
-fn message(err: wasm_bindgen::JsError) -> String {
-    let v = JsValue::from(err);
-    assert!(v.is_instance_of::<js_sys::Error>(), "a JS Error");
-    Reflect::get(&v, &"message".into()).unwrap().as_string().unwrap()
+fn message(err: JsValue) -> String {
+    assert!(err.is_instance_of::<js_sys::Error>(), "a JS Error");
+    Reflect::get(&err, &"message".into())
+        .unwrap()
+        .as_string()
+        .unwrap()
 }
 
-fn refused<T>(result: Result<T, wasm_bindgen::JsError>) -> String {
+/// The field a scenario error names, from its `field` property.
+fn field_of(err: &JsValue) -> String {
+    Reflect::get(err, &"field".into())
+        .unwrap()
+        .as_string()
+        .unwrap_or_default()
+}
+
+fn refused<T>(result: Result<T, JsValue>) -> String {
     match result {
         Ok(_) => panic!("accepted"),
         Err(e) => message(e),
@@ -75,7 +85,9 @@ fn bad_values_are_errors_that_name_the_field_and_the_module_stays_usable() {
         (r#"{"sim": {"dt": -1}}"#, "sim.dt"),
         (r#"{"bogus": 1}"#, "bogus"),
     ] {
-        let err = refused(validate_scenario(js(scenario)));
+        let error = validate_scenario(js(scenario)).err().expect("refused");
+        assert_eq!(field_of(&error), field, "{scenario}");
+        let err = message(error);
         assert!(err.starts_with(field), "{scenario}: {err}");
     }
     let nan = Object::new();
@@ -93,7 +105,7 @@ fn bad_values_are_errors_that_name_the_field_and_the_module_stays_usable() {
 #[test]
 fn presets_and_charts() {
     let list = Array::from(&presets().unwrap());
-    assert_eq!(list.length(), 3);
+    assert_eq!(list.length(), 5);
     let first = list.get(0);
     assert_eq!(
         Reflect::get(&first, &"name".into()).unwrap().as_string().unwrap(),

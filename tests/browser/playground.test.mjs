@@ -249,3 +249,53 @@ describe('playground', () => {
     await page.close();
   });
 });
+
+describe('plants', () => {
+  let env;
+  before(async () => { env = await start(); });
+  after(async () => { await env.close(); });
+
+  test('the plant selector switches to the vessel: its fields, presets, charts per degree of freedom and a top view', async () => {
+    const page = await openPage(env.context, env.base);
+    const armFrame = await page.locator('#arm-canvas').evaluate((c) => c.toDataURL());
+    const n = await runs(page);
+    await page.locator('#plant').selectOption('vessel');
+    await finished(page, n);
+    assert.equal(await page.locator('#preset').inputValue(), 'vessel-figure-eight');
+    assert.deepEqual(await page.locator('#preset option').evaluateAll((os) => os.map((o) => o.value)), ['vessel-figure-eight', 'vessel-at-rest']);
+    assert.equal(await page.locator('.field[data-path="plant.m1"]').count(), 0, 'no arm field');
+    assert.equal(await page.locator('.field[data-path="plant.Iz"]').count(), 1, 'the vessel\'s fields');
+    assert.equal(await page.locator('.field[data-path="task.q0"] input[type=text]').count(), 3, 'three degrees of freedom');
+    const signals = await page.locator('figure.plot').evaluateAll((fs) => fs.map((f) => f.dataset.signal));
+    assert.deepEqual(signals, ['tracking1', 'tracking2', 'tracking3', 'error1', 'error2', 'error3', 'torque1', 'torque2', 'torque3', 'theta', 'zeta', 'nzeta']);
+    assert.match(await page.locator('figure.plot[data-signal=tracking3] figcaption').innerText(), /Heading: ψ and ψ_d/);
+    assert.match(await metricsText(page), /IAE e1,x \[m·s\]/);
+    assert.doesNotMatch(await metricsText(page), /\[0\.782\]/, 'the paper\'s Table 1 is about the arm');
+    for (const s of ['direct', 'indirect', 'smc']) {
+      assert.match(await page.locator(`#statuses li[data-scheme=${s}]`).innerText(), /ran to t = 60 s/);
+    }
+    // The top view moves with the cursor.
+    const first = await page.locator('#arm-canvas').evaluate((c) => c.toDataURL());
+    assert.notEqual(first, armFrame, 'the vessel is drawn instead of the arm');
+    await page.locator('#scrubber').fill('500');
+    assert.notEqual(await page.locator('#arm-canvas').evaluate((c) => c.toDataURL()), first);
+    assert.match(page.url(), /plant=vessel/);
+    await page.screenshot({ path: join(artifacts, 'vessel-view.png'), fullPage: true });
+    // A changed vessel field survives a reload from the permalink.
+    const m = await runs(page);
+    await setField(page, 'direct.k', '12');
+    await finished(page, m);
+    const table = await metricsText(page);
+    const again = await openPage(env.context, page.url());
+    assert.equal(await again.locator('#plant').inputValue(), 'vessel');
+    assert.equal(await metricsText(again), table);
+    // `plant=vessel` alone opens the vessel's first preset; an arm field there is ignored.
+    const bare = await openPage(env.context, `${env.base}#plant=vessel&plant.m1=2`);
+    assert.equal(await bare.locator('#preset').inputValue(), 'vessel-figure-eight');
+    assert.doesNotMatch(bare.url(), /plant\.m1/, 'the arm field is dropped from the link');
+    assert.deepEqual([...page.errors, ...again.errors, ...bare.errors], []);
+    await page.close();
+    await again.close();
+    await bare.close();
+  });
+});

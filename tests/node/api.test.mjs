@@ -37,7 +37,8 @@ test('plants, their fields and the metric rows of a run come from the module', (
 test('schemes and presets', () => {
   assert.deepEqual(wasm.schemes().map((s) => s.name), ['direct', 'indirect', 'smc', 'damwooc', 'iamwooc']);
   const presets = wasm.presets();
-  assert.deepEqual(presets.map((p) => p.name), ['kappa-c', 'paper-printed', 'gentle-start']);
+  assert.deepEqual(presets.map((p) => p.name), ['kappa-c', 'paper-printed', 'gentle-start', 'vessel-figure-eight', 'vessel-at-rest']);
+  assert.deepEqual(presets.map((p) => p.plant), ['two_link_arm', 'two_link_arm', 'two_link_arm', 'vessel', 'vessel']);
   assert.deepEqual(presets[0].overrides.task, { kappa_d: [0, 0] });
   assert.equal(presets[0].overrides.sim.integrator, 'auto');
   assert.deepEqual(presets[0].scenario.task.kappa_d, [0, 0]);

@@ -68,15 +68,20 @@ export class Arm {
         ctx.fill();
       }
     };
-    let reference = null;
+    // The desired pose from the run that lasted longest, so that it keeps moving
+    // after a scheme stops early.
+    const longest = runs.reduce((a, b) => (!a || b.columns.t.length > a.columns.t.length ? b : a), null);
     for (const run of runs) {
       const c = run.columns;
       const k = sampleAt(c.t, t);
       if (k < 0) continue;
-      if (!reference) reference = pose(c.qd1[k], c.qd2[k]);
       line(pose(c.q1[k], c.q2[k]), run.color, 3, []);
     }
-    if (reference) line(reference, stroke, 1.5, [5, 4]);
+    if (longest) {
+      const c = longest.columns;
+      const k = sampleAt(c.t, t);
+      if (k >= 0) line(pose(c.qd1[k], c.qd2[k]), stroke, 1.5, [5, 4]);
+    }
     ctx.fillStyle = stroke;
     ctx.fillRect(cx - 6, cy - 3, 12, 6);
   }

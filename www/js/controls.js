@@ -38,8 +38,9 @@ function parseNumber(spec, text, name) {
   return { value: v };
 }
 
-/** Parses a field's text into its value, or says what is wrong with it. */
-export function parseField(spec, text) {
+/** Parses a field's text into its value, or says what is wrong with it; a per-DOF
+ *  field takes `dofs` values. */
+export function parseField(spec, text, dofs) {
   const options = choices(spec);
   if (options) return options.includes(text) ? { value: text } : { error: `${spec.path}: choose one of ${options.join(', ')}` };
   if (spec.kind === 'bool') {
@@ -48,9 +49,9 @@ export function parseField(spec, text) {
   }
   if (spec.per_joint) {
     const parts = String(text).split(',');
-    if (parts.length !== 2) return { error: `${spec.path}: needs two values, one per joint` };
+    if (parts.length !== dofs) return { error: `${spec.path}: needs ${dofs} values, one per degree of freedom` };
     const values = [];
-    for (let i = 0; i < 2; i++) {
+    for (let i = 0; i < dofs; i++) {
       const r = parseNumber(spec, parts[i], `${spec.path}[${i}]`);
       if (r.error) return r;
       values.push(r.value);
@@ -74,10 +75,13 @@ function element(tag, props = {}, ...children) {
 const idOf = (path, i = '') => `f-${path.replace(/[^a-z0-9]/gi, '-')}${i === '' ? '' : '-' + i}`;
 
 /**
- * Builds the grouped controls into `container`. `onEdit(path, text)` is called on
- * every edit and reset. Returns { show(values, errors), fieldFor(path) }.
+ * Builds the grouped controls into `container` for a plant whose degrees of freedom
+ * are `dofs` ([{ name }]); `source` names where the defaults come from ("paper").
+ * `onEdit(path, text)` is called on every edit and reset. Returns
+ * { show(values, errors), only(paths) }.
  */
-export function buildControls(container, fields, onEdit) {
+export function buildControls(container, fields, dofs, onEdit, source) {
+  container.replaceChildren();
   const groups = new Map();
   const rows = new Map();
   for (const spec of fields) {
@@ -110,25 +114,25 @@ export function buildControls(container, fields, onEdit) {
       box.addEventListener('change', emit);
       controls.push(box);
     } else {
-      for (let i = 0; i < (spec.per_joint ? 2 : 1); i++) {
+      for (let i = 0; i < (spec.per_joint ? dofs.length : 1); i++) {
         const input = element('input', {
           type: 'text',
           inputmode: 'decimal',
           autocomplete: 'off',
           spellcheck: 'false',
           id: idOf(spec.path, spec.per_joint ? i : ''),
-          'aria-label': spec.per_joint ? `${spec.label}, joint ${i + 1}` : spec.label,
+          'aria-label': spec.per_joint ? `${spec.label}, ${dofs[i].name}` : spec.label,
         });
         input.addEventListener('input', emit);
         controls.push(input);
       }
     }
     inputs.append(...controls);
-    const reset = element('button', { type: 'button', class: 'reset', title: `Reset to the paper's value`, 'aria-label': `Reset ${spec.label} to the paper's value` }, '↺');
+    const reset = element('button', { type: 'button', class: 'reset', title: `Reset to the ${source}'s value`, 'aria-label': `Reset ${spec.label} to the ${source}'s value` }, '↺');
     reset.addEventListener('click', () => onEdit(spec.path, fieldText(spec, spec.default), true));
     inputs.append(reset);
     const range = spec.min || spec.max ? ` · ${rangeText(spec)}` : '';
-    const hint = element('small', { class: 'hint', text: `paper: ${fieldText(spec, spec.default)}${range}` });
+    const hint = element('small', { class: 'hint', text: `${source}: ${fieldText(spec, spec.default)}${range}` });
     const error = element('p', { class: 'error', role: 'alert', id: idOf(spec.path) + '-error' });
     error.hidden = true;
     for (const c of controls) c.setAttribute('aria-describedby', error.id);

@@ -1,12 +1,13 @@
 // The playground page: builds the controls from the WASM module's metadata, keeps
 // the scenario and view in the URL, runs the schemes in workers and draws the
 // results. Nothing from the URL, a file or a run is ever inserted as HTML.
-import init, { schemes as schemeList, fields as fieldList, presets as presetList, validateScenario, Charts } from '../pkg/els_playground.js';
+import init, { schemes as schemeList, plants as plantList, fields as fieldList, presets as presetList, validateScenario, Charts } from '../pkg/els_playground.js';
 import { readState, writeHash, setPath, getPath } from './state.js';
 import { buildControls, parseField, fieldText } from './controls.js';
 import { Runner } from './runner.js';
 import { Plots, download } from './plots.js';
 import { Arm } from './arm.js';
+import { VesselView } from './vessel.js';
 import { renderMetrics } from './metrics.js';
 
 const $ = (id) => document.getElementById(id);
@@ -35,18 +36,25 @@ class App {
   constructor(module) {
     this.module = module;
     this.schemes = schemeList();
-    this.fields = fieldList();
+    this.plants = plantList();
     this.presets = presetList();
-    this.fieldByPath = new Map(this.fields.map((f) => [f.path, f]));
-    const probe = new Charts(this.presets[0].scenario);
-    this.signals = probe.signals().map((s) => s.name);
-    probe.free();
+    // Per plant: its fields, the signals its charts show, and its presets.
+    this.catalog = new Map(this.plants.map((plant) => {
+      const presets = this.presets.filter((p) => p.plant === plant.name);
+      const probe = new Charts(presets[0].scenario);
+      const signals = probe.signals().map((s) => s.name);
+      probe.free();
+      return [plant.name, { plant, fields: fieldList(plant.name), signals, presets }];
+    }));
+    const everywhere = (pick) => [...new Set([...this.catalog.values()].flatMap(pick))];
     this.state = readState(location, {
-      fieldPaths: this.fields.map((f) => f.path),
+      fieldPaths: everywhere((c) => c.fields.map((f) => f.path)),
       schemeNames: this.schemes.map((s) => s.name),
       presetNames: this.presets.map((p) => p.name),
-      signalNames: this.signals,
+      signalNames: everywhere((c) => c.signals),
+      plantNames: this.plants.map((p) => p.name),
     });
+    this.resolvePreset();
     this.results = new Map();
     // The last good run of each scheme with the inputs it read: a change elsewhere
     // (another scheme's gains, a scheme toggled) reuses it instead of simulating.
@@ -57,7 +65,36 @@ class App {
     this.runs = 0;
     this.runner = new Runner(module, Math.min(navigator.hardwareConcurrency || 2, 5));
     this.plots = new Plots($('plots'), (m) => this.note(m));
-    this.arm = new Arm($('arm-canvas'));
+    this.views = { two_link_arm: new Arm($('arm-canvas')), vessel: new VesselView($('arm-canvas')) };
+  }
+
+  /** The preset a link asked for; a plant without a preset opens its first one. */
+  resolvePreset() {
+    const { state } = this;
+    const named = this.presets.find((p) => p.name === state.preset);
+    if (named) {
+      if (state.plant && state.plant !== named.plant) state.ignored.push(`plant=${state.plant} (the preset ${named.name} is for ${named.plant})`);
+    } else {
+      state.preset = (this.catalog.get(state.plant) ?? this.catalog.get('two_link_arm')).presets[0].name;
+    }
+    state.plant = this.preset().plant;
+    this.usePlant(state.plant);
+    // Fields of another plant cannot be set on this one.
+    for (const path of Object.keys(state.overrides)) {
+      if (!this.fieldByPath.has(path)) {
+        state.ignored.push(path);
+        delete state.overrides[path];
+      }
+    }
+  }
+
+  /** Takes the fields, signals and presets of the plant called `name`. */
+  usePlant(name) {
+    const entry = this.catalog.get(name);
+    this.plant = entry.plant;
+    this.fields = entry.fields;
+    this.signals = entry.signals;
+    this.fieldByPath = new Map(this.fields.map((f) => [f.path, f]));
   }
 
   preset() {
@@ -67,7 +104,7 @@ class App {
   start() {
     this.buildToolbar();
     this.buildSchemeToggles();
-    this.controls = buildControls($('field-groups'), this.fields, (path, text) => this.edit(path, text));
+    this.buildFieldControls();
     this.applyEmbed();
     this.buildArmControls();
     if (this.state.ignored.length) this.note(`Ignored unknown link parameters: ${this.state.ignored.join(', ')}`);
@@ -79,15 +116,44 @@ class App {
     $('run-state').textContent = message;
   }
 
-  buildToolbar() {
+  buildFieldControls() {
+    const source = this.plant.name === 'two_link_arm' ? 'paper' : 'default';
+    this.controls = buildControls($('field-groups'), this.fields, this.plant.dofs, (path, text) => this.edit(path, text), source);
+    this.fillPresets();
+    $('plant').value = this.plant.name;
+    $('arm-canvas').setAttribute('aria-label', `${this.plant.label} at the cursor time`);
+  }
+
+  fillPresets() {
     const select = $('preset');
-    for (const p of this.presets) {
+    select.replaceChildren();
+    for (const p of this.catalog.get(this.plant.name).presets) {
       const o = document.createElement('option');
       o.value = p.name;
       o.textContent = `${p.name}: ${p.title}`;
       select.append(o);
     }
     select.value = this.state.preset;
+  }
+
+  buildToolbar() {
+    const plant = $('plant');
+    for (const p of this.plants) {
+      const o = document.createElement('option');
+      o.value = p.name;
+      o.textContent = p.label;
+      plant.append(o);
+    }
+    plant.addEventListener('change', () => {
+      this.state.plant = plant.value;
+      this.state.preset = this.catalog.get(plant.value).presets[0].name;
+      this.state.overrides = {};
+      this.usePlant(plant.value);
+      this.buildFieldControls();
+      this.limitControls();
+      this.refresh(true);
+    });
+    const select = $('preset');
     select.addEventListener('change', () => {
       this.state.preset = select.value;
       this.state.overrides = {};
@@ -149,14 +215,19 @@ class App {
     }
   }
 
+  /** In an embed, shows only the fields `controls=` names. */
+  limitControls() {
+    const { embed, controls } = this.state;
+    if (embed) this.controls.only(controls ? controls.filter((c) => c !== 'schemes') : []);
+  }
+
   applyEmbed() {
     const { embed, controls, plots } = this.state;
     document.body.classList.toggle('embed', embed);
     if (!embed) return;
-    const fieldsShown = controls ? controls.filter((c) => c !== 'schemes') : [];
     $('controls').hidden = !controls;
     $('scheme-toggles').hidden = !(controls ?? []).includes('schemes');
-    this.controls.only(fieldsShown);
+    this.limitControls();
     if (plots) {
       $('arm-section').hidden = !plots.includes('arm');
       $('metrics-section').hidden = !plots.includes('metrics');
@@ -191,7 +262,7 @@ class App {
     const scenario = structuredClone(this.preset().scenario);
     const errors = {};
     for (const [path, text] of Object.entries(this.state.overrides)) {
-      const r = parseField(this.fieldByPath.get(path), text);
+      const r = parseField(this.fieldByPath.get(path), text, this.plant.dofs.length);
       if (r.error) errors[path] = r.error;
       else setPath(scenario, path, r.value);
     }
@@ -448,7 +519,7 @@ class App {
     if (this.tEnd > 0) $('scrubber').value = String(Math.round((t / this.tEnd) * 1000));
     this.plots.setCursor(t);
     const runs = this.enabledWithResults().map((s) => ({ color: s.color, columns: this.results.get(s.name).columns }));
-    this.arm.draw(t, runs, this.scenarioUsed.plant);
+    this.views[this.plant.name].draw(t, runs, this.scenarioUsed.plant);
   }
 }
 

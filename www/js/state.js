@@ -1,7 +1,9 @@
 // The view state and the scenario overrides, and their permalink form.
 //
-// A permalink holds the preset, the fields changed from it, the enabled schemes
-// and the view, as `#preset=kappa-c&schemes=direct,indirect&plant.m1=1.7`. Field
+// A permalink holds the plant (when it is not the arm), the preset, the fields
+// changed from it, the enabled schemes and the view, as
+// `#preset=kappa-c&schemes=direct,indirect&plant.m1=1.7`; `plant=vessel` alone
+// opens the plant's first preset. Field
 // values stay text here: they are validated like typed input by the controls, and
 // never inserted as HTML.
 
@@ -36,11 +38,12 @@ function list(value, allowed) {
  * The state a URL asks for. `fieldPaths`, `schemeNames` and `signalNames` say what
  * exists; `presetNames` which presets do. Unknown keys are reported in `ignored`.
  */
-export function readState(location, { fieldPaths, schemeNames, presetNames, signalNames }) {
+export function readState(location, { fieldPaths, schemeNames, presetNames, signalNames, plantNames }) {
   const p = params(location);
   const ignored = [];
   const state = {
-    preset: 'kappa-c',
+    preset: null,
+    plant: null,
     overrides: {},
     schemes: ['direct', 'indirect', 'smc'],
     view: 'overlay',
@@ -54,6 +57,9 @@ export function readState(location, { fieldPaths, schemeNames, presetNames, sign
     if (key === 'preset') {
       if (presetNames.includes(value)) state.preset = value;
       else ignored.push(`preset=${value}`);
+    } else if (key === 'plant') {
+      if (plantNames.includes(value)) state.plant = value;
+      else ignored.push(`plant=${value}`);
     } else if (key === 'schemes') {
       state.schemes = list(value, schemeNames);
     } else if (key === 'view') {
@@ -78,6 +84,7 @@ export function readState(location, { fieldPaths, schemeNames, presetNames, sign
 /** The permalink hash of `state`. */
 export function writeHash(state) {
   const p = new URLSearchParams();
+  if (state.plant && state.plant !== 'two_link_arm') p.set('plant', state.plant);
   p.set('preset', state.preset);
   p.set('schemes', state.schemes.join(','));
   if (state.view !== 'overlay') p.set('view', state.view);

@@ -1,0 +1,75 @@
+// The surface vessel seen from above at the cursor time: the figure of eight it
+// follows, one hull per scheme in its colour, the desired pose dashed. North (x) is
+// up and east (y) to the right, so a heading ψ points sin ψ to the right and cos ψ up.
+import { sampleAt } from './arm.js';
+
+export class VesselView {
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.ctx = canvas.getContext('2d');
+  }
+
+  /**
+   * Draws the poses at `t`. `runs` is a list of { color, columns, stopped } with
+   * trace columns t, q1 (x), q2 (y), q3 (ψ) and qd1-qd3; `plant` gives the path size.
+   */
+  draw(t, runs, plant) {
+    const { ctx, canvas } = this;
+    const dpr = window.devicePixelRatio || 1;
+    const size = canvas.clientWidth || 320;
+    if (canvas.width !== Math.round(size * dpr)) {
+      canvas.width = Math.round(size * dpr);
+      canvas.height = Math.round(size * dpr);
+    }
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.clearRect(0, 0, size, size);
+    const reach = plant.path_a * 1.3;
+    const scale = (size * 0.46) / reach;
+    const toPx = (x, y) => [size / 2 + y * scale, size / 2 - x * scale];
+    const stroke = getComputedStyle(canvas).color;
+    const withData = runs.filter((r) => r.columns.t.length > 0);
+    if (withData.length === 0) return;
+    // The path, from the reference columns of the longest run.
+    const longest = withData.reduce((a, b) => (b.columns.t.length > a.columns.t.length ? b : a));
+    const c = longest.columns;
+    ctx.strokeStyle = stroke;
+    ctx.globalAlpha = 0.3;
+    ctx.lineWidth = 1;
+    ctx.setLineDash([]);
+    ctx.beginPath();
+    const step = Math.max(1, Math.floor(c.t.length / 600));
+    for (let k = 0; k < c.t.length; k += step) {
+      const [px, py] = toPx(c.qd1[k], c.qd2[k]);
+      if (k === 0) ctx.moveTo(px, py);
+      else ctx.lineTo(px, py);
+    }
+    ctx.stroke();
+    ctx.globalAlpha = 1;
+    const length = reach * 0.16;
+    const hull = (x, y, psi, color, dashed) => {
+      // Bow at +length/2 along the heading, a pointed hull in body coordinates.
+      const body = [[0.5, 0], [0.2, 0.18], [-0.5, 0.18], [-0.5, -0.18], [0.2, -0.18]];
+      const [s, co] = [Math.sin(psi), Math.cos(psi)];
+      ctx.beginPath();
+      body.forEach(([bx, by], k) => {
+        const [px, py] = toPx(x + length * (co * bx - s * by), y + length * (s * bx + co * by));
+        if (k === 0) ctx.moveTo(px, py);
+        else ctx.lineTo(px, py);
+      });
+      ctx.closePath();
+      ctx.strokeStyle = color;
+      ctx.lineWidth = dashed ? 1.5 : 2.5;
+      ctx.setLineDash(dashed ? [5, 4] : []);
+      ctx.stroke();
+      ctx.setLineDash([]);
+    };
+    const k0 = sampleAt(c.t, t);
+    if (k0 >= 0) hull(c.qd1[k0], c.qd2[k0], c.qd3[k0], stroke, true);
+    for (const run of withData) {
+      const r = run.columns;
+      const k = sampleAt(r.t, t);
+      if (k < 0) continue;
+      hull(r.q1[k], r.q2[k], r.q3[k], run.color, false);
+    }
+  }
+}
