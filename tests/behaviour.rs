@@ -353,10 +353,11 @@ fn ros2_stops_early_on_paper_printed_too() {
 
 /// `s` with every field of the top-level `group` moved to another valid value.
 fn perturbed(s: &Scenario, group: &str) -> Scenario {
-    use els_playground::scenario::{FieldKind, FIELDS};
+    use els_playground::scenario::FieldKind;
+    let fields: Vec<els_playground::scenario::FieldSpec> = Scenario::default().fields().copied().collect();
     let mut tree: serde_json::Value = serde_json::from_str(&s.to_json()).unwrap();
     let mut changed = 0;
-    for f in FIELDS.iter().filter(|f| f.path.split('.').next() == Some(group)) {
+    for f in fields.iter().filter(|f| f.path.split('.').next() == Some(group)) {
         let key = f.path.split('.').nth(1).unwrap();
         let old = tree[group][key].clone();
         let candidates: Vec<serde_json::Value> = match f.kind {

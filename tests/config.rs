@@ -3,7 +3,7 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use els_playground::scenario::{PlantModel, ScenarioError, FIELDS};
+use els_playground::scenario::{FieldSpec, PlantModel, ScenarioError};
 use els_playground::{simulate, Scenario, Scheme};
 
 fn rejects(json: &str, field: &str) -> ScenarioError {
@@ -15,6 +15,11 @@ fn rejects(json: &str, field: &str) -> ScenarioError {
             e
         }
     }
+}
+
+/// The arm scenario's fields, as the catalog lists them.
+fn arm_fields() -> Vec<FieldSpec> {
+    Scenario::default().fields().copied().collect()
 }
 
 #[test]
@@ -108,7 +113,7 @@ fn field_names_are_the_spec_symbols() {
         assert!(v.pointer(path).is_some(), "{path} missing");
     }
     // Every field the metadata lists exists in the JSON, and every number is in range.
-    for f in FIELDS {
+    for f in &arm_fields() {
         assert!(
             v.pointer(&format!("/{}", f.path.replace('.', "/"))).is_some(),
             "{} missing",
@@ -233,7 +238,7 @@ fn initial_error_must_be_inside_the_bound_for_constrained_schemes() {
 fn every_range_in_the_field_table_is_enforced() {
     use els_playground::scenario::Limit;
     let default: serde_json::Value = serde_json::from_str(&Scenario::default().to_json()).unwrap();
-    for f in FIELDS {
+    for f in &arm_fields() {
         let Some(min) = f.min else { continue };
         let below = match min {
             Limit::Inclusive(v) => v - 1.0f64.max(v.abs() * 0.5),

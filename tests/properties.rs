@@ -3,11 +3,16 @@
 //! field. The number of generated cases is printed (run with --nocapture).
 #![cfg(not(target_arch = "wasm32"))]
 
-use els_playground::scenario::{Limit, FIELDS};
+use els_playground::scenario::{FieldSpec, Limit};
 use els_playground::{simulate, Scenario, Scheme, Status};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
 use serde_json::{json, Value};
+
+/// The arm scenario's fields, as the catalog lists them.
+fn arm_fields() -> Vec<FieldSpec> {
+    Scenario::default().fields().copied().collect()
+}
 
 /// Runs `test` on `cases` draws of `strategy`, panicking with the smallest failing
 /// input, and prints how many cases ran.
@@ -64,7 +69,7 @@ fn set(tree: &mut Value, path: &str, v: Value) {
 /// rules between fields made true, on a horizon of at most 60 steps.
 fn valid_scenario() -> impl Strategy<Value = Value> {
     (
-        prop::collection::vec(0.0..1.0f64, FIELDS.len() * 2),
+        prop::collection::vec(0.0..1.0f64, arm_fields().len() * 2),
         0usize..4,
         1u64..60,
         1u64..6,
@@ -74,7 +79,7 @@ fn valid_scenario() -> impl Strategy<Value = Value> {
     )
         .prop_map(|(u, integrator, steps, every, dt, model, deterministic)| {
             let mut tree: Value = serde_json::from_str(&Scenario::default().to_json()).unwrap();
-            for (k, f) in FIELDS.iter().enumerate() {
+            for (k, f) in arm_fields().iter().enumerate() {
                 if f.min.is_none() && f.max.is_none() {
                     continue;
                 }
@@ -186,9 +191,11 @@ fn valid_scenarios_simulate_to_finite_traces_or_a_clean_stop() {
 
 /// A field path and a value that breaks it.
 fn bad_value() -> impl Strategy<Value = (String, Value, String)> {
-    let ranged: Vec<usize> = (0..FIELDS.len()).filter(|&k| FIELDS[k].min.is_some()).collect();
+    let ranged: Vec<usize> = (0..arm_fields().len())
+        .filter(|&k| arm_fields()[k].min.is_some())
+        .collect();
     (prop::sample::select(ranged), 0usize..9, -1e300..1e300f64).prop_map(|(k, how, r)| {
-        let f = &FIELDS[k];
+        let f = &arm_fields()[k];
         let below = match f.min.unwrap() {
             Limit::Inclusive(v) => v - 1.0 - r.abs().min(1e6),
             Limit::Exclusive(v) => v - r.abs().min(1e6),

@@ -8,6 +8,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::catalog::{num, FieldSpec, Limit::Exclusive as Gt, Limit::Inclusive as Ge};
+
 use super::nussbaum::Nussbaum;
 use super::rbf::Rbf;
 use super::{terms, Command, Context, Controller, NussbaumTerms};
@@ -74,6 +76,85 @@ impl Default for IndirectGains {
             theta0: 0.0,
         }
     }
+}
+
+/// The control group of the gains' fields on the page.
+const GROUP: &str = "Direct and indirect gains";
+
+impl DirectGains {
+    /// Every field of the group, with its label, unit and range.
+    pub const FIELDS: &'static [FieldSpec] = &[
+        num("direct.k", GROUP, "k, direct gain", "", Gt(0.0), Ge(1e6), false),
+        num(
+            "direct.rho",
+            GROUP,
+            "ρ, direct learning rate",
+            "",
+            Gt(0.0),
+            Ge(1e6),
+            false,
+        ),
+        num(
+            "direct.sigma",
+            GROUP,
+            "σ, direct leakage",
+            "1/s",
+            Gt(0.0),
+            Ge(1e3),
+            false,
+        ),
+        num(
+            "direct.theta0",
+            GROUP,
+            "Θ̂(0), direct initial estimate",
+            "",
+            Ge(0.0),
+            Ge(1e6),
+            false,
+        ),
+    ];
+}
+
+impl IndirectGains {
+    /// Every field of the group, with its label, unit and range.
+    pub const FIELDS: &'static [FieldSpec] = &[
+        num(
+            "indirect.k1",
+            GROUP,
+            "k1, indirect gain",
+            "",
+            Gt(0.0),
+            Ge(1e6),
+            false,
+        ),
+        num(
+            "indirect.rho_bar",
+            GROUP,
+            "ρ̄, indirect learning rate",
+            "",
+            Gt(0.0),
+            Ge(1e6),
+            false,
+        ),
+        num(
+            "indirect.sigma_bar",
+            GROUP,
+            "σ̄, indirect leakage",
+            "1/s",
+            Gt(0.0),
+            Ge(1e3),
+            false,
+        ),
+        num(
+            "indirect.theta0",
+            GROUP,
+            "θ̂(0), indirect initial estimate",
+            "",
+            Ge(0.0),
+            Ge(1e6),
+            false,
+        ),
+    ];
 }
 
 impl From<&DirectGains> for LearningGains {

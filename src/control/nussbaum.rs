@@ -1,5 +1,6 @@
 //! Nussbaum gain functions (paper Definition 1 and Section II-B).
 
+use crate::catalog::{num, FieldKind, FieldSpec, Limit::Inclusive as Ge};
 use serde::{Deserialize, Serialize};
 
 /// A Nussbaum function N(ζ).
@@ -16,6 +17,9 @@ pub enum Nussbaum {
 }
 
 impl Nussbaum {
+    /// The names the field takes, in the order of the variants (as serde writes them).
+    pub const NAMES: &'static [&'static str] = &["zeta2_cos", "zeta2_sin", "exp_cos"];
+
     /// N(ζ).
     pub fn value(self, zeta: f64) -> f64 {
         match self {
@@ -52,4 +56,32 @@ impl Default for NussbaumParams {
             zeta0: 0.1,
         }
     }
+}
+
+/// The control group of these fields on the page.
+const GROUP: &str = "Nussbaum gain";
+
+impl NussbaumParams {
+    /// Every field of the group, with its label, unit and range.
+    pub const FIELDS: &'static [FieldSpec] = &[
+        FieldSpec {
+            path: "nussbaum.function",
+            group: GROUP,
+            label: "N(ζ), Nussbaum function",
+            unit: "",
+            kind: FieldKind::Choice(Nussbaum::NAMES),
+            min: None,
+            max: None,
+            per_joint: false,
+        },
+        num(
+            "nussbaum.zeta0",
+            GROUP,
+            "ζ(0), initial Nussbaum variable",
+            "",
+            Ge(-1e3),
+            Ge(1e3),
+            false,
+        ),
+    ];
 }

@@ -7,6 +7,7 @@
 //! basis values form a sequence with geometric ratios: starting from the node
 //! nearest the point, three exponentials give every node (see [`Rbf::visit`]).
 
+use crate::catalog::{num, FieldKind, FieldSpec, Limit::Exclusive as Gt, Limit::Inclusive as Ge};
 use serde::{Deserialize, Serialize};
 
 /// RBF network settings.
@@ -136,4 +137,50 @@ impl Rbf {
             *o = libm::exp(-e * self.inv_b2);
         }
     }
+}
+
+/// The control group of these fields on the page.
+const GROUP: &str = "RBF network";
+
+impl RbfParams {
+    /// Every field of the group, with its label, unit and range.
+    pub const FIELDS: &'static [FieldSpec] = &[
+        FieldSpec {
+            path: "network.ell",
+            group: GROUP,
+            label: "ℓ, nodes per network",
+            unit: "",
+            kind: FieldKind::Integer,
+            min: Some(Ge(2.0)),
+            max: Some(Ge(1000.0)),
+            per_joint: false,
+        },
+        num(
+            "network.width",
+            GROUP,
+            "b, node width",
+            "",
+            Gt(0.0),
+            Ge(100.0),
+            false,
+        ),
+        num(
+            "network.center_min",
+            GROUP,
+            "a_1, first centre coordinate",
+            "",
+            Ge(-100.0),
+            Ge(100.0),
+            false,
+        ),
+        num(
+            "network.center_max",
+            GROUP,
+            "a_ℓ, last centre coordinate",
+            "",
+            Ge(-100.0),
+            Ge(100.0),
+            false,
+        ),
+    ];
 }

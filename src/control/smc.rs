@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 use super::neuroadaptive::network_input;
 use super::rbf::Rbf;
 use super::{Command, Context, Controller};
+use crate::catalog::{num, FieldSpec, Limit::Exclusive as Gt, Limit::Inclusive as Ge};
 use crate::model::Vector;
 
 /// Gains of the sliding-mode law (the project's choice; the paper gives none).
@@ -120,4 +121,59 @@ impl<const N: usize> Controller<N> for Smc<N> {
             nussbaum: None,
         }
     }
+}
+
+/// The control group of these fields on the page.
+const GROUP: &str = "Sliding-mode gains";
+
+impl SmcGains {
+    /// Every field of the group, with its label, unit and range.
+    pub const FIELDS: &'static [FieldSpec] = &[
+        num(
+            "smc.lambda",
+            GROUP,
+            "λ, sliding-surface gain",
+            "",
+            Gt(0.0),
+            Ge(1e3),
+            false,
+        ),
+        num(
+            "smc.gamma",
+            GROUP,
+            "γ, sliding-surface exponent",
+            "",
+            Gt(0.0),
+            Gt(1.0),
+            false,
+        ),
+        num("smc.A", GROUP, "A, reaching gain", "N·m", Ge(0.0), Ge(1e4), false),
+        num(
+            "smc.h",
+            GROUP,
+            "h, reaching exponent",
+            "",
+            Gt(0.0),
+            Gt(1.0),
+            false,
+        ),
+        num(
+            "smc.Phi",
+            GROUP,
+            "Φ, weight learning rate",
+            "",
+            Ge(0.0),
+            Ge(1e4),
+            false,
+        ),
+        num(
+            "smc.b_delta",
+            GROUP,
+            "b_δ, robust gain",
+            "N·m",
+            Ge(0.0),
+            Ge(1e4),
+            false,
+        ),
+    ];
 }

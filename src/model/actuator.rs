@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::Vector;
+use crate::catalog::{num, FieldKind, FieldSpec, Limit::Exclusive as Gt, Limit::Inclusive as Ge, EFFORT};
 
 /// Which actuator model turns the command τ_c into the applied torque τ.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -14,6 +15,11 @@ pub enum ActuatorModel {
     Saturation,
     /// ξ_i = τ_m,i erf(√π τ_c,i / (2 τ_m,i)), eq. (3).
     Erf,
+}
+
+impl ActuatorModel {
+    /// The names the field takes, in the order of the variants (as serde writes them).
+    pub const NAMES: &'static [&'static str] = &["saturation", "erf"];
 }
 
 /// Actuator settings.
@@ -51,4 +57,32 @@ impl Actuator {
     pub fn saturated<const N: usize>(&self, tau_c: &Vector<N>, i: usize) -> bool {
         tau_c[i].abs() >= self.tau_m[i]
     }
+}
+
+/// The control group of these fields on the page.
+const GROUP: &str = "Plant and actuator";
+
+impl Actuator {
+    /// Every field of the group, with its label, unit and range.
+    pub const FIELDS: &'static [FieldSpec] = &[
+        num(
+            "actuator.tau_m",
+            GROUP,
+            "τ_m, force or torque limit",
+            EFFORT,
+            Gt(0.0),
+            Ge(1e4),
+            true,
+        ),
+        FieldSpec {
+            path: "actuator.model",
+            group: GROUP,
+            label: "actuator model",
+            unit: "",
+            kind: FieldKind::Choice(ActuatorModel::NAMES),
+            min: None,
+            max: None,
+            per_joint: false,
+        },
+    ];
 }

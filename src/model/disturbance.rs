@@ -13,6 +13,7 @@ use rand_core::{RngCore, SeedableRng};
 use serde::{Deserialize, Serialize};
 
 use super::Vector;
+use crate::catalog::{num, FieldKind, FieldSpec, Limit::Inclusive as Ge, EFFORT};
 
 /// Disturbance settings (model spec §1).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -208,4 +209,51 @@ impl<const N: usize> Disturbance<N> {
         let v = self.params.v[joint];
         v * v * (1.0 - self.decay) / ((1.0 + self.decay) * self.params.h_w)
     }
+}
+
+/// The control group of these fields on the page.
+const GROUP: &str = "Disturbance and seed";
+
+impl DisturbanceParams {
+    /// Every field of the group, with its label, unit and range.
+    pub const FIELDS: &'static [FieldSpec] = &[
+        FieldSpec {
+            path: "disturbance.deterministic",
+            group: GROUP,
+            label: "τ_det, deterministic disturbance on",
+            unit: "",
+            kind: FieldKind::Bool,
+            min: None,
+            max: None,
+            per_joint: false,
+        },
+        num(
+            "disturbance.v",
+            GROUP,
+            "v, noise amplitude",
+            EFFORT,
+            Ge(0.0),
+            Ge(100.0),
+            true,
+        ),
+        num(
+            "disturbance.h_w",
+            GROUP,
+            "h_w, noise grid period",
+            "s",
+            Ge(1e-5),
+            Ge(1.0),
+            false,
+        ),
+        FieldSpec {
+            path: "disturbance.seed",
+            group: GROUP,
+            label: "seed of the noise generator",
+            unit: "",
+            kind: FieldKind::Integer,
+            min: Some(Ge(0.0)),
+            max: Some(Ge(9007199254740991.0)),
+            per_joint: false,
+        },
+    ];
 }

@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{Matrix, Plant, Reference, Vector};
 use crate::catalog::Dof;
+use crate::catalog::{num, FieldSpec, Limit::Exclusive as Gt, Limit::Inclusive as Ge};
 
 /// Degrees of freedom of the arm: its two joint angles.
 pub const DOF: usize = 2;
@@ -191,4 +192,94 @@ impl Plant<DOF> for TwoLinkArm {
     fn deterministic_disturbance(&self, t: f64) -> JointVector {
         deterministic(t)
     }
+}
+
+/// The control group of these fields on the page.
+const GROUP: &str = "Plant and actuator";
+
+impl TwoLinkArm {
+    /// Every field of the group, with its label, unit and range.
+    pub const FIELDS: &'static [FieldSpec] = &[
+        num(
+            "plant.m1",
+            GROUP,
+            "m1, mass of link 1",
+            "kg",
+            Gt(0.0),
+            Ge(100.0),
+            false,
+        ),
+        num(
+            "plant.m2",
+            GROUP,
+            "m2, mass of link 2",
+            "kg",
+            Gt(0.0),
+            Ge(100.0),
+            false,
+        ),
+        num(
+            "plant.L1",
+            GROUP,
+            "L1, length of link 1",
+            "m",
+            Gt(0.0),
+            Ge(10.0),
+            false,
+        ),
+        num(
+            "plant.L2",
+            GROUP,
+            "L2, length of link 2 (drawing only)",
+            "m",
+            Gt(0.0),
+            Ge(10.0),
+            false,
+        ),
+        num(
+            "plant.l1",
+            GROUP,
+            "l1, joint 1 to centre of mass of link 1",
+            "m",
+            Gt(0.0),
+            Ge(10.0),
+            false,
+        ),
+        num(
+            "plant.l2",
+            GROUP,
+            "l2, joint 2 to centre of mass of link 2",
+            "m",
+            Gt(0.0),
+            Ge(10.0),
+            false,
+        ),
+        num(
+            "plant.mu1",
+            GROUP,
+            "μ1, inertia of link 1",
+            "kg·m²",
+            Gt(0.0),
+            Ge(100.0),
+            false,
+        ),
+        num(
+            "plant.mu2",
+            GROUP,
+            "μ2, inertia of link 2",
+            "kg·m²",
+            Gt(0.0),
+            Ge(100.0),
+            false,
+        ),
+        num(
+            "plant.g",
+            GROUP,
+            "g, gravitational acceleration",
+            "m/s²",
+            Ge(0.0),
+            Ge(100.0),
+            false,
+        ),
+    ];
 }

@@ -1,0 +1,222 @@
+//! Validation of a scenario: every field against its range, the rules that tie
+//! fields together, and the constrained schemes' Assumption 3.
+
+use super::{PlantModel, Scenario, ScenarioError, MAX_OUTPUT_POINTS, MAX_STEPS, MAX_TEXT};
+use crate::catalog::{FieldKind, FieldSpec, Limit::Exclusive as Gt, Limit::Inclusive as Ge};
+use crate::model::{Plant, PlantVisitor};
+use crate::scenario::Integrator;
+
+fn describe_range(spec: &FieldSpec, unit: &str) -> String {
+    let lo = match spec.min {
+        Some(Ge(v)) => format!("≥ {v}"),
+        Some(Gt(v)) => format!("> {v}"),
+        None => String::new(),
+    };
+    let hi = match spec.max {
+        Some(Ge(v)) => format!("≤ {v}"),
+        Some(Gt(v)) => format!("< {v}"),
+        None => String::new(),
+    };
+    let unit = if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    };
+    let whole = if spec.kind == FieldKind::Integer {
+        "a whole number "
+    } else {
+        ""
+    };
+    format!("must be {whole}{lo} and {hi}{unit}")
+}
+
+fn in_range(spec: &FieldSpec, v: f64) -> bool {
+    let lo = match spec.min {
+        Some(Ge(m)) => v >= m,
+        Some(Gt(m)) => v > m,
+        None => true,
+    };
+    let hi = match spec.max {
+        Some(Ge(m)) => v <= m,
+        Some(Gt(m)) => v < m,
+        None => true,
+    };
+    let whole = spec.kind != FieldKind::Integer || v.fract() == 0.0;
+    v.is_finite() && lo && hi && whole
+}
+
+/// Whether `x` is a whole multiple of `step`, to rounding.
+fn is_multiple(x: f64, step: f64) -> bool {
+    let n = (x / step).round();
+    n >= 1.0 && (n * step - x).abs() <= 1e-9 * x.abs().max(step)
+}
+
+impl Scenario {
+    /// Checks every field against [`FIELDS`] and the rules that tie fields together.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        for (name, text) in [("title", &self.title), ("description", &self.description)] {
+            let len = text.chars().count();
+            if len > MAX_TEXT {
+                return Err(ScenarioError::Invalid {
+                    field: name.into(),
+                    value: format!("a text of {len} characters"),
+                    allowed: format!("must be at most {MAX_TEXT} characters"),
+                });
+            }
+        }
+        let tree = serde_json::to_value(self).expect("a scenario always serialises");
+        for spec in self.fields().filter(|s| s.min.is_some() || s.max.is_some()) {
+            let pointer = format!("/{}", spec.path.replace('.', "/"));
+            let values: Vec<f64> = match tree.pointer(&pointer) {
+                Some(serde_json::Value::Array(items)) => items.iter().map(number).collect(),
+                Some(v) => vec![number(v)],
+                None => continue,
+            };
+            if spec.per_joint && values.len() != self.dofs() {
+                return Err(ScenarioError::Invalid {
+                    field: spec.path.into(),
+                    value: tree.pointer(&pointer).map_or_else(String::new, |v| v.to_string()),
+                    allowed: format!(
+                        "needs {} values, one per degree of freedom of the plant",
+                        self.dofs()
+                    ),
+                });
+            }
+            for (i, &v) in values.iter().enumerate() {
+                if !in_range(spec, v) {
+                    let field = if spec.per_joint {
+                        format!("{}[{i}]", spec.path)
+                    } else {
+                        spec.path.to_string()
+                    };
+                    let unit = spec.unit_of(self.plant.dof_names(), i);
+                    return Err(ScenarioError::invalid(field, v, describe_range(spec, &unit)));
+                }
+            }
+        }
+        self.validate_relations()
+    }
+
+    fn validate_relations(&self) -> Result<(), ScenarioError> {
+        let t = &self.task;
+        for i in 0..self.dofs() {
+            if t.kappa_c[i] <= t.kappa_d[i] {
+                return Err(ScenarioError::invalid(
+                    format!("task.kappa_c[{i}]"),
+                    t.kappa_c[i],
+                    format!(
+                        "must be > task.kappa_d[{i}] = {} (the error bound κ = κ_c - κ_d must be positive)",
+                        t.kappa_d[i]
+                    ),
+                ));
+            }
+        }
+        if let PlantModel::Vessel(v) = &self.plant {
+            if let Some((field, why)) = v.inertia_problem() {
+                return Err(ScenarioError::Invalid {
+                    field: field.into(),
+                    value: "this value".into(),
+                    allowed: why,
+                });
+            }
+        }
+        let n = &self.network;
+        if n.center_max <= n.center_min {
+            return Err(ScenarioError::invalid(
+                "network.center_max",
+                n.center_max,
+                format!("must be > network.center_min = {}", n.center_min),
+            ));
+        }
+        let s = &self.sim;
+        if s.dt > s.t_f {
+            return Err(ScenarioError::invalid(
+                "sim.dt",
+                s.dt,
+                format!("must be ≤ the horizon sim.t_f = {} s", s.t_f),
+            ));
+        }
+        let steps = s.t_f / s.dt;
+        if steps > MAX_STEPS {
+            return Err(ScenarioError::invalid(
+                "sim.t_f",
+                s.t_f,
+                format!(
+                    "t_f / dt = {steps:.0} steps is more than the limit of {MAX_STEPS:.0}: shorten t_f to ≤ {} s or raise dt",
+                    MAX_STEPS * s.dt
+                ),
+            ));
+        }
+        if !is_multiple(s.t_f, s.dt) {
+            return Err(ScenarioError::invalid(
+                "sim.t_f",
+                s.t_f,
+                format!("must be a whole multiple of sim.dt = {} s", s.dt),
+            ));
+        }
+        if !is_multiple(s.out_dt, s.dt) {
+            return Err(ScenarioError::invalid(
+                "sim.out_dt",
+                s.out_dt,
+                format!("must be a whole multiple of sim.dt = {} s", s.dt),
+            ));
+        }
+        let noisy = self.disturbance.v.iter().any(|&v| v != 0.0);
+        if s.integrator != Integrator::Rk4 && noisy && !is_multiple(self.disturbance.h_w, s.dt) {
+            return Err(ScenarioError::invalid(
+                "sim.dt",
+                s.dt,
+                format!(
+                    "must divide the noise grid period disturbance.h_w = {} s for the {:?} integrator, so that its steps land on the cell edges",
+                    self.disturbance.h_w,
+                    s.integrator
+                ),
+            ));
+        }
+        let points = s.t_f / s.out_dt;
+        if points > MAX_OUTPUT_POINTS {
+            return Err(ScenarioError::invalid(
+                "sim.out_dt",
+                s.out_dt,
+                format!(
+                    "t_f / out_dt = {points:.0} output points is more than the limit of {MAX_OUTPUT_POINTS:.0}: raise out_dt to ≥ {} s",
+                    s.t_f / MAX_OUTPUT_POINTS
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Checks Assumption 3 / Lemma 7 for a constrained scheme: |e1,i(0)| < κ_i.
+    pub fn validate_initial_error(&self, scheme_name: &str) -> Result<(), ScenarioError> {
+        struct Start;
+        impl PlantVisitor for Start {
+            type Output = Vec<f64>;
+            fn visit<const N: usize, P: Plant<N> + Clone>(self, plant: &P) -> Vec<f64> {
+                plant.reference(0.0).q.as_slice().to_vec()
+            }
+        }
+        let qd0 = self.plant.accept(Start);
+        let kappa = self.task.kappa();
+        for i in 0..self.dofs() {
+            let e = self.task.q0[i] - qd0[i];
+            if e.abs() >= kappa[i] {
+                return Err(ScenarioError::invalid(
+                    format!("task.q0[{i}]"),
+                    self.task.q0[i],
+                    format!(
+                        "the initial error |q0 - q_d(0)| = {:.4} rad must be < κ = κ_c - κ_d = {:.4} rad for the constrained scheme {scheme_name}",
+                        e.abs(),
+                        kappa[i]
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn number(v: &serde_json::Value) -> f64 {
+    // serde_json writes NaN and ±∞ as null.
+    v.as_f64().unwrap_or(f64::NAN)
+}

@@ -1,0 +1,123 @@
+//! The catalog against the scenario it describes: every field of every plant's
+//! scenario has an entry (label, unit, range), every entry names a field, and the
+//! choices a field lists are the names serde reads.
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use els_playground::control::nussbaum::Nussbaum;
+use els_playground::model::actuator::ActuatorModel;
+use els_playground::scenario::{FieldKind, Integrator, PlantModel, Scenario};
+
+/// Dotted paths of the leaves of a JSON tree; arrays are leaves (one per-DOF field).
+fn leaves(prefix: &str, value: &serde_json::Value, out: &mut Vec<String>) {
+    match value {
+        serde_json::Value::Object(map) => {
+            for (k, v) in map {
+                let path = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                leaves(&path, v, out);
+            }
+        }
+        _ => out.push(prefix.to_string()),
+    }
+}
+
+#[test]
+fn every_field_of_every_plant_has_an_entry_and_every_entry_a_field() {
+    for name in PlantModel::NAMES {
+        let scenario = Scenario::default_for(PlantModel::from_name(name).unwrap());
+        let mut paths = Vec::new();
+        leaves("", &serde_json::to_value(&scenario).unwrap(), &mut paths);
+        // Free text, and the plant's discriminator (the page's plant selector).
+        paths.retain(|p| !["title", "description", "plant.model"].contains(&p.as_str()));
+        let listed: Vec<&str> = scenario.fields().map(|f| f.path).collect();
+        for p in &paths {
+            assert!(
+                listed.contains(&p.as_str()),
+                "{name}: the field {p} has no catalog entry"
+            );
+        }
+        for l in &listed {
+            assert!(
+                paths.iter().any(|p| p == l),
+                "{name}: the entry {l} names no field"
+            );
+        }
+        for f in scenario.fields() {
+            assert!(!f.label.is_empty() && !f.group.is_empty(), "{}", f.path);
+            if matches!(f.kind, FieldKind::Number | FieldKind::Integer) {
+                assert!(f.min.is_some() && f.max.is_some(), "{} has a range", f.path);
+            }
+            let value = scenario_value(&scenario, f.path);
+            assert_eq!(value.is_array(), f.per_joint, "{}: per-DOF or scalar", f.path);
+        }
+    }
+}
+
+fn scenario_value(s: &Scenario, path: &str) -> serde_json::Value {
+    serde_json::to_value(s)
+        .unwrap()
+        .pointer(&format!("/{}", path.replace('.', "/")))
+        .cloned()
+        .unwrap()
+}
+
+#[test]
+fn choices_are_the_names_serde_reads() {
+    let names = |values: Vec<serde_json::Value>| -> Vec<String> {
+        values
+            .into_iter()
+            .map(|v| v.as_str().unwrap().to_string())
+            .collect()
+    };
+    assert_eq!(
+        names(
+            [ActuatorModel::Saturation, ActuatorModel::Erf]
+                .iter()
+                .map(|m| serde_json::to_value(m).unwrap())
+                .collect()
+        ),
+        ActuatorModel::NAMES
+    );
+    assert_eq!(
+        names(
+            [Nussbaum::Zeta2Cos, Nussbaum::Zeta2Sin, Nussbaum::ExpCos]
+                .iter()
+                .map(|m| serde_json::to_value(m).unwrap())
+                .collect()
+        ),
+        Nussbaum::NAMES
+    );
+    assert_eq!(
+        names(
+            [
+                Integrator::Rk4,
+                Integrator::Euler,
+                Integrator::Ros2,
+                Integrator::Auto
+            ]
+            .iter()
+            .map(|m| serde_json::to_value(m).unwrap())
+            .collect()
+        ),
+        Integrator::NAMES
+    );
+    for name in PlantModel::NAMES {
+        let plant = PlantModel::from_name(name).unwrap();
+        assert_eq!(serde_json::to_value(&plant).unwrap()["model"], name);
+        assert_eq!(plant.name(), name);
+    }
+    // And a choice field offers exactly those names.
+    let s = Scenario::default();
+    let choices = |path: &str| match s.fields().find(|f| f.path == path).unwrap().kind {
+        FieldKind::Choice(c) => c,
+        other => panic!("{path}: {other:?}"),
+    };
+    assert_eq!(choices("actuator.model"), ActuatorModel::NAMES);
+    assert_eq!(choices("nussbaum.function"), Nussbaum::NAMES);
+    assert_eq!(choices("sim.integrator"), Integrator::NAMES);
+}
