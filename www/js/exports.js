@@ -1,0 +1,31 @@
+// Downloads of what the page shows: each trace as CSV (the bytes `els run` writes)
+// and the scenario with its metrics as JSON.
+import { $ } from './dom.js';
+import { download } from './plots.js';
+
+/** Methods of the page's App. */
+export const exports = {
+  buildExports(shown) {
+    const box = $('exports');
+    box.replaceChildren();
+    for (const s of shown) {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.textContent = `${s.name}.csv`;
+      b.dataset.export = `csv-${s.name}`;
+      b.setAttribute('aria-label', `Download the ${s.label} trace as CSV`);
+      b.addEventListener('click', () => download(new Blob([this.charts.csv(s.name)], { type: 'text/csv' }), `${s.name}.csv`));
+      box.append(b);
+    }
+    const j = document.createElement('button');
+    j.type = 'button';
+    j.textContent = 'scenario + metrics.json';
+    j.dataset.export = 'json';
+    j.addEventListener('click', () => {
+      const metrics = Object.fromEntries(shown.map((s) => [s.name, this.results.get(s.name).metrics]));
+      const body = JSON.stringify({ scenario: this.scenarioUsed, metrics }, null, 2);
+      download(new Blob([body], { type: 'application/json' }), 'els-run.json');
+    });
+    box.append(j);
+  }
+};

@@ -1,0 +1,84 @@
+// The scenario model: which plant and preset the page is on, the fields the user
+// changed (as text, validated like typed input), the scenario they make, and its
+// permalink.
+import { validateScenario } from '../pkg/els_playground.js';
+import { fieldText, parseField } from './controls.js';
+import { $ } from './dom.js';
+import { getPath, setPath, writeHash } from './state.js';
+
+/** Methods of the page's App. */
+export const model = {
+  /** The preset a link asked for; a plant without a preset opens its first one. */
+  resolvePreset() {
+    const { state } = this;
+    const named = this.presets.find((p) => p.name === state.preset);
+    if (named) {
+      if (state.plant && state.plant !== named.plant) state.ignored.push(`plant=${state.plant} (the preset ${named.name} is for ${named.plant})`);
+    } else {
+      state.preset = (this.catalog.get(state.plant) ?? this.catalog.get('two_link_arm')).presets[0].name;
+    }
+    state.plant = this.preset().plant;
+    this.usePlant(state.plant);
+    // Fields of another plant cannot be set on this one.
+    for (const path of Object.keys(state.overrides)) {
+      if (!this.fieldByPath.has(path)) {
+        state.ignored.push(path);
+        delete state.overrides[path];
+      }
+    }
+  },
+
+  /** Takes the fields, signals and presets of the plant called `name`. */
+  usePlant(name) {
+    const entry = this.catalog.get(name);
+    this.plant = entry.plant;
+    this.fields = entry.fields;
+    this.signals = entry.signals;
+    this.fieldByPath = new Map(this.fields.map((f) => [f.path, f]));
+  },
+
+  preset() {
+    return this.presets.find((p) => p.name === this.state.preset);
+  },
+
+  /** The text each field shows: the override, or the preset's value. */
+  texts() {
+    const scenario = this.preset().scenario;
+    const out = {};
+    for (const f of this.fields) out[f.path] = this.state.overrides[f.path] ?? fieldText(f, getPath(scenario, f.path));
+    return out;
+  },
+
+  edit(path, text) {
+    const spec = this.fieldByPath.get(path);
+    const presetText = fieldText(spec, getPath(this.preset().scenario, path));
+    if (text === presetText) delete this.state.overrides[path];
+    else this.state.overrides[path] = text;
+    this.refresh(false);
+  },
+
+  /** Builds the scenario from preset and overrides; null with `this.errors` set when invalid. */
+  scenario() {
+    const scenario = structuredClone(this.preset().scenario);
+    const errors = {};
+    for (const [path, text] of Object.entries(this.state.overrides)) {
+      const r = parseField(this.fieldByPath.get(path), text, this.plant.dofs.length);
+      if (r.error) errors[path] = r.error;
+      else setPath(scenario, path, r.value);
+    }
+    if (Object.keys(errors).length === 0) {
+      try {
+        return { scenario: validateScenario(scenario), errors };
+      } catch (err) {
+        // The module names the field; an element of a per-DOF field is shown at the field.
+        const path = String(err.field ?? '').replace(/\[\d+\]$/, '');
+        errors[this.fieldByPath.has(path) ? path : 'sim.t_f'] = String(err.message ?? err);
+      }
+    }
+    return { scenario: null, errors };
+  },
+
+  writeUrl() {
+    history.replaceState(null, '', writeHash(this.state));
+  }
+};

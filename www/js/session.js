@@ -1,0 +1,140 @@
+// Runs and their reuse: a change starts the schemes whose inputs changed in the
+// worker pool (a newer change cancels the run in flight), reuses the others' last
+// runs, and reports each scheme's status as its run arrives.
+import { Charts } from '../pkg/els_playground.js';
+import { $, fatal } from './dom.js';
+
+/** Quiet time after a keystroke before a run starts, in ms. */
+const DEBOUNCE_MS = 80;
+
+/** Methods of the page's App. */
+export const session = {
+  refresh(immediate) {
+    this.changedAt = performance.now();
+    const p = this.preset();
+    const note = $('preset-note');
+    note.hidden = false;
+    note.replaceChildren();
+    const link = document.createElement('a');
+    link.href = 'docs/reproduction.md';
+    link.textContent = 'Read the reproduction study.';
+    note.append(p.description + ' ', link);
+    $('preset').value = p.name;
+    const { scenario, errors } = this.scenario();
+    this.errors = errors;
+    this.controls.show(this.texts(), errors);
+    this.writeUrl();
+    clearTimeout(this.timer);
+    if (!scenario) {
+      this.runner.cancel();
+      document.body.dataset.state = 'invalid';
+      $('progress').hidden = true;
+      this.note(`Not run: ${Object.values(errors).join('; ')}`);
+      return;
+    }
+    this.timer = setTimeout(() => this.run(scenario), immediate ? 0 : DEBOUNCE_MS);
+  },
+
+  async run(scenario) {
+    const schemes = this.schemes.filter((s) => this.state.schemes.includes(s.name));
+    const started = this.changedAt;
+    const runStart = performance.now();
+    this.charts?.free();
+    this.charts = new Charts(scenario);
+    this.scenarioUsed = scenario;
+    this.results = new Map();
+    this.statuses(schemes);
+    const inputsKey = (s) => JSON.stringify(s.inputs.map((group) => scenario[group]));
+    const keys = new Map(schemes.map((s) => [s.name, inputsKey(s)]));
+    const reused = schemes.filter((s) => this.reusable.get(s.name)?.key === keys.get(s.name));
+    for (const s of reused) this.accept(s.name, this.reusable.get(s.name).data);
+    const fresh = schemes.filter((s) => !reused.includes(s));
+    document.body.dataset.state = 'running';
+    const progress = new Map();
+    const bar = $('progress');
+    bar.hidden = fresh.length === 0;
+    bar.value = 0;
+    this.note(`Simulating ${fresh.length} scheme(s)…`);
+    const outcome = await this.runner.run(scenario, fresh.map((s) => s.name), {
+      onProgress: (scheme, f) => {
+        progress.set(scheme, f);
+        bar.value = [...progress.values()].reduce((a, b) => a + b, 0) / fresh.length;
+        this.statusOf(scheme, `running… ${Math.round(f * 100)} %`);
+      },
+      onResult: (scheme, data) => {
+        if (scheme === null) return fatal(data.message);
+        progress.set(scheme, 1);
+        if (data.type === 'failed') {
+          this.statusOf(scheme, `failed: ${data.message}`, 'failed');
+          return;
+        }
+        this.reusable.set(scheme, { key: keys.get(scheme), data });
+        this.accept(scheme, data);
+        // Show each scheme as it arrives; the slowest one need not hold up the rest.
+        this.scheduleDraw();
+      },
+    });
+    if (outcome.cancelled) return;
+    bar.hidden = true;
+    const simulated = performance.now();
+    this.draw();
+    const drawn = performance.now();
+    this.runs += 1;
+    window.__els = {
+      runs: this.runs,
+      totalMs: drawn - started,
+      debounceMs: runStart - started,
+      simulateMs: simulated - runStart,
+      drawMs: drawn - simulated,
+      schemeMs: Object.fromEntries(fresh.filter((s) => this.results.has(s.name)).map((s) => [s.name, this.results.get(s.name).ms])),
+      reused: reused.map((s) => s.name),
+    };
+    const unchanged = reused.length ? `, ${reused.length} unchanged one(s) reused` : '';
+    this.note(`${fresh.length} scheme(s) simulated${unchanged} and drawn in ${Math.round(drawn - started)} ms.`);
+    document.body.dataset.state = 'done';
+  },
+
+  /** Takes the finished run `data` of `scheme` into the results and charts. */
+  accept(scheme, data) {
+    this.results.set(scheme, data);
+    this.charts.setRun(scheme, data.columns);
+    const m = data.metrics;
+    this.statusOf(scheme, m.status === 'ok' ? `ran to t = ${m.t_end} s` : m.message, m.status);
+  },
+
+  scheduleDraw() {
+    if (this.drawPending) return;
+    this.drawPending = true;
+    requestAnimationFrame(() => {
+      this.drawPending = false;
+      if (document.body.dataset.state === 'running') this.draw();
+    });
+  },
+
+  statuses(schemes) {
+    const list = $('statuses');
+    list.replaceChildren();
+    for (const s of schemes) {
+      const li = document.createElement('li');
+      li.dataset.scheme = s.name;
+      li.style.setProperty('--scheme', s.color);
+      const name = document.createElement('strong');
+      name.textContent = `${s.label}: `;
+      const text = document.createElement('span');
+      text.textContent = 'queued';
+      li.append(name, text);
+      list.append(li);
+    }
+  },
+
+  statusOf(scheme, text, kind = 'running') {
+    const li = $('statuses').querySelector(`li[data-scheme="${scheme}"]`);
+    if (!li) return;
+    li.dataset.status = kind;
+    li.querySelector('span').textContent = text;
+  },
+
+  enabledWithResults() {
+    return this.schemes.filter((s) => this.results.has(s.name));
+  }
+};

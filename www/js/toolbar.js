@@ -1,0 +1,132 @@
+// The toolbar and the controls: plant, preset, view, time window and permalink,
+// the scheme toggles and the field controls, and what an embed shows of them.
+import { buildControls } from './controls.js';
+import { $ } from './dom.js';
+
+/** Methods of the page's App. */
+export const toolbar = {
+  buildToolbar() {
+    const plant = $('plant');
+    for (const p of this.plants) {
+      const o = document.createElement('option');
+      o.value = p.name;
+      o.textContent = p.label;
+      plant.append(o);
+    }
+    plant.addEventListener('change', () => {
+      this.state.plant = plant.value;
+      this.state.preset = this.catalog.get(plant.value).presets[0].name;
+      this.state.overrides = {};
+      this.usePlant(plant.value);
+      this.buildFieldControls();
+      this.limitControls();
+      this.refresh(true);
+    });
+    const select = $('preset');
+    select.addEventListener('change', () => {
+      this.state.preset = select.value;
+      this.state.overrides = {};
+      this.refresh(true);
+    });
+    for (const radio of document.querySelectorAll('input[name=view]')) {
+      radio.checked = radio.value === this.state.view;
+      radio.addEventListener('change', () => {
+        this.state.view = radio.value;
+        this.writeUrl();
+        this.draw();
+      });
+    }
+    const from = $('t-from');
+    const to = $('t-to');
+    if (this.state.window) [from.value, to.value] = this.state.window.split(',');
+    const applyWindow = () => {
+      this.state.window = from.value.trim() || to.value.trim() ? `${from.value.trim() || '0'},${to.value.trim()}` : null;
+      this.writeUrl();
+      this.draw();
+    };
+    from.addEventListener('change', applyWindow);
+    to.addEventListener('change', applyWindow);
+    $('t-full').addEventListener('click', () => {
+      from.value = '';
+      to.value = '';
+      applyWindow();
+    });
+    $('copy-link').addEventListener('click', async () => {
+      this.writeUrl();
+      try {
+        await navigator.clipboard.writeText(location.href);
+        this.note('Permalink copied to the clipboard.');
+      } catch {
+        this.note(`Permalink: ${location.href}`);
+      }
+    });
+  },
+
+  buildFieldControls() {
+    const source = this.plant.name === 'two_link_arm' ? 'paper' : 'default';
+    this.controls = buildControls($('field-groups'), this.fields, this.plant.dofs, (path, text) => this.edit(path, text), source);
+    this.fillPresets();
+    $('plant').value = this.plant.name;
+    $('arm-canvas').setAttribute('aria-label', `${this.plant.label} at the cursor time`);
+  },
+
+  fillPresets() {
+    const select = $('preset');
+    select.replaceChildren();
+    for (const p of this.catalog.get(this.plant.name).presets) {
+      const o = document.createElement('option');
+      o.value = p.name;
+      o.textContent = `${p.name}: ${p.title}`;
+      select.append(o);
+    }
+    select.value = this.state.preset;
+  },
+
+  buildSchemeToggles() {
+    const box = $('scheme-toggles');
+    for (const s of this.schemes) {
+      const label = document.createElement('label');
+      label.className = 'scheme-toggle';
+      label.style.setProperty('--scheme', s.color);
+      const input = document.createElement('input');
+      input.type = 'checkbox';
+      input.value = s.name;
+      input.checked = this.state.schemes.includes(s.name);
+      input.addEventListener('change', () => {
+        this.state.schemes = this.schemes.map((x) => x.name).filter((n) => box.querySelector(`input[value="${n}"]`).checked);
+        this.refresh(false);
+      });
+      const swatch = document.createElement('span');
+      swatch.className = 'swatch';
+      swatch.setAttribute('aria-hidden', 'true');
+      label.append(input, swatch, ` ${s.label}`);
+      box.append(label);
+    }
+  },
+
+  /** In an embed, shows only the fields `controls=` names. */
+  limitControls() {
+    const { embed, controls } = this.state;
+    if (embed) this.controls.only(controls ? controls.filter((c) => c !== 'schemes') : []);
+  },
+
+  applyEmbed() {
+    const { embed, controls, plots } = this.state;
+    document.body.classList.toggle('embed', embed);
+    if (!embed) return;
+    $('controls').hidden = !controls;
+    $('scheme-toggles').hidden = !(controls ?? []).includes('schemes');
+    this.limitControls();
+    if (plots) {
+      $('arm-section').hidden = !plots.includes('arm');
+      $('metrics-section').hidden = !plots.includes('metrics');
+      $('statuses').hidden = !plots.includes('status');
+    }
+    // Tell an embedding page how tall we are, so its iframe can fit us.
+    if (window.parent !== window) {
+      const post = () => window.parent.postMessage({ type: 'els-playground:height', height: document.documentElement.scrollHeight }, '*');
+      new ResizeObserver(post).observe(document.body);
+      post();
+    }
+  }
+};
