@@ -61,7 +61,7 @@ fn reference(name: &str, s: &Scenario, scheme: Scheme) -> [f64; 4] {
     } else {
         println!(
             "note: the reference of {name} / {scheme} stopped early ({}); not cached",
-            run.status.describe()
+            run.status.describe(run.dofs)
         );
     }
     v
@@ -199,7 +199,7 @@ fn main() {
         let status = if run.status == els_playground::Status::Ok {
             String::new()
         } else {
-            format!("  {}", run.status.describe())
+            format!("  {}", run.status.describe(run.dofs))
         };
         println!(
             "{name:<14} {:<9} {label:<20} {:>11} {ms:>11.2}   {:>8.4} %  {:>8.4} %{status}",

@@ -15,7 +15,7 @@ pub struct Summary<'a> {
     pub message: String,
     /// Start time of the step that stopped the run; None when it ran to t_f.
     pub stop_t: Option<f64>,
-    /// Joint (from 1) that reached its error bound, for `barrier`.
+    /// Degree of freedom (from 1) that reached its error bound, for `barrier`.
     pub stop_joint: Option<usize>,
     /// Time of the last step point reached, in s.
     pub t_end: f64,
@@ -34,7 +34,7 @@ impl<'a> Summary<'a> {
         };
         Self {
             status: run.status.name(),
-            message: run.status.describe(),
+            message: run.status.describe(run.dofs),
             stop_t: run.status.stop_time(),
             stop_joint,
             t_end: run.t_end(),
@@ -262,7 +262,7 @@ pub fn comparison_table(runs: &[Run]) -> String {
         }
     }
     for r in runs.iter().filter(|r| r.status != crate::sim::Status::Ok) {
-        out.push_str(&format!("{}: {}\n", r.scheme.name(), r.status.describe()));
+        out.push_str(&format!("{}: {}\n", r.scheme.name(), r.status.describe(r.dofs)));
     }
     out
 }

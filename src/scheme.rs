@@ -7,7 +7,7 @@ use crate::control::neuroadaptive::{ErrorShaping, LearningGains, Neuroadaptive};
 use crate::control::rbf::Rbf;
 use crate::control::smc::Smc;
 use crate::control::Controller;
-use crate::model::Vector;
+use crate::model::{two_link, Vector};
 use crate::scenario::{Scenario, ScenarioError};
 
 /// One of the compared schemes.
@@ -26,11 +26,12 @@ pub enum Scheme {
     Smc,
 }
 
-/// A row of the paper's Table 1: IAE of e1,i and MIAC of τ_i as reported.
+/// A row of the paper's Table 1, about the two-link arm: IAE of e1,i and MIAC of τ_i
+/// as reported.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct PaperMetrics {
-    pub iae: [f64; 2],
-    pub miac: [f64; 2],
+    pub iae: [f64; two_link::DOF],
+    pub miac: [f64; two_link::DOF],
 }
 
 impl Scheme {

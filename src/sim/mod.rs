@@ -243,12 +243,16 @@ impl Status {
         }
     }
 
-    /// The status in words, for tables and the page.
-    pub fn describe(&self) -> String {
+    /// The status in words, for tables and the page, naming the degree of freedom
+    /// by the plant's own name (`dofs`).
+    pub fn describe(&self, dofs: &[crate::catalog::Dof]) -> String {
         match self {
             Status::Ok => "ran to the horizon".into(),
             Status::Barrier { t, joint } => {
-                format!("stopped at t = {t:.4} s: joint {joint} reached the error bound κ")
+                let name = dofs
+                    .get(joint.wrapping_sub(1))
+                    .map_or_else(|| format!("degree of freedom {joint}"), |d| d.name.to_string());
+                format!("stopped at t = {t:.4} s: {name} reached the error bound κ")
             }
             Status::Diverged { t } => {
                 format!("stopped at t = {t:.4} s: the state, its derivative or the control torque turned non-finite")

@@ -40,6 +40,7 @@ export const player = {
     if (this.tEnd > 0) $('scrubber').value = String(Math.round((t / this.tEnd) * 1000));
     this.plots.setCursor(t);
     const runs = this.enabledWithResults().map((s) => ({ color: s.color, columns: this.results.get(s.name).columns }));
-    this.views[this.plant.name].draw(t, runs, this.scenarioUsed.plant);
+    // A plant without a view of its own has no animation (the section is hidden).
+    this.views[this.plant.name]?.draw(t, runs, this.scenarioUsed.plant);
   }
 };

@@ -68,6 +68,7 @@ export const toolbar = {
     this.fillPresets();
     $('plant').value = this.plant.name;
     $('arm-canvas').setAttribute('aria-label', `${this.plant.label} at the cursor time`);
+    $('arm-section').classList.toggle('no-view', !this.views[this.plant.name]);
   },
 
   fillPresets() {
