@@ -266,6 +266,10 @@ describe('plants', () => {
     assert.equal(await page.locator('.field[data-path="plant.m1"]').count(), 0, 'no arm field');
     assert.equal(await page.locator('.field[data-path="plant.Iz"]').count(), 1, 'the vessel\'s fields');
     assert.equal(await page.locator('.field[data-path="task.q0"] input[type=text]').count(), 3, 'three degrees of freedom');
+    // Every field the module lists for the plant has its control, and nothing else does.
+    const listed = await page.evaluate(async () => (await import('./pkg/els_playground.js')).fields('vessel').map((f) => f.path));
+    const shown = await page.locator('.field').evaluateAll((fs) => fs.map((f) => f.dataset.path));
+    assert.deepEqual(shown, listed);
     const signals = await page.locator('figure.plot').evaluateAll((fs) => fs.map((f) => f.dataset.signal));
     assert.deepEqual(signals, ['tracking1', 'tracking2', 'tracking3', 'error1', 'error2', 'error3', 'torque1', 'torque2', 'torque3', 'theta', 'zeta', 'nzeta']);
     assert.match(await page.locator('figure.plot[data-signal=tracking3] figcaption').innerText(), /Heading: ψ and ψ_d/);
