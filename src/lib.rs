@@ -23,6 +23,6 @@ pub mod sim;
 
 pub use scenario::{Scenario, ScenarioError};
 pub use scheme::Scheme;
-pub use sim::{simulate, simulate_with, Run, Status};
+pub use sim::{simulate, simulate_watched, simulate_with, Run, Status, Watch};
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

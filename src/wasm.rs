@@ -14,7 +14,7 @@ use crate::plot::{self, Curves, Signal};
 use crate::report::Summary;
 use crate::scenario::{PlantModel, Scenario, ScenarioError};
 use crate::scheme::Scheme;
-use crate::sim::{simulate_with, Run, Trace};
+use crate::sim::{simulate_watched, Run, Trace, Watch};
 
 /// Installs the panic hook, once, when the module starts.
 #[wasm_bindgen(start)]
@@ -232,18 +232,60 @@ pub fn validate_scenario(scenario: JsValue) -> Result<JsValue, JsValue> {
     Ok(to_js(&read_scenario(scenario)?)?)
 }
 
-/// Simulates one scheme. `progress`, if given, is called with the fraction done.
-#[wasm_bindgen(js_name = runScheme)]
-pub fn run_scheme(scenario: JsValue, scheme: &str, progress: Option<Function>) -> Result<RunResult, JsValue> {
-    let scenario = read_scenario(scenario)?;
-    let scheme = read_scheme(scheme)?;
-    let mut report = |fraction: f64| {
-        if let Some(f) = &progress {
-            // A failing progress callback must not stop the run.
+/// What a run tells JS as it goes: its progress, and its new trace rows.
+struct JsWatch {
+    progress: Option<Function>,
+    chunk: Option<Function>,
+    points: usize,
+}
+
+impl Watch for JsWatch {
+    fn progress(&mut self, fraction: f64) {
+        if let Some(f) = &self.progress {
+            // A failing callback must not stop the run.
             let _ = f.call1(&JsValue::NULL, &JsValue::from_f64(fraction));
         }
+    }
+
+    fn chunk(&mut self, trace: &Trace, from: usize) {
+        let Some(f) = &self.chunk else { return };
+        let rows = Object::new();
+        for (name, values) in trace.columns() {
+            let new = values.get(from..).unwrap_or(&[]);
+            let _ = Reflect::set(&rows, &JsValue::from_str(&name), &Float64Array::from(new));
+        }
+        let _ = f.call2(&JsValue::NULL, &rows, &JsValue::from_f64(from as f64));
+    }
+
+    fn chunk_points(&self) -> usize {
+        if self.chunk.is_some() {
+            self.points.max(1)
+        } else {
+            0
+        }
+    }
+}
+
+/// Simulates one scheme. `progress`, if given, is called with the fraction done;
+/// `chunk`, if given, with the trace's new rows (an object of `Float64Array`
+/// columns) and the index of the first, after every `chunk_points` output points
+/// and at the end. The run is the same, bit for bit, with or without them.
+#[wasm_bindgen(js_name = runScheme)]
+pub fn run_scheme(
+    scenario: JsValue,
+    scheme: &str,
+    progress: Option<Function>,
+    chunk: Option<Function>,
+    chunk_points: Option<u32>,
+) -> Result<RunResult, JsValue> {
+    let scenario = read_scenario(scenario)?;
+    let scheme = read_scheme(scheme)?;
+    let mut watch = JsWatch {
+        progress,
+        chunk,
+        points: chunk_points.unwrap_or(1) as usize,
     };
-    let run = simulate_with(&scenario, scheme, &mut report).map_err(scenario_error)?;
+    let run = simulate_watched(&scenario, scheme, &mut watch).map_err(scenario_error)?;
     Ok(RunResult { run })
 }
 

@@ -435,3 +435,51 @@ fn an_exhausted_step_budget_is_its_own_stop_reason_and_ends_on_a_finite_state() 
     assert!(finite(&r));
     assert_eq!(r.t_end(), t, "the trace ends on the state the budget ran out at");
 }
+
+#[test]
+fn a_streamed_run_is_the_unstreamed_run_and_its_chunks_make_up_its_trace() {
+    use els_playground::sim::Trace;
+    use els_playground::{simulate_watched, Watch};
+    /// Collects every column of every chunk.
+    struct Collect {
+        every: usize,
+        columns: std::collections::BTreeMap<String, Vec<f64>>,
+        chunks: usize,
+    }
+    impl Watch for Collect {
+        fn chunk(&mut self, trace: &Trace, from: usize) {
+            self.chunks += 1;
+            for (name, values) in trace.columns() {
+                let new = values.get(from..).unwrap_or(&[]);
+                self.columns.entry(name).or_default().extend_from_slice(new);
+            }
+        }
+        fn chunk_points(&self) -> usize {
+            self.every
+        }
+    }
+    let mut kappa_c = preset("kappa-c");
+    kappa_c.sim.t_f = 2.0;
+    for (s, scheme) in [
+        (&kappa_c, Scheme::Direct),
+        (&kappa_c, Scheme::Smc),
+        (&preset("paper-printed"), Scheme::Indirect),
+    ] {
+        let plain = run(s, scheme);
+        let mut watch = Collect {
+            every: 7,
+            columns: Default::default(),
+            chunks: 0,
+        };
+        let streamed = simulate_watched(s, scheme, &mut watch).unwrap();
+        assert_eq!(streamed, plain, "{scheme}: the same run, bit for bit");
+        assert!(
+            watch.chunks > plain.trace.len() / 7,
+            "{scheme}: {} chunks",
+            watch.chunks
+        );
+        for (name, values) in plain.trace.columns() {
+            assert_eq!(watch.columns[&name], values, "{scheme}: column {name}");
+        }
+    }
+}

@@ -40,7 +40,7 @@ fn short() -> JsValue {
 
 #[test]
 fn a_scenario_in_gives_traces_and_metrics_out() {
-    let run = run_scheme(short(), "direct", None).unwrap();
+    let run = run_scheme(short(), "direct", None, None, None).unwrap();
     assert_eq!(run.length(), 51);
     let t = run.column("t").unwrap();
     assert_eq!(t.length(), 51);
@@ -71,6 +71,8 @@ fn progress_is_reported() {
         short(),
         "smc",
         Some(f.as_ref().unchecked_ref::<js_sys::Function>().clone()),
+        None,
+        None,
     )
     .unwrap();
     assert!(calls.get() >= 50, "{} progress calls", calls.get());
@@ -94,12 +96,12 @@ fn bad_values_are_errors_that_name_the_field_and_the_module_stays_usable() {
     let plant = Object::new();
     Reflect::set(&plant, &"g".into(), &JsValue::from_f64(f64::NAN)).unwrap();
     Reflect::set(&nan, &"plant".into(), &plant).unwrap();
-    let err = refused(run_scheme(nan.into(), "direct", None));
+    let err = refused(run_scheme(nan.into(), "direct", None, None, None));
     assert!(err.starts_with("plant.g"), "{err}");
-    let err = refused(run_scheme(short(), "pid", None));
+    let err = refused(run_scheme(short(), "pid", None, None, None));
     assert!(err.contains("pid"), "{err}");
     // The next valid call succeeds.
-    assert!(run_scheme(short(), "indirect", None).is_ok());
+    assert!(run_scheme(short(), "indirect", None, None, None).is_ok());
 }
 
 #[test]
@@ -111,7 +113,7 @@ fn presets_and_charts() {
         Reflect::get(&first, &"name".into()).unwrap().as_string().unwrap(),
         "kappa-c"
     );
-    let run = run_scheme(short(), "direct", None).unwrap();
+    let run = run_scheme(short(), "direct", None, None, None).unwrap();
     let mut charts = Charts::new(short()).unwrap();
     charts.set_run("direct", &run.columns().unwrap()).unwrap();
     assert_eq!(charts.csv("direct").unwrap(), run.csv());

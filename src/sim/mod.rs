@@ -349,27 +349,60 @@ const AUTO_EULER_SUBSTEPS: u32 = 40;
 /// How many times a run reports its progress.
 const PROGRESS_REPORTS: u64 = 100;
 
+/// What a run tells as it goes. Both methods only read: a watched run computes the
+/// same bits as an unwatched one.
+pub trait Watch {
+    /// The fraction of the horizon done, about every hundredth of the run.
+    fn progress(&mut self, _fraction: f64) {}
+    /// The trace as far as the run has got: rows from `from` on are new. Called
+    /// after every [`Watch::chunk_points`] new output points and once at the end
+    /// (where the rows may include the state a stopped run ended on).
+    fn chunk(&mut self, _trace: &Trace, _from: usize) {}
+    /// How many new output points make a chunk; 0 sends none before the end.
+    fn chunk_points(&self) -> usize {
+        0
+    }
+}
+
+/// Watches a run's progress only.
+struct Progress<'a>(&'a mut dyn FnMut(f64));
+
+impl Watch for Progress<'_> {
+    fn progress(&mut self, fraction: f64) {
+        (self.0)(fraction)
+    }
+}
+
 /// [`simulate`], calling `progress` with the fraction of the horizon done, about
 /// every hundredth of the run.
-///
-/// The run steps through the grid t_n = n t_f / N, N = t_f / dt, which holds the
-/// output grid (and, for the adaptive integrator, the noise grid's cell edges):
-/// RK4 takes one step per segment, ROS2 as many as its error control needs. Every
-/// step point enters the metrics; the output grid points enter the trace.
 pub fn simulate_with(
     scenario: &Scenario,
     scheme: Scheme,
     progress: &mut dyn FnMut(f64),
 ) -> Result<Run, ScenarioError> {
+    simulate_watched(scenario, scheme, &mut Progress(progress))
+}
+
+/// [`simulate`], telling `watch` its progress and its trace in chunks as it goes.
+///
+/// The run steps through the grid t_n = n t_f / N, N = t_f / dt, which holds the
+/// output grid (and, for the adaptive integrator, the noise grid's cell edges):
+/// RK4 takes one step per segment, ROS2 as many as its error control needs. Every
+/// step point enters the metrics; the output grid points enter the trace.
+pub fn simulate_watched(
+    scenario: &Scenario,
+    scheme: Scheme,
+    watch: &mut dyn Watch,
+) -> Result<Run, ScenarioError> {
     scenario.validate()?;
-    struct Simulation<'a, 'b>(&'a Scenario, Scheme, &'b mut dyn FnMut(f64));
+    struct Simulation<'a, 'b>(&'a Scenario, Scheme, &'b mut dyn Watch);
     impl PlantVisitor for Simulation<'_, '_> {
         type Output = Result<Run, ScenarioError>;
         fn visit<const N: usize, P: Plant<N> + Clone>(self, plant: &P) -> Self::Output {
             run::<N, P>(plant.clone(), self.0, self.1, self.2)
         }
     }
-    scenario.plant.accept(Simulation(scenario, scheme, progress))
+    scenario.plant.accept(Simulation(scenario, scheme, watch))
 }
 
 /// The integrator for a closed loop of dimension `dim`: a neuroadaptive law's
@@ -400,8 +433,10 @@ fn run<const N: usize, P: Plant<N>>(
     plant: P,
     scenario: &Scenario,
     scheme: Scheme,
-    progress: &mut dyn FnMut(f64),
+    watch: &mut dyn Watch,
 ) -> Result<Run, ScenarioError> {
+    let chunk = watch.chunk_points();
+    let mut shown = 0;
     let controller = scheme.controller::<N>(scenario)?;
     let mut sys = ClosedLoop::new(plant, scenario, controller);
     let dim = sys.dim();
@@ -428,7 +463,7 @@ fn run<const N: usize, P: Plant<N>>(
     let grid = |n: u64| n as f64 * sim.t_f / steps as f64;
     for n in 0..=steps {
         if n % report_every == 0 {
-            progress(n as f64 / steps as f64);
+            watch.progress(n as f64 / steps as f64);
         }
         let t = grid(n);
         sys.accept(t);
@@ -444,6 +479,10 @@ fn run<const N: usize, P: Plant<N>>(
         let record = n % every == 0 || n == steps;
         if record {
             trace.push(&sample);
+            if chunk > 0 && trace.len() - shown >= chunk {
+                watch.chunk(&trace, shown);
+                shown = trace.len();
+            }
         }
         last = Some((sample, record));
         if n == steps {
@@ -480,6 +519,7 @@ fn run<const N: usize, P: Plant<N>>(
     if let Some((sample, false)) = last {
         trace.push(&sample);
     }
+    watch.chunk(&trace, shown);
     Ok(Run {
         scheme,
         plant: scenario.plant.name(),

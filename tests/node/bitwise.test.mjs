@@ -33,3 +33,28 @@ for (const preset of ['paper-printed', 'kappa-c', 'gentle-start', 'vessel-figure
     }
   });
 }
+
+test('a streamed run gives the same bytes, and its chunks make up its trace', () => {
+  const scenario = JSON.parse(readFileSync(join(repo, 'scenarios', 'kappa-c.json'), 'utf8'));
+  scenario.sim = { ...scenario.sim, t_f: 3 };
+  for (const scheme of ['direct', 'smc']) {
+    const plain = wasm.runScheme(scenario, scheme);
+    const csv = plain.csv();
+    const columns = plain.columns();
+    plain.free();
+    const seen = {};
+    let chunks = 0;
+    const streamed = wasm.runScheme(scenario, scheme, undefined, (rows, from) => {
+      chunks += 1;
+      for (const [name, values] of Object.entries(rows)) {
+        const have = seen[name] ?? [];
+        assert.ok(values.length === 0 || have.length === from, `${name}: rows arrive in order`);
+        seen[name] = [...have, ...values];
+      }
+    }, 25);
+    assert.ok(streamed.csv() === csv, `${scheme}: identical bytes`);
+    streamed.free();
+    assert.ok(chunks >= 12, `${scheme}: ${chunks} chunks`);
+    for (const [name, values] of Object.entries(columns)) assert.deepEqual(seen[name], [...values], `${scheme}: ${name}`);
+  }
+});
