@@ -303,3 +303,25 @@ describe('plants', () => {
     await bare.close();
   });
 });
+
+describe('streaming', () => {
+  let env;
+  before(async () => { env = await start(); });
+  after(async () => { await env.close(); });
+
+  test('a change draws partial curves before the runs end, and the metrics say they are partial', async () => {
+    const page = await openPage(env.context, env.base);
+    const n = await runs(page);
+    await setField(page, 'plant.m2', '0.85');
+    // SMC's run takes the longest: its curve and the others' are drawn while it goes on.
+    await page.waitForFunction(() => document.body.dataset.state === 'running'
+      && document.querySelector('#metrics-section').dataset.partial === 'true'
+      && document.querySelectorAll('figure.plot').length > 0, null, { timeout: 60_000 });
+    assert.match(await page.locator('#metrics-note').innerText(), /Partial/);
+    await finished(page, n);
+    assert.equal(await page.locator('#metrics-section').getAttribute('data-partial'), 'false');
+    assert.equal(await page.locator('#metrics-note').innerText(), '');
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+});

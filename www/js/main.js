@@ -83,11 +83,15 @@ class App {
   draw() {
     if (!this.charts) return;
     const shown = this.enabledWithResults();
-    const names = shown.map((s) => s.name);
+    // Curves include the runs still in progress, drawn as far as they have got.
+    const names = this.enabledWithCurves().map((s) => s.name);
     const signals = this.state.embed && this.state.plots ? this.state.plots.filter((p) => this.signals.includes(p)) : this.signals;
     this.plots.render(this.charts, { signals, schemes: names, view: this.state.view, window: this.timeWindow() });
     this.plotWidth = $('plots').clientWidth;
-    renderMetrics($('metrics'), shown, this.results);
+    const partial = names.length > shown.length;
+    renderMetrics($('metrics'), this.enabledWithCurves(), this.results);
+    $('metrics-section').dataset.partial = String(partial);
+    $('metrics-note').textContent = partial ? 'Partial: some runs are still in progress.' : '';
     this.buildExports(shown);
     this.tEnd = Math.max(0, ...shown.map((s) => this.results.get(s.name).metrics.t_end));
     this.cursor = Math.min(this.cursor, this.tEnd);

@@ -23,7 +23,8 @@ export function renderMetrics(table, schemes, results) {
   }
   head.append(hr);
   const body = document.createElement('tbody');
-  const labels = results.get(schemes[0]?.name)?.rows.map((r) => r.label) ?? [];
+  const withRows = schemes.find((s) => results.has(s.name));
+  const labels = withRows ? results.get(withRows.name).rows.map((r) => r.label) : [];
   labels.forEach((label, k) => {
     const tr = document.createElement('tr');
     const th = document.createElement('th');

@@ -36,15 +36,16 @@ export class Runner {
   }
 
   /**
-   * Runs `schemes` on `scenario`. `onProgress(scheme, fraction)` and
-   * `onResult(scheme, message)` report as the job goes; the promise resolves when
+   * Runs `schemes` on `scenario`. `onProgress(scheme, fraction)`,
+   * `onChunk(scheme, from, columns)` (new trace rows) and `onResult(scheme, message)`
+   * report as the job goes; the promise resolves when
    * every scheme is done, or with { cancelled: true } when a newer job took over.
    */
-  run(scenario, schemes, { onProgress, onResult }) {
+  run(scenario, schemes, { onProgress, onChunk, onResult }) {
     this.cancel();
     const id = this.job;
     this.queue = [...schemes];
-    this.callbacks = { onProgress, onResult };
+    this.callbacks = { onProgress, onChunk, onResult };
     this.remaining = schemes.length;
     return new Promise((resolve) => {
       this.pending = { resolve };
@@ -68,6 +69,10 @@ export class Runner {
   onMessage(slot, data) {
     if (data.type === 'progress') {
       if (data.id === this.job) this.callbacks.onProgress(data.scheme, data.fraction);
+      return;
+    }
+    if (data.type === 'chunk') {
+      if (data.id === this.job) this.callbacks.onChunk?.(data.scheme, data.from, data.columns);
       return;
     }
     if (data.id === -1) {

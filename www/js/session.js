@@ -43,6 +43,8 @@ export const session = {
     this.charts = new Charts(scenario);
     this.scenarioUsed = scenario;
     this.results = new Map();
+    // Runs in progress, as far as they have got: scheme → columns.
+    this.partial = new Map();
     this.statuses(schemes);
     const inputsKey = (s) => JSON.stringify(s.inputs.map((group) => scenario[group]));
     const keys = new Map(schemes.map((s) => [s.name, inputsKey(s)]));
@@ -60,6 +62,22 @@ export const session = {
         progress.set(scheme, f);
         bar.value = [...progress.values()].reduce((a, b) => a + b, 0) / fresh.length;
         this.statusOf(scheme, `running… ${Math.round(f * 100)} %`);
+      },
+      onChunk: (scheme, from, rows) => {
+        // Append the new rows and draw the curves as far as they have got.
+        const have = this.partial.get(scheme) ?? {};
+        if ((have.t?.length ?? 0) !== from) return;
+        const grown = {};
+        for (const [name, values] of Object.entries(rows)) {
+          const old = have[name] ?? new Float64Array(0);
+          const all = new Float64Array(old.length + values.length);
+          all.set(old);
+          all.set(values, old.length);
+          grown[name] = all;
+        }
+        this.partial.set(scheme, grown);
+        this.charts.setRun(scheme, grown);
+        this.scheduleDraw();
       },
       onResult: (scheme, data) => {
         if (scheme === null) return fatal(data.message);
@@ -96,6 +114,7 @@ export const session = {
 
   /** Takes the finished run `data` of `scheme` into the results and charts. */
   accept(scheme, data) {
+    this.partial?.delete(scheme);
     this.results.set(scheme, data);
     this.charts.setRun(scheme, data.columns);
     const m = data.metrics;
@@ -136,5 +155,10 @@ export const session = {
 
   enabledWithResults() {
     return this.schemes.filter((s) => this.results.has(s.name));
-  }
+  },
+
+  /** The schemes with a finished run or one in progress, in the page's order. */
+  enabledWithCurves() {
+    return this.schemes.filter((s) => this.results.has(s.name) || this.partial?.has(s.name));
+  },
 };

@@ -23,8 +23,31 @@ self.onmessage = ({ data: msg }) => {
         self.postMessage({ type: 'progress', id, scheme, fraction });
       }
     };
+    // The run hands over its new rows every 1/400 of the horizon; they are posted
+    // every 1/40 of it or every 30 ms of computing, whichever comes first.
+    const points = Math.round(scenario.sim.t_f / scenario.sim.out_dt) + 1;
+    const flushRows = Math.max(1, Math.ceil(points / 40));
+    let pending = null;
+    let lastPost = performance.now();
+    const post = () => {
+      const columns = Object.fromEntries(Object.entries(pending.columns).map(([name, parts]) => {
+        const all = new Float64Array(parts.reduce((n, a) => n + a.length, 0));
+        let k = 0;
+        for (const a of parts) { all.set(a, k); k += a.length; }
+        return [name, all];
+      }));
+      self.postMessage({ type: 'chunk', id, scheme, from: pending.from, columns }, Object.values(columns).map((a) => a.buffer));
+      pending = null;
+      lastPost = performance.now();
+    };
+    const chunk = (rows, from) => {
+      if (!pending) pending = { from, rows: 0, columns: Object.fromEntries(Object.keys(rows).map((k) => [k, []])) };
+      for (const [name, values] of Object.entries(rows)) pending.columns[name].push(values);
+      pending.rows += rows.t.length;
+      if (pending.rows >= flushRows || performance.now() - lastPost >= 30) post();
+    };
     const started = performance.now();
-    const result = runScheme(scenario, scheme, progress);
+    const result = runScheme(scenario, scheme, progress, chunk, Math.max(1, Math.floor(points / 400)));
     const metrics = result.metrics();
     const rows = result.metricRows();
     const columns = result.columns();
