@@ -6,6 +6,7 @@
 
 use std::fmt::Write;
 
+use crate::report::num;
 use crate::scenario::Scenario;
 use crate::scheme::Scheme;
 use crate::sim::{Metrics, Run, Status};
@@ -151,16 +152,6 @@ impl Spread {
     }
 }
 
-fn number(v: f64) -> String {
-    if v == 0.0 {
-        "0".into()
-    } else if v.abs() >= 1e4 || v.abs() < 1e-3 {
-        format!("{v:.3e}")
-    } else {
-        format!("{v:.4}")
-    }
-}
-
 /// The summary of an ensemble: per scheme, how many runs reached the horizon, and
 /// each metric's median with its range over the runs.
 pub fn summary(lines: &[RunLine]) -> String {
@@ -196,9 +187,9 @@ pub fn summary(lines: &[RunLine]) -> String {
                     out,
                     "  {:<16} median {:>11}  range [{}, {}]  (n = {})",
                     c.name,
-                    number(s.median),
-                    number(s.min),
-                    number(s.max),
+                    num(s.median),
+                    num(s.min),
+                    num(s.max),
                     s.count
                 );
             }

@@ -15,6 +15,20 @@ export function sampleAt(ts, t) {
   return lo;
 }
 
+/** Sizes `canvas` to its displayed width at the screen's pixel ratio, clears it and
+ *  returns that width in CSS pixels (the canvas is square). */
+export function clearSquare(canvas, ctx) {
+  const dpr = window.devicePixelRatio || 1;
+  const size = canvas.clientWidth || 320;
+  if (canvas.width !== Math.round(size * dpr)) {
+    canvas.width = Math.round(size * dpr);
+    canvas.height = Math.round(size * dpr);
+  }
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.clearRect(0, 0, size, size);
+  return size;
+}
+
 export class Arm {
   constructor(canvas) {
     this.canvas = canvas;
@@ -27,14 +41,7 @@ export class Arm {
    */
   draw(t, runs, plant) {
     const { ctx, canvas } = this;
-    const dpr = window.devicePixelRatio || 1;
-    const size = canvas.clientWidth || 320;
-    if (canvas.width !== Math.round(size * dpr)) {
-      canvas.width = Math.round(size * dpr);
-      canvas.height = Math.round(size * dpr);
-    }
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.clearRect(0, 0, size, size);
+    const size = clearSquare(canvas, ctx);
     const reach = plant.L1 + plant.L2;
     const scale = (size * 0.45) / reach;
     const cx = size / 2;

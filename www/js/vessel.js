@@ -1,7 +1,7 @@
 // The surface vessel seen from above at the cursor time: the figure of eight it
 // follows, one hull per scheme in its colour, the desired pose dashed. North (x) is
 // up and east (y) to the right, so a heading ψ points sin ψ to the right and cos ψ up.
-import { sampleAt } from './arm.js';
+import { clearSquare, sampleAt } from './arm.js';
 
 export class VesselView {
   constructor(canvas) {
@@ -15,14 +15,7 @@ export class VesselView {
    */
   draw(t, runs, plant) {
     const { ctx, canvas } = this;
-    const dpr = window.devicePixelRatio || 1;
-    const size = canvas.clientWidth || 320;
-    if (canvas.width !== Math.round(size * dpr)) {
-      canvas.width = Math.round(size * dpr);
-      canvas.height = Math.round(size * dpr);
-    }
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.clearRect(0, 0, size, size);
+    const size = clearSquare(canvas, ctx);
     const reach = plant.path_a * 1.3;
     const scale = (size * 0.46) / reach;
     const toPx = (x, y) => [size / 2 + y * scale, size / 2 - x * scale];
