@@ -314,13 +314,17 @@ describe('streaming', () => {
     const n = await runs(page);
     await setField(page, 'plant.m2', '0.85');
     // SMC's run takes the longest: its curve and the others' are drawn while it goes on.
+    // Checked in one go in the page: the runs may end right after.
     await page.waitForFunction(() => document.body.dataset.state === 'running'
       && document.querySelector('#metrics-section').dataset.partial === 'true'
+      && /Partial/.test(document.querySelector('#metrics-note').textContent)
       && document.querySelectorAll('figure.plot').length > 0, null, { timeout: 60_000 });
-    assert.match(await page.locator('#metrics-note').innerText(), /Partial/);
     await finished(page, n);
     assert.equal(await page.locator('#metrics-section').getAttribute('data-partial'), 'false');
     assert.equal(await page.locator('#metrics-note').innerText(), '');
+    // The page marks its timings: first feedback comes before the whole redraw.
+    const [first, complete] = await page.evaluate(() => ['els:first-feedback', 'els:complete'].map((n) => performance.getEntriesByName(n).at(-1)?.duration));
+    assert.ok(first > 0 && complete > 0 && first <= complete, `first ${first} ms, complete ${complete} ms`);
     assert.deepEqual(page.errors, []);
     await page.close();
   });

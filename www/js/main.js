@@ -72,7 +72,7 @@ class App {
     this.applyEmbed();
     this.buildArmControls();
     if (this.state.ignored.length) this.note(`Ignored unknown link parameters: ${this.state.ignored.join(', ')}`);
-    this.refresh(true);
+    this.refresh();
     new ResizeObserver(() => this.onResize()).observe($('plots'));
   }
 

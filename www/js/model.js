@@ -54,7 +54,7 @@ export const model = {
     const presetText = fieldText(spec, getPath(this.preset().scenario, path));
     if (text === presetText) delete this.state.overrides[path];
     else this.state.overrides[path] = text;
-    this.refresh(false);
+    this.refresh();
   },
 
   /** Builds the scenario from preset and overrides; null with `this.errors` set when invalid. */

@@ -1,16 +1,17 @@
 // Runs and their reuse: a change starts the schemes whose inputs changed in the
-// worker pool (a newer change cancels the run in flight), reuses the others' last
-// runs, and reports each scheme's status as its run arrives.
+// worker pool at once (a newer change cancels the run in flight), reuses the
+// others' last runs, and reports each scheme's status as its run arrives. The page
+// marks its timings with the User Timing API: `els:first-feedback` from the change
+// to the first charts drawn with new data, `els:complete` to the last scheme drawn.
 import { Charts } from '../pkg/els_playground.js';
 import { $, fatal } from './dom.js';
 
-/** Quiet time after a keystroke before a run starts, in ms. */
-const DEBOUNCE_MS = 80;
-
 /** Methods of the page's App. */
 export const session = {
-  refresh(immediate) {
+  refresh() {
     this.changedAt = performance.now();
+    performance.mark('els:change');
+    this.awaitingFeedback = true;
     const p = this.preset();
     const note = $('preset-note');
     note.hidden = false;
@@ -32,7 +33,8 @@ export const session = {
       this.note(`Not run: ${Object.values(errors).join('; ')}`);
       return;
     }
-    this.timer = setTimeout(() => this.run(scenario), immediate ? 0 : DEBOUNCE_MS);
+    // At once: a keystroke's run starts now, and the next keystroke cancels it.
+    this.timer = setTimeout(() => this.run(scenario), 0);
   },
 
   async run(scenario) {
@@ -97,11 +99,17 @@ export const session = {
     const simulated = performance.now();
     this.draw();
     const drawn = performance.now();
+    if (this.awaitingFeedback) {
+      // Every scheme was reused or finished before a frame was drawn: this is the first.
+      this.awaitingFeedback = false;
+      performance.measure('els:first-feedback', 'els:change');
+    }
+    performance.measure('els:complete', 'els:change');
     this.runs += 1;
     window.__els = {
       runs: this.runs,
       totalMs: drawn - started,
-      debounceMs: runStart - started,
+      startMs: runStart - started,
       simulateMs: simulated - runStart,
       drawMs: drawn - simulated,
       schemeMs: Object.fromEntries(fresh.filter((s) => this.results.has(s.name)).map((s) => [s.name, this.results.get(s.name).ms])),
@@ -127,6 +135,10 @@ export const session = {
     requestAnimationFrame(() => {
       this.drawPending = false;
       if (document.body.dataset.state === 'running') this.draw();
+      if (this.awaitingFeedback) {
+        this.awaitingFeedback = false;
+        performance.measure('els:first-feedback', 'els:change');
+      }
     });
   },
 

@@ -20,13 +20,13 @@ export const toolbar = {
       this.usePlant(plant.value);
       this.buildFieldControls();
       this.limitControls();
-      this.refresh(true);
+      this.refresh();
     });
     const select = $('preset');
     select.addEventListener('change', () => {
       this.state.preset = select.value;
       this.state.overrides = {};
-      this.refresh(true);
+      this.refresh();
     });
     for (const radio of document.querySelectorAll('input[name=view]')) {
       radio.checked = radio.value === this.state.view;
@@ -95,7 +95,7 @@ export const toolbar = {
       input.checked = this.state.schemes.includes(s.name);
       input.addEventListener('change', () => {
         this.state.schemes = this.schemes.map((x) => x.name).filter((n) => box.querySelector(`input[value="${n}"]`).checked);
-        this.refresh(false);
+        this.refresh();
       });
       const swatch = document.createElement('span');
       swatch.className = 'swatch';
