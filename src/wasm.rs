@@ -125,7 +125,8 @@ pub fn schemes() -> Result<JsValue, JsError> {
     to_js(&list)
 }
 
-/// The plants: name, label and how their degrees of freedom are named.
+/// The plants: name, label, how their degrees of freedom are named, and whether
+/// the paper speaks of them.
 #[wasm_bindgen]
 pub fn plants() -> Result<JsValue, JsError> {
     #[derive(Serialize)]
@@ -133,6 +134,8 @@ pub fn plants() -> Result<JsValue, JsError> {
         name: &'static str,
         label: &'static str,
         dofs: &'static [crate::catalog::Dof],
+        /// Whether the paper speaks of it (its defaults are then the paper's).
+        in_the_paper: bool,
     }
     let list: Vec<PlantInfo> = PlantModel::NAMES
         .iter()
@@ -141,6 +144,7 @@ pub fn plants() -> Result<JsValue, JsError> {
             name: p.name(),
             label: p.label(),
             dofs: p.dof_names(),
+            in_the_paper: p.in_the_paper(),
         })
         .collect();
     to_js(&list)

@@ -63,11 +63,6 @@ impl Rbf {
         }
     }
 
-    /// Dimension of the input Z.
-    pub fn input_dim(&self) -> usize {
-        self.dim
-    }
-
     /// Number of nodes ℓ.
     pub fn nodes(&self) -> usize {
         self.ell
@@ -78,8 +73,8 @@ impl Rbf {
         self.a0 + j as f64 * self.spacing
     }
 
-    /// Calls `f(j, β_j(x))` for every node, in no particular order; `x` has
-    /// [`Rbf::input_dim`] coordinates.
+    /// Calls `f(j, β_j(x))` for every node, in no particular order; `x` has the
+    /// input dimension the basis was made for.
     ///
     /// With s = Σ x_k and E_j = ||x - a_j 1||², E_{j±1} - E_j = ∓2Δs + d(±2a_jΔ + Δ²),
     /// so β_{j±1} = β_j u_j with neighbour ratios u that change by the constant

@@ -57,13 +57,6 @@ fn standard_normals(seed: u64, k: u64, pairs: usize, mut each: impl FnMut(f64, f
     }
 }
 
-/// The standard normals that drive degrees of freedom 1 and 2 in noise cell `k`.
-pub fn first_normals(seed: u64, k: u64) -> (f64, f64) {
-    let mut pair = (0.0, 0.0);
-    standard_normals(seed, k, 1, |a, b| pair = (a, b));
-    pair
-}
-
 /// One cell of the noise grid: τ_w at its start and the forcing v∘w on it.
 #[derive(Clone, Copy, Debug)]
 struct Cell<const N: usize> {

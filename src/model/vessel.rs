@@ -394,17 +394,6 @@ impl Vessel {
         d
     }
 
-    /// Body-frame velocity ν = Rᵀ(ψ) η̇.
-    pub fn body_velocity(q: &Vector3, dq: &Vector3) -> Vector3 {
-        rotation(q[2]).transpose() * dq
-    }
-
-    /// Total kinetic energy ½ νᵀ M ν in J (the added mass's included).
-    pub fn kinetic_energy(&self, q: &Vector3, dq: &Vector3) -> f64 {
-        let nu = Self::body_velocity(q, dq);
-        0.5 * nu.dot(&(self.body_mass() * nu))
-    }
-
     /// Why the inertia M = M_RB + M_A is not positive definite, if it is not: the
     /// field to name and what is wrong. (Its surge entry m - X_u̇ is positive within
     /// the fields' ranges; the sway-yaw block can lose definiteness.)

@@ -8,14 +8,15 @@ import { getPath, setPath, writeHash } from './state.js';
 
 /** Methods of the page's App. */
 export const model = {
-  /** The preset a link asked for; a plant without a preset opens its first one. */
+  /** The preset a link asked for; a plant without a preset opens its first one, and a
+ *  link with neither opens the first plant's (the module lists the default first). */
   resolvePreset() {
     const { state } = this;
     const named = this.presets.find((p) => p.name === state.preset);
     if (named) {
       if (state.plant && state.plant !== named.plant) state.ignored.push(`plant=${state.plant} (the preset ${named.name} is for ${named.plant})`);
     } else {
-      state.preset = (this.catalog.get(state.plant) ?? this.catalog.get('two_link_arm')).presets[0].name;
+      state.preset = (this.catalog.get(state.plant) ?? this.catalog.get(this.plants[0].name)).presets[0].name;
     }
     state.plant = this.preset().plant;
     this.usePlant(state.plant);

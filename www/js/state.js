@@ -1,6 +1,6 @@
 // The view state and the scenario overrides, and their permalink form.
 //
-// A permalink holds the plant (when it is not the arm), the preset, the fields
+// A permalink holds the plant, the preset, the fields
 // changed from it, the enabled schemes and the view, as
 // `#preset=kappa-c&schemes=direct,indirect&plant.m1=1.7`; `plant=vessel` alone
 // opens the plant's first preset. Field
@@ -84,7 +84,7 @@ export function readState(location, { fieldPaths, schemeNames, presetNames, sign
 /** The permalink hash of `state`. */
 export function writeHash(state) {
   const p = new URLSearchParams();
-  if (state.plant && state.plant !== 'two_link_arm') p.set('plant', state.plant);
+  if (state.plant) p.set('plant', state.plant);
   p.set('preset', state.preset);
   p.set('schemes', state.schemes.join(','));
   if (state.view !== 'overlay') p.set('view', state.view);

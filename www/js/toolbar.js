@@ -63,7 +63,7 @@ export const toolbar = {
   },
 
   buildFieldControls() {
-    const source = this.plant.name === 'two_link_arm' ? 'paper' : 'default';
+    const source = this.plant.in_the_paper ? 'paper' : 'default';
     this.controls = buildControls($('field-groups'), this.fields, this.plant.dofs, (path, text) => this.edit(path, text), source);
     this.fillPresets();
     $('plant').value = this.plant.name;

@@ -10,7 +10,7 @@ export class VesselView {
   }
 
   /**
-   * Draws the poses at `t`. `runs` is a list of { color, columns, stopped } with
+   * Draws the poses at `t`. `runs` is a list of { color, columns } with
    * trace columns t, q1 (x), q2 (y), q3 (ψ) and qd1-qd3; `plant` gives the path size.
    */
   draw(t, runs, plant) {
