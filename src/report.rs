@@ -73,12 +73,52 @@ fn opt(v: Option<f64>) -> String {
     v.map_or_else(|| "-".into(), num)
 }
 
-/// One cell of the metrics table: our number, and the paper's where its Table 1 has
-/// one.
+/// One cell of the metrics table: our text, the numbers it shows (unrounded, for
+/// comparing runs), and the paper's number where its Table 1 has one.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Cell {
     pub text: String,
+    pub values: Vec<f64>,
     pub paper: Option<String>,
+}
+
+impl Cell {
+    fn text(text: impl Into<String>) -> Cell {
+        Cell {
+            text: text.into(),
+            values: Vec::new(),
+            paper: None,
+        }
+    }
+
+    /// Numbers joined by `separator`.
+    fn numbers(values: Vec<f64>, separator: &str) -> Cell {
+        let text = values.iter().map(|&v| num(v)).collect::<Vec<_>>().join(separator);
+        Cell {
+            text,
+            values,
+            paper: None,
+        }
+    }
+
+    /// Optional numbers: "-" where one is missing, and no values to compare then.
+    fn optional(values: &[Option<f64>], separator: &str) -> Cell {
+        let text = values.iter().map(|&v| opt(v)).collect::<Vec<_>>().join(separator);
+        Cell {
+            text,
+            values: values
+                .iter()
+                .copied()
+                .collect::<Option<Vec<f64>>>()
+                .unwrap_or_default(),
+            paper: None,
+        }
+    }
+
+    fn with_paper(mut self, paper: Option<f64>) -> Cell {
+        self.paper = paper.map(|p| p.to_string());
+        self
+    }
 }
 
 /// One row of the metrics table: its label with the unit, one cell per run.
@@ -98,30 +138,27 @@ fn units(dofs: &[crate::catalog::Dof], unit: impl Fn(&crate::catalog::Dof) -> St
     }
 }
 
-/// How one row reads a run: the cell text and the paper's number, if any.
-type Read = Box<dyn Fn(&Run) -> (String, Option<f64>)>;
+/// How one row reads a run.
+type Read = Box<dyn Fn(&Run) -> Cell>;
 
 /// Every metric of model spec §6 as table rows, one cell per run, the paper's Table 1
 /// numbers beside ours where it reports them: what the CLI prints and the page shows.
 pub fn metric_rows(runs: &[Run]) -> Vec<Row> {
     let dofs = runs.first().map_or(&[][..], |r| r.dofs);
     let paper = |r: &Run| r.in_the_paper.then(|| r.scheme.paper_metrics()).flatten();
-    let list = |values: &[f64]| values.iter().map(|&v| num(v)).collect::<Vec<_>>().join(", ");
     let mut rows: Vec<(String, Read)> = vec![
+        ("status".into(), Box::new(|r: &Run| Cell::text(r.status.name()))),
         (
-            "status".into(),
-            Box::new(|r: &Run| (r.status.name().to_string(), None)),
+            "t_end [s]".into(),
+            Box::new(|r: &Run| Cell::numbers(vec![r.t_end()], "")),
         ),
-        ("t_end [s]".into(), Box::new(|r: &Run| (num(r.t_end()), None))),
     ];
     for (i, d) in dofs.iter().enumerate() {
         rows.push((
             format!("IAE e1,{} [{}·s]", d.index, d.unit),
             Box::new(move |r: &Run| {
-                (
-                    num(r.metrics.iae[i]),
-                    paper(r).and_then(|p| p.iae.get(i).copied()),
-                )
+                Cell::numbers(vec![r.metrics.iae[i]], "")
+                    .with_paper(paper(r).and_then(|p| p.iae.get(i).copied()))
             }),
         ));
     }
@@ -129,15 +166,14 @@ pub fn metric_rows(runs: &[Run]) -> Vec<Row> {
         rows.push((
             format!("MIAC {} [{}]", d.effort, d.effort_unit),
             Box::new(move |r: &Run| {
-                (
-                    num(r.metrics.miac[i]),
-                    paper(r).and_then(|p| p.miac.get(i).copied()),
-                )
+                Cell::numbers(vec![r.metrics.miac[i]], "")
+                    .with_paper(paper(r).and_then(|p| p.miac.get(i).copied()))
             }),
         ));
     }
-    let per_dof =
-        |get: fn(&Metrics) -> &[f64]| -> Read { Box::new(move |r: &Run| (list(get(&r.metrics)), None)) };
+    let per_dof = |get: fn(&Metrics) -> &[f64]| -> Read {
+        Box::new(move |r: &Run| Cell::numbers(get(&r.metrics).to_vec(), ", "))
+    };
     rows.extend([
         (
             format!("max |e1| {}", units(dofs, |d| d.unit.into())),
@@ -153,10 +189,7 @@ pub fn metric_rows(runs: &[Run]) -> Vec<Row> {
         ),
         (
             "settling time (|e1| < 0.02) [s]".into(),
-            Box::new(|r: &Run| {
-                let t: Vec<String> = r.metrics.settling_time.iter().map(|&t| opt(t)).collect();
-                (t.join(", "), None)
-            }),
+            Box::new(|r: &Run| Cell::optional(&r.metrics.settling_time, ", ")),
         ),
         (
             format!("chattering {}", units(dofs, |d| format!("{}/s", d.effort_unit))),
@@ -165,59 +198,45 @@ pub fn metric_rows(runs: &[Run]) -> Vec<Row> {
         ("saturated fraction".into(), per_dof(|m| &m.saturation_fraction)),
         (
             "constraint held".into(),
-            Box::new(|r: &Run| {
-                (
-                    (if r.metrics.constraint_held { "yes" } else { "no" }).into(),
-                    None,
-                )
-            }),
+            Box::new(|r: &Run| Cell::text(if r.metrics.constraint_held { "yes" } else { "no" })),
         ),
         (
             "Θ̂ final / peak".into(),
             Box::new(|r: &Run| {
                 let m = &r.metrics;
-                let text = match (m.theta_hat_final, m.theta_hat_peak) {
-                    (Some(f), Some(p)) => format!("{} / {}", num(f), num(p)),
-                    _ => format!("‖Ŵ‖ {} / {}", opt(m.weight_norm_final), opt(m.weight_norm_peak)),
-                };
-                (text, None)
+                match (m.theta_hat_final, m.theta_hat_peak) {
+                    (Some(f), Some(p)) => Cell::numbers(vec![f, p], " / "),
+                    _ => {
+                        let mut cell = Cell::optional(&[m.weight_norm_final, m.weight_norm_peak], " / ");
+                        cell.text = format!("‖Ŵ‖ {}", cell.text);
+                        cell
+                    }
+                }
             }),
         ),
         (
             "ζ final".into(),
-            Box::new(|r: &Run| (opt(r.metrics.zeta_final), None)),
+            Box::new(|r: &Run| Cell::optional(&[r.metrics.zeta_final], "")),
         ),
         (
             "peak |N(ζ)|".into(),
-            Box::new(|r: &Run| (opt(r.metrics.n_zeta_peak), None)),
+            Box::new(|r: &Run| Cell::optional(&[r.metrics.n_zeta_peak], "")),
         ),
         (
             "integrator, step [s]".into(),
             Box::new(|r: &Run| {
-                (
-                    format!("{:?} {}", r.stats.integrator, num(r.stats.dt)).to_lowercase(),
-                    None,
-                )
+                Cell::text(format!("{:?} {}", r.stats.integrator, num(r.stats.dt)).to_lowercase())
             }),
         ),
         (
             "steps / rhs evals".into(),
-            Box::new(|r: &Run| (format!("{} / {}", r.stats.steps, r.stats.rhs_evals), None)),
+            Box::new(|r: &Run| Cell::text(format!("{} / {}", r.stats.steps, r.stats.rhs_evals))),
         ),
     ]);
     rows.into_iter()
         .map(|(label, read)| Row {
             label,
-            cells: runs
-                .iter()
-                .map(|r| {
-                    let (text, paper) = read(r);
-                    Cell {
-                        text,
-                        paper: paper.map(|p| p.to_string()),
-                    }
-                })
-                .collect(),
+            cells: runs.iter().map(&read).collect(),
         })
         .collect()
 }

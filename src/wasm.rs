@@ -10,7 +10,7 @@ use js_sys::{Float64Array, Function, Object, Reflect, JSON};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::plot::{self, Curves, Signal};
+use crate::plot::{self, Curves, Scale, Signal};
 use crate::report::Summary;
 use crate::scenario::{PlantModel, Scenario, ScenarioError};
 use crate::scheme::Scheme;
@@ -362,26 +362,40 @@ impl RunResult {
     }
 }
 
-/// A chart drawn as SVG, with where its plotting area lies (in SVG pixels) so the
-/// page can place a time cursor over it.
+/// A chart drawn as SVG, with where its plotting area and its legend lie (in SVG
+/// pixels) so the page can place a time cursor over the one and check the other.
 #[wasm_bindgen(getter_with_clone)]
 pub struct Chart {
     pub svg: String,
     /// The chart's title, as drawn in the SVG.
     pub title: String,
+    /// The y axis's scale: "fit" or "bounds".
+    pub scale: String,
     pub left: i32,
     pub right: i32,
     pub top: i32,
     pub bottom: i32,
+    /// The legend strip: [left, top, right, bottom].
+    pub legend: Vec<i32>,
     pub t0: f64,
     pub t1: f64,
 }
 
-/// The runs the page shows, kept for drawing charts and exporting CSV.
+/// A pinned set of runs: its id, its label (what differs from the current runs)
+/// and its traces.
+struct Pin {
+    id: u32,
+    label: String,
+    traces: Vec<(Scheme, Trace)>,
+}
+
+/// The runs the page shows, current and pinned, kept for drawing charts, reading
+/// values off them and exporting CSV.
 #[wasm_bindgen]
 pub struct Charts {
     scenario: Scenario,
     traces: Vec<(Scheme, Trace)>,
+    pins: Vec<Pin>,
 }
 
 fn read_range(value: &JsValue, name: &str) -> Result<Option<Vec<f64>>, JsError> {
@@ -398,6 +412,30 @@ fn read_range(value: &JsValue, name: &str) -> Result<Option<Vec<f64>>, JsError> 
     }
 }
 
+fn read_trace(scheme: Scheme, columns: &JsValue) -> Result<Trace, JsError> {
+    Trace::from_columns(|name| {
+        let v = Reflect::get(columns, &JsValue::from_str(name)).ok()?;
+        v.dyn_ref::<Float64Array>().map(|a| a.to_vec())
+    })
+    .map_err(|e| JsError::new(&format!("{scheme}: {e}")))
+}
+
+/// Replaces the trace of `scheme` in `traces`, kept in the schemes' order.
+fn put(traces: &mut Vec<(Scheme, Trace)>, scheme: Scheme, trace: Trace) {
+    traces.retain(|(s, _)| *s != scheme);
+    traces.push((scheme, trace));
+    traces.sort_by_key(|(s, _)| Scheme::ALL.iter().position(|x| x == s));
+}
+
+fn read_scale(value: &JsValue, signal: Signal) -> Result<Scale, JsError> {
+    match value.as_string() {
+        None if value.is_undefined() || value.is_null() => Ok(signal.default_scale()),
+        Some(name) => Scale::from_name(&name)
+            .ok_or_else(|| JsError::new(&format!("scale: unknown scale {name:?}; choose fit or bounds"))),
+        None => Err(JsError::new("scale: expected \"fit\" or \"bounds\"")),
+    }
+}
+
 #[wasm_bindgen]
 impl Charts {
     /// Charts for `scenario`, with no runs yet.
@@ -406,7 +444,21 @@ impl Charts {
         Ok(Charts {
             scenario: read_scenario(scenario)?,
             traces: Vec::new(),
+            pins: Vec::new(),
         })
+    }
+
+    /// Starts over with the runs of `scenario`: drops the current runs and keeps
+    /// the pins. The scenario must be of the same plant as the pins'.
+    #[wasm_bindgen(js_name = setScenario)]
+    pub fn set_scenario(&mut self, scenario: JsValue) -> Result<(), JsValue> {
+        let scenario = read_scenario(scenario)?;
+        if scenario.dofs() != self.scenario.dofs() && !self.pins.is_empty() {
+            return Err(JsError::new("a scenario of another plant needs new charts").into());
+        }
+        self.scenario = scenario;
+        self.traces.clear();
+        Ok(())
     }
 
     /// Adds or replaces the run of `scheme` from an object of trace columns (as
@@ -414,44 +466,70 @@ impl Charts {
     #[wasm_bindgen(js_name = setRun)]
     pub fn set_run(&mut self, scheme: &str, columns: &JsValue) -> Result<(), JsError> {
         let scheme = read_scheme(scheme)?;
-        let trace = Trace::from_columns(|name| {
-            let v = Reflect::get(columns, &JsValue::from_str(name)).ok()?;
-            v.dyn_ref::<Float64Array>().map(|a| a.to_vec())
-        })
-        .map_err(|e| JsError::new(&format!("{scheme}: {e}")))?;
-        self.traces.retain(|(s, _)| *s != scheme);
-        self.traces.push((scheme, trace));
-        self.traces
-            .sort_by_key(|(s, _)| Scheme::ALL.iter().position(|x| x == s));
+        let trace = read_trace(scheme, columns)?;
+        put(&mut self.traces, scheme, trace);
         Ok(())
     }
 
-    /// Drops the run of `scheme`.
-    #[wasm_bindgen(js_name = removeRun)]
-    pub fn remove_run(&mut self, scheme: &str) -> Result<(), JsError> {
+    /// Adds the pinned run of `scheme` to the pin `id` (made when new), labelled
+    /// `label` on every chart.
+    pub fn pin(&mut self, id: u32, label: &str, scheme: &str, columns: &JsValue) -> Result<(), JsError> {
         let scheme = read_scheme(scheme)?;
-        self.traces.retain(|(s, _)| *s != scheme);
+        let trace = read_trace(scheme, columns)?;
+        if !self.pins.iter().any(|p| p.id == id) {
+            self.pins.push(Pin {
+                id,
+                label: String::new(),
+                traces: Vec::new(),
+            });
+        }
+        let pin = self.pins.iter_mut().find(|p| p.id == id).expect("just added");
+        pin.label = label.into();
+        put(&mut pin.traces, scheme, trace);
         Ok(())
+    }
+
+    /// Renames the pin `id`.
+    #[wasm_bindgen(js_name = labelPin)]
+    pub fn label_pin(&mut self, id: u32, label: &str) {
+        for pin in self.pins.iter_mut().filter(|p| p.id == id) {
+            pin.label = label.into();
+        }
+    }
+
+    /// Drops the pin `id`.
+    pub fn unpin(&mut self, id: u32) {
+        self.pins.retain(|p| p.id != id);
     }
 
     /// The signals a chart can show for this scenario's plant, in the page's order:
-    /// name (as `svg` takes it and permalinks hold it) and title.
+    /// name (as `svg` takes it and permalinks hold it), title, default scale and
+    /// whether the chart has bounds to show.
     pub fn signals(&self) -> Result<JsValue, JsError> {
         #[derive(Serialize)]
         struct SignalInfo {
             name: String,
             title: String,
+            scale: &'static str,
+            bounded: bool,
         }
         let list: Vec<SignalInfo> = Signal::all(self.scenario.dofs())
             .into_iter()
-            .map(|s| SignalInfo {
-                name: s.name(),
-                title: s.panel(&self.scenario, &[]).title,
+            .map(|s| {
+                let panel = s.panel(&self.scenario, &[]);
+                SignalInfo {
+                    name: s.name(),
+                    title: panel.title,
+                    scale: s.default_scale().name(),
+                    bounded: !panel.bounds.is_empty(),
+                }
             })
             .collect();
         to_js(&list)
     }
 
+    /// The current and pinned curves of the schemes named in `only` (all when
+    /// undefined).
     fn curves(&self, only: &JsValue) -> Result<Vec<Curves<'_>>, JsError> {
         let names: Option<Vec<String>> = if only.is_undefined() || only.is_null() {
             None
@@ -461,13 +539,20 @@ impl Charts {
                     .map_err(|e| JsError::new(&format!("schemes: {e}")))?,
             )
         };
-        Ok(self
-            .traces
-            .iter()
-            .filter(|(s, _)| names.as_ref().is_none_or(|n| n.iter().any(|x| x == s.name())))
-            .map(|(scheme, trace)| Curves {
+        let chosen = |s: &Scheme| names.as_ref().is_none_or(|n| n.iter().any(|x| x == s.name()));
+        let current = self.traces.iter().map(|(scheme, trace)| (scheme, trace, None));
+        let pinned = self.pins.iter().flat_map(|p| {
+            p.traces
+                .iter()
+                .map(|(scheme, trace)| (scheme, trace, Some(p.label.as_str())))
+        });
+        Ok(current
+            .chain(pinned)
+            .filter(|(s, _, _)| chosen(s))
+            .map(|(scheme, trace, pin)| Curves {
                 scheme: *scheme,
                 trace,
+                pin,
             })
             .collect())
     }
@@ -478,19 +563,54 @@ impl Charts {
     }
 
     /// The y axis that `signal` needs to show every run in `schemes` (all when
+    /// undefined) under `scale` ("fit", "bounds", or the signal's default when
     /// undefined), for side-by-side charts on the same axes: [low, high, symlog]
     /// with symlog 1 when values are drawn as sgn·log10(1+|y|).
     #[wasm_bindgen(js_name = yRange)]
-    pub fn y_range(&self, signal: &str, schemes: JsValue) -> Result<Vec<f64>, JsError> {
+    pub fn y_range(&self, signal: &str, schemes: JsValue, scale: JsValue) -> Result<Vec<f64>, JsError> {
         let curves = self.curves(&schemes)?;
-        let axis = self.signal(signal)?.panel(&self.scenario, &curves).y_axis();
+        let signal = self.signal(signal)?;
+        let mut panel = signal.panel(&self.scenario, &curves);
+        panel.scale = read_scale(&scale, signal)?;
+        let axis = panel.y_axis();
         Ok(vec![axis.lo, axis.hi, f64::from(u8::from(axis.symlog))])
+    }
+
+    /// Every curve of `signal` for `schemes` (all when undefined) read at time `t`:
+    /// [{ label, color, dashed, value }] with value null where a curve has no
+    /// sample there (a run that stopped earlier); a pinned curve's label names its
+    /// scheme and its pin.
+    pub fn readout(&self, signal: &str, t: f64, schemes: JsValue) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        struct Reading {
+            label: String,
+            color: String,
+            dashed: bool,
+            value: Option<f64>,
+        }
+        let curves = self.curves(&schemes)?;
+        let panel = self.signal(signal)?.panel(&self.scenario, &curves);
+        let list: Vec<Reading> = panel
+            .values_at(t)
+            .into_iter()
+            .map(|(line, value)| {
+                let c = line.color;
+                Reading {
+                    label: line.name.clone(),
+                    color: format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2),
+                    dashed: line.dashed,
+                    value,
+                }
+            })
+            .collect();
+        to_js(&list)
     }
 
     /// Draws `signal` for the runs in `schemes` (all when undefined) as SVG of
     /// `width` × `height` pixels, over `t_range` ([low, high]) and `y_range`
-    /// ([low, high] or `yRange`'s [low, high, symlog]); each fitted to the data when
-    /// undefined.
+    /// ([low, high] or `yRange`'s [low, high, symlog]), each fitted to the data when
+    /// undefined, under `scale` as for `yRange`.
+    #[allow(clippy::too_many_arguments)]
     pub fn svg(
         &self,
         signal: &str,
@@ -499,6 +619,7 @@ impl Charts {
         schemes: JsValue,
         t_range: JsValue,
         y_range: JsValue,
+        scale: JsValue,
     ) -> Result<Chart, JsError> {
         if !(100..=4000).contains(&width) || !(80..=4000).contains(&height) {
             return Err(JsError::new(
@@ -512,9 +633,12 @@ impl Charts {
             ));
         }
         let curves = self.curves(&schemes)?;
-        let panel = self.signal(signal)?.panel(&self.scenario, &curves);
+        let signal = self.signal(signal)?;
+        let mut panel = signal.panel(&self.scenario, &curves);
+        panel.scale = read_scale(&scale, signal)?;
+        let current: Vec<Curves> = curves.iter().copied().filter(|c| c.pin.is_none()).collect();
         let t_range = read_range(&t_range, "t_range")?
-            .map_or_else(|| plot::time_window(&self.scenario, &curves), |v| (v[0], v[1]));
+            .map_or_else(|| plot::time_window(&self.scenario, &current), |v| (v[0], v[1]));
         let y_axis = read_range(&y_range, "y_range")?.map(|v| plot::YAxis {
             lo: v[0],
             hi: v[1],
@@ -530,13 +654,16 @@ impl Charts {
             root.present().map_err(|e| JsError::new(&e.to_string()))?;
             area
         };
+        let legend = area.legend;
         Ok(Chart {
             svg,
             title: panel.title.clone(),
-            left: area.left,
-            right: area.right,
-            top: area.top,
-            bottom: area.bottom,
+            scale: panel.scale.name().into(),
+            left: area.plot.left,
+            right: area.plot.right,
+            top: area.plot.top,
+            bottom: area.plot.bottom,
+            legend: vec![legend.left, legend.top, legend.right, legend.bottom],
             t0: area.t_range.0,
             t1: area.t_range.1,
         })

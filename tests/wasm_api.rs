@@ -117,10 +117,49 @@ fn presets_and_charts() {
     let mut charts = Charts::new(short()).unwrap();
     charts.set_run("direct", &run.columns().unwrap()).unwrap();
     assert_eq!(charts.csv("direct").unwrap(), run.csv());
-    let range = charts.y_range("tracking1", JsValue::UNDEFINED).unwrap();
+    let range = charts
+        .y_range("tracking1", JsValue::UNDEFINED, JsValue::UNDEFINED)
+        .unwrap();
     assert!(
         range[0] < -1.22 && range[1] > 1.22 && range[2] == 0.0,
-        "{range:?}"
+        "tracking shows its bounds by default: {range:?}"
+    );
+    let fit = charts
+        .y_range("error1", JsValue::UNDEFINED, JsValue::UNDEFINED)
+        .unwrap();
+    let bounds = charts
+        .y_range("error1", JsValue::UNDEFINED, "bounds".into())
+        .unwrap();
+    assert!(
+        fit[1] < 1.0 && bounds[1] > 1.0,
+        "errors fit the data: {fit:?} {bounds:?}"
+    );
+    assert!(charts
+        .y_range("error1", JsValue::UNDEFINED, "tight".into())
+        .is_err());
+
+    // A pin's curves are read beside the current run's, dashed, under its label.
+    charts
+        .pin(1, "k = 16", "direct", &run.columns().unwrap())
+        .unwrap();
+    let t = run.column("t").unwrap().get_index(5);
+    let e1 = run.column("e1_1").unwrap().get_index(5);
+    let readings = Array::from(&charts.readout("error1", t, JsValue::UNDEFINED).unwrap());
+    assert_eq!(readings.length(), 2);
+    let read = |k: u32, key: &str| Reflect::get(&readings.get(k), &key.into()).unwrap();
+    assert_eq!(read(0, "value").as_f64(), Some(e1));
+    assert_eq!(
+        read(1, "label").as_string().as_deref(),
+        Some("Direct (30), k = 16")
+    );
+    assert_eq!(read(1, "dashed").as_bool(), Some(true));
+    charts.set_scenario(short()).unwrap();
+    let readings = Array::from(&charts.readout("error1", t, JsValue::UNDEFINED).unwrap());
+    assert_eq!(readings.length(), 1, "a new scenario keeps the pins only");
+    charts.unpin(1);
+    assert_eq!(
+        Array::from(&charts.readout("error1", t, JsValue::UNDEFINED).unwrap()).length(),
+        0
     );
     assert!(charts.csv("smc").is_err());
     assert!(

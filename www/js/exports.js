@@ -1,5 +1,5 @@
 // Downloads of what the page shows: each trace as CSV (the bytes `els run` writes)
-// and the scenario with its metrics as JSON.
+// and the scenario with its metrics, and every pin's, as JSON.
 import { $ } from './dom.js';
 import { download } from './plots.js';
 
@@ -22,8 +22,16 @@ export const exports = {
     j.textContent = 'scenario + metrics.json';
     j.dataset.export = 'json';
     j.addEventListener('click', () => {
-      const metrics = Object.fromEntries(shown.map((s) => [s.name, this.results.get(s.name).metrics]));
-      const body = JSON.stringify({ scenario: this.scenarioUsed, metrics }, null, 2);
+      const metricsOf = (results) => Object.fromEntries([...results].map(([name, run]) => [name, run.metrics]));
+      const metrics = metricsOf(shown.map((s) => [s.name, this.results.get(s.name)]));
+      const pins = this.state.pins.filter((p) => p.results).map((p) => ({
+        label: this.pinLabel(p),
+        preset: p.preset,
+        changed: p.overrides,
+        scenario: p.scenario,
+        metrics: metricsOf(p.results),
+      }));
+      const body = JSON.stringify({ scenario: this.scenarioUsed, metrics, pins }, null, 2);
       download(new Blob([body], { type: 'application/json' }), 'els-run.json');
     });
     box.append(j);

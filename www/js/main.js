@@ -17,6 +17,7 @@ import { toolbar } from './toolbar.js';
 import { session } from './session.js';
 import { exports } from './exports.js';
 import { player } from './player.js';
+import { pins } from './pins.js';
 
 async function loadModule() {
   const url = new URL('../pkg/els_playground_bg.wasm', import.meta.url);
@@ -39,9 +40,12 @@ class App {
     this.catalog = new Map(this.plants.map((plant) => {
       const presets = this.presets.filter((p) => p.plant === plant.name);
       const probe = new Charts(presets[0].scenario);
-      const signals = probe.signals().map((s) => s.name);
+      const info = probe.signals();
       probe.free();
-      return [plant.name, { plant, fields: fieldList(plant.name), signals, presets }];
+      const signals = info.map((s) => s.name);
+      const bounded = new Set(info.filter((s) => s.bounded).map((s) => s.name));
+      const scales = new Map(info.map((s) => [s.name, s.scale]));
+      return [plant.name, { plant, fields: fieldList(plant.name), signals, bounded, scales, presets }];
     }));
     const everywhere = (pick) => [...new Set([...this.catalog.values()].flatMap(pick))];
     this.state = readState(location, {
@@ -61,7 +65,19 @@ class App {
     this.playing = false;
     this.runs = 0;
     this.runner = new Runner(module, Math.min(navigator.hardwareConcurrency || 2, 5));
-    this.plots = new Plots($('plots'), (m) => this.note(m));
+    this.plots = new Plots($('plots'), {
+      error: (m) => this.note(m),
+      hover: (t) => { if (!this.playing) this.moveCursor(Math.min(t, this.tEnd)); },
+      window: (from, to) => this.setWindow(from, to),
+      reset: () => this.setWindow(null),
+      scale: (signal, scale) => {
+        const fallback = this.catalog.get(this.plant.name).scales.get(signal);
+        if (scale === fallback) delete this.state.scales[signal];
+        else this.state.scales[signal] = scale;
+        this.writeUrl();
+        this.draw();
+      },
+    });
     this.views = { two_link_arm: new Arm($('arm-canvas')), vessel: new VesselView($('arm-canvas')) };
   }
 
@@ -71,6 +87,7 @@ class App {
     this.buildFieldControls();
     this.applyEmbed();
     this.buildArmControls();
+    this.buildPins();
     if (this.state.ignored.length) this.note(`Ignored unknown link parameters: ${this.state.ignored.join(', ')}`);
     this.refresh();
     new ResizeObserver(() => this.onResize()).observe($('plots'));
@@ -86,10 +103,14 @@ class App {
     // Curves include the runs still in progress, drawn as far as they have got.
     const names = this.enabledWithCurves().map((s) => s.name);
     const signals = this.state.embed && this.state.plots ? this.state.plots.filter((p) => this.signals.includes(p)) : this.signals;
-    this.plots.render(this.charts, { signals, schemes: names, view: this.state.view, window: this.timeWindow() });
-    this.plotWidth = $('plots').clientWidth;
     const partial = names.length > shown.length;
-    renderMetrics($('metrics'), this.enabledWithCurves(), this.results);
+    // While runs stream in, the axis spans the horizon and the curves grow along it.
+    const window = this.timeWindow() ?? (partial ? [0, this.scenarioUsed.sim.t_f] : null);
+    const bounded = this.catalog.get(this.plant.name).bounded;
+    this.plots.render(this.charts, { signals, schemes: names, view: this.state.view, window, scales: this.state.scales, bounded });
+    this.plotWidth = $('plots').clientWidth;
+    renderMetrics($('metrics'), this.enabledWithCurves(), this.results, this.shownPins().map((p) => ({ label: this.pinLabel(p), results: p.results })));
+    this.renderPins();
     $('metrics-section').dataset.partial = String(partial);
     $('metrics-note').textContent = partial ? 'Partial: some runs are still in progress.' : '';
     this.buildExports(shown);
@@ -124,6 +145,17 @@ class App {
     return [a, end];
   }
 
+  /** Shows the time window [from, to] on every chart, or the whole run when `from`
+   *  is null; the window's fields show it too. */
+  setWindow(from, to) {
+    const text = (t) => String(Number(t.toPrecision(6)));
+    $('t-from').value = from === null ? '' : text(from);
+    $('t-to').value = from === null ? '' : text(to);
+    this.state.window = from === null ? null : `${text(from)},${text(to)}`;
+    this.writeUrl();
+    this.draw();
+  }
+
   onResize() {
     const width = $('plots').clientWidth;
     if (this.results.size && Math.abs(width - (this.plotWidth ?? width)) > 40) {
@@ -133,7 +165,7 @@ class App {
   }
 }
 
-Object.assign(App.prototype, model, toolbar, session, exports, player);
+Object.assign(App.prototype, model, toolbar, session, exports, player, pins);
 
 async function boot() {
   let module;

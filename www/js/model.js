@@ -60,10 +60,20 @@ export const model = {
 
   /** Builds the scenario from preset and overrides; null with `this.errors` set when invalid. */
   scenario() {
-    const scenario = structuredClone(this.preset().scenario);
+    return this.scenarioOf(this.state.preset, this.state.overrides);
+  },
+
+  /** The scenario of the preset called `name` with the fields in `overrides` changed
+   *  (as text): { scenario, errors }, the scenario null when a field is invalid. */
+  scenarioOf(name, overrides) {
+    const preset = this.presets.find((p) => p.name === name);
+    const { fields, plant } = this.catalog.get(preset.plant);
+    const scenario = structuredClone(preset.scenario);
     const errors = {};
-    for (const [path, text] of Object.entries(this.state.overrides)) {
-      const r = parseField(this.fieldByPath.get(path), text, this.plant.dofs.length);
+    for (const [path, text] of Object.entries(overrides)) {
+      const spec = fields.find((f) => f.path === path);
+      if (!spec) continue;
+      const r = parseField(spec, text, plant.dofs.length);
       if (r.error) errors[path] = r.error;
       else setPath(scenario, path, r.value);
     }
@@ -73,7 +83,7 @@ export const model = {
       } catch (err) {
         // The module names the field; an element of a per-DOF field is shown at the field.
         const path = String(err.field ?? '').replace(/\[\d+\]$/, '');
-        errors[this.fieldByPath.has(path) ? path : 'sim.t_f'] = String(err.message ?? err);
+        errors[fields.some((f) => f.path === path) ? path : 'sim.t_f'] = String(err.message ?? err);
       }
     }
     return { scenario: null, errors };

@@ -1,8 +1,13 @@
 // The charts: SVG drawn by the WASM module's plotters code, shown as images (inert:
 // an image never runs script), with a time cursor laid over each plotting area.
-// Titles come with the chart from the module, the same text the SVG shows.
+// Hovering or touching a chart reads every curve's value at that time off the
+// module; a drag selects a time window, a double click returns to the whole run;
+// each chart with bounds can fit its curves or show the bounds. Titles come with
+// the chart from the module, the same text the SVG shows.
 
-const HEIGHT = 250;
+const HEIGHT = 270;
+/** A drag shorter than this (in CSS pixels) is a tap or a click, not a window. */
+const DRAG = 6;
 
 function download(blob, name) {
   const a = document.createElement('a');
@@ -34,10 +39,29 @@ async function downloadPng(svgBlob, width, height, name) {
   }
 }
 
+/** A value as the readout shows it: four significant digits. */
+function short(v) {
+  return Math.abs(v) >= 1e5 || (v !== 0 && Math.abs(v) < 1e-3) ? v.toExponential(3) : String(Number(v.toPrecision(4)));
+}
+
+function button(text, label, onClick) {
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.textContent = text;
+  if (label) b.setAttribute('aria-label', label);
+  b.addEventListener('click', onClick);
+  return b;
+}
+
 export class Plots {
-  constructor(container, onError) {
+  /**
+   * `on` holds the page's handlers: error(message), hover(t) while a chart is
+   * hovered or touched, window(from, to) after a drag, reset() on a double click,
+   * and scale(signal, scale) when a chart's scale button is pressed.
+   */
+  constructor(container, on) {
     this.container = container;
-    this.onError = onError;
+    this.on = on;
     this.items = [];
     this.urls = [];
   }
@@ -49,9 +73,14 @@ export class Plots {
     this.container.replaceChildren();
   }
 
-  /** Draws every signal in `signals` for `schemes`: overlaid, or one column per scheme. */
-  render(charts, { signals, schemes, view, window }) {
+  /**
+   * Draws every signal in `signals` for `schemes`: overlaid, or one column per
+   * scheme. `scales` maps a signal's name to "fit" or "bounds" where the reader
+   * chose one; `bounded` holds the signals that have bounds to show.
+   */
+  render(charts, { signals, schemes, view, window, scales, bounded }) {
     this.clear();
+    this.charts = charts;
     this.container.classList.toggle('side', view === 'side');
     const columns = view === 'side' ? schemes : [null];
     const available = this.container.clientWidth || 800;
@@ -59,33 +88,37 @@ export class Plots {
     const perRow = view === 'side' ? Math.max(1, columns.length) : available >= 1000 && signals.length > 1 ? 2 : 1;
     this.container.style.setProperty('--columns', String(perRow));
     const gap = 12;
-    const width = Math.max(240, Math.min(1400, Math.floor((available - gap * (perRow - 1)) / perRow)));
+    const width = Math.max(240, Math.min(1400, Math.floor((available - gap * (perRow - 1)) / perRow) - 2));
     for (const signal of signals) {
-      const yRange = view === 'side' && !window ? charts.yRange(signal, schemes) : undefined;
+      const scale = scales[signal];
+      const yRange = view === 'side' && !window ? charts.yRange(signal, schemes, scale) : undefined;
       for (const scheme of columns) {
         const only = scheme ? [scheme] : schemes;
         let chart;
         try {
-          chart = charts.svg(signal, width, HEIGHT, only, window ?? undefined, yRange);
+          chart = charts.svg(signal, width, HEIGHT, only, window ?? undefined, yRange, scale);
         } catch (err) {
-          this.onError(`drawing ${signal}: ${err.message}`);
+          this.on.error(`drawing ${signal}: ${err.message}`);
           continue;
         }
-        this.add(signal, scheme, chart, width);
+        this.add({ signal, scheme, only, chart, width, bounded: bounded.has(signal) });
         chart.free();
       }
     }
   }
 
-  add(signal, scheme, chart, width) {
+  add({ signal, scheme, only, chart, width, bounded }) {
     const blob = new Blob([chart.svg], { type: 'image/svg+xml' });
     const url = URL.createObjectURL(blob);
     this.urls.push(url);
     const figure = document.createElement('figure');
     figure.className = 'plot';
     figure.dataset.signal = signal;
+    figure.dataset.scale = chart.scale;
     if (scheme) figure.dataset.scheme = scheme;
     figure.dataset.window = `${chart.t0},${chart.t1}`;
+    figure.dataset.legend = chart.legend.join(',');
+    figure.dataset.area = [chart.left, chart.top, chart.right, chart.bottom].join(',');
     const frame = document.createElement('div');
     frame.className = 'frame';
     const img = document.createElement('img');
@@ -93,31 +126,126 @@ export class Plots {
     img.width = width;
     img.height = HEIGHT;
     img.decoding = 'async';
+    img.draggable = false;
     img.src = url;
     img.addEventListener('load', () => { figure.dataset.ready = '1'; }, { once: true });
     const cursor = document.createElement('div');
     cursor.className = 'cursor';
     cursor.setAttribute('aria-hidden', 'true');
-    frame.append(img, cursor);
+    const selection = document.createElement('div');
+    selection.className = 'selection';
+    selection.hidden = true;
+    const readout = document.createElement('div');
+    readout.className = 'readout';
+    readout.hidden = true;
+    frame.append(img, cursor, selection, readout);
     const caption = document.createElement('figcaption');
     const title = document.createElement('span');
     title.textContent = img.alt;
+    caption.append(title);
+    if (bounded) {
+      const showing = chart.scale === 'bounds';
+      const toggle = button('Show bounds', null, () => this.on.scale(signal, showing ? 'fit' : 'bounds'));
+      toggle.className = 'scale';
+      toggle.setAttribute('aria-pressed', String(showing));
+      toggle.title = showing ? 'The axis includes the bounds; press to fit the curves' : 'The axis fits the curves; press to include the bounds';
+      caption.append(toggle);
+    }
     const name = `${signal}${scheme ? '-' + scheme : ''}`;
-    const svgButton = document.createElement('button');
-    svgButton.type = 'button';
-    svgButton.textContent = 'SVG';
-    svgButton.setAttribute('aria-label', `Download ${img.alt} as SVG`);
-    svgButton.addEventListener('click', () => download(blob, `${name}.svg`));
-    const pngButton = document.createElement('button');
-    pngButton.type = 'button';
-    pngButton.textContent = 'PNG';
-    pngButton.setAttribute('aria-label', `Download ${img.alt} as PNG`);
-    pngButton.addEventListener('click', () => downloadPng(blob, width, HEIGHT, `${name}.png`).catch((e) => this.onError(`PNG export: ${e.message}`)));
-    caption.append(title, svgButton, pngButton);
+    caption.append(
+      button('SVG', `Download ${img.alt} as SVG`, () => download(blob, `${name}.svg`)),
+      button('PNG', `Download ${img.alt} as PNG`, () => downloadPng(blob, width, HEIGHT, `${name}.png`).catch((e) => this.on.error(`PNG export: ${e.message}`))),
+    );
     figure.append(frame, caption);
     this.container.append(figure);
     const area = { left: chart.left, right: chart.right, top: chart.top, bottom: chart.bottom, t0: chart.t0, t1: chart.t1 };
-    this.items.push({ img, cursor, area, width });
+    const item = { signal, only, img, cursor, selection, readout, area, width };
+    this.items.push(item);
+    this.listen(frame, item);
+  }
+
+  /** The time under the pointer of `event` on `item`'s chart, clamped to its window. */
+  timeAt(item, event) {
+    const { img, area, width } = item;
+    const box = img.getBoundingClientRect();
+    const x = ((event.clientX - box.left) * width) / (box.width || width);
+    const f = Math.min(1, Math.max(0, (x - area.left) / (area.right - area.left || 1)));
+    return area.t0 + f * (area.t1 - area.t0);
+  }
+
+  listen(frame, item) {
+    let drag = null;
+    frame.addEventListener('pointerdown', (e) => {
+      if (e.button !== 0) return;
+      drag = { x: e.clientX, t: this.timeAt(item, e) };
+      frame.setPointerCapture(e.pointerId);
+      this.hover(item, e);
+    });
+    frame.addEventListener('pointermove', (e) => {
+      this.hover(item, e);
+      if (drag) this.showSelection(item, drag, e);
+    });
+    const end = (e, apply) => {
+      if (!drag) return;
+      const from = drag;
+      drag = null;
+      item.selection.hidden = true;
+      if (apply && Math.abs(e.clientX - from.x) >= DRAG) {
+        const t = this.timeAt(item, e);
+        this.on.window(Math.min(from.t, t), Math.max(from.t, t));
+      }
+    };
+    frame.addEventListener('pointerup', (e) => end(e, true));
+    frame.addEventListener('pointercancel', (e) => end(e, false));
+    frame.addEventListener('pointerleave', (e) => {
+      if (!drag && e.pointerType === 'mouse') item.readout.hidden = true;
+    });
+    frame.addEventListener('dblclick', () => this.on.reset());
+  }
+
+  showSelection(item, drag, e) {
+    const box = item.img.getBoundingClientRect();
+    const a = Math.min(drag.x, e.clientX) - box.left;
+    const b = Math.max(drag.x, e.clientX) - box.left;
+    const scale = (box.height || HEIGHT) / HEIGHT;
+    Object.assign(item.selection.style, {
+      left: `${a}px`, width: `${b - a}px`, top: `${item.area.top * scale}px`, height: `${(item.area.bottom - item.area.top) * scale}px`,
+    });
+    item.selection.hidden = Math.abs(e.clientX - drag.x) < DRAG;
+  }
+
+  /** Shows the values of every curve of `item`'s chart at the pointer's time, and
+   *  moves every chart's cursor there. */
+  hover(item, e) {
+    const t = this.timeAt(item, e);
+    let readings;
+    try {
+      readings = this.charts.readout(item.signal, t, item.only);
+    } catch {
+      return; // the charts were replaced while the pointer moved
+    }
+    const box = item.readout;
+    const head = document.createElement('div');
+    head.className = 'readout-time';
+    head.textContent = `t = ${short(t)} s`;
+    box.replaceChildren(head);
+    box.dataset.t = String(t);
+    for (const r of readings) {
+      const row = document.createElement('div');
+      row.className = r.dashed ? 'reading pinned' : 'reading';
+      row.style.setProperty('--scheme', r.color);
+      row.dataset.label = r.label;
+      row.dataset.value = r.value === null ? '' : String(r.value);
+      row.textContent = `${r.label}: ${r.value === null ? '–' : short(r.value)}`;
+      box.append(row);
+    }
+    box.hidden = false;
+    // Keep the box clear of the pointer: left of it on the right half.
+    const frameBox = item.img.getBoundingClientRect();
+    const x = e.clientX - frameBox.left;
+    box.style.left = x > frameBox.width / 2 ? '' : `${x + 14}px`;
+    box.style.right = x > frameBox.width / 2 ? `${frameBox.width - x + 14}px` : '';
+    this.on.hover(t);
   }
 
   /** Moves the time cursor of every chart to `t`. */

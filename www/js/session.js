@@ -30,6 +30,7 @@ export const session = {
       this.runner.cancel();
       document.body.dataset.state = 'invalid';
       $('progress').hidden = true;
+      this.renderPins();
       this.note(`Not run: ${Object.values(errors).join('; ')}`);
       return;
     }
@@ -41,9 +42,17 @@ export const session = {
     const schemes = this.schemes.filter((s) => this.state.schemes.includes(s.name));
     const started = this.changedAt;
     const runStart = performance.now();
-    this.charts?.free();
-    this.charts = new Charts(scenario);
     this.scenarioUsed = scenario;
+    // The charts keep the pins across runs; another plant needs new charts.
+    if (this.charts && this.chartsPlant === this.plant.name) {
+      this.charts.setScenario(scenario);
+      this.relabelPins();
+    } else {
+      this.charts?.free();
+      this.charts = new Charts(scenario);
+      this.chartsPlant = this.plant.name;
+      for (const pin of this.shownPins()) this.showPin(pin);
+    }
     this.results = new Map();
     // Runs in progress, as far as they have got: scheme → columns.
     this.partial = new Map();
@@ -54,6 +63,7 @@ export const session = {
     for (const s of reused) this.accept(s.name, this.reusable.get(s.name).data);
     const fresh = schemes.filter((s) => !reused.includes(s));
     document.body.dataset.state = 'running';
+    this.renderPins();
     const progress = new Map();
     const bar = $('progress');
     bar.hidden = fresh.length === 0;
@@ -118,6 +128,9 @@ export const session = {
     const unchanged = reused.length ? `, ${reused.length} unchanged one(s) reused` : '';
     this.note(`${fresh.length} scheme(s) simulated${unchanged} and drawn in ${Math.round(drawn - started)} ms.`);
     document.body.dataset.state = 'done';
+    this.renderPins();
+    await this.simulatePins();
+    this.renderPins();
   },
 
   /** Takes the finished run `data` of `scheme` into the results and charts. */

@@ -1,19 +1,23 @@
 // The view state and the scenario overrides, and their permalink form.
 //
 // A permalink holds the plant, the preset, the fields
-// changed from it, the enabled schemes and the view, as
-// `#preset=kappa-c&schemes=direct,indirect&plant.m1=1.7`; `plant=vessel` alone
-// opens the plant's first preset. Field
-// values stay text here: they are validated like typed input by the controls, and
-// never inserted as HTML.
+// changed from it, the enabled schemes, the view and the pinned runs, as
+// `#preset=kappa-c&schemes=direct,indirect&plant.m1=1.7&pin=direct.k%3D16`;
+// `plant=vessel` alone opens the plant's first preset. A pin holds its own preset,
+// schemes and changed fields in the same form, and is simulated again on load.
+// Field values stay text here: they are validated like typed input by the
+// controls, and never inserted as HTML.
 
 export const SECTIONS = ['arm', 'metrics', 'status'];
+export const MAX_PINS = 6;
 const MAX_PARAM = 200;
+const MAX_PIN = 2000;
 const MAX_PARAMS = 100;
 
-/** Reads the parameters of the query and the hash (the hash wins). */
+/** Reads the parameters of the query and the hash (the hash wins), and the pins. */
 function params(location) {
   const out = new Map();
+  let pins = [];
   for (const source of [location.search.slice(1), location.hash.slice(1)]) {
     let entries;
     try {
@@ -21,12 +25,38 @@ function params(location) {
     } catch {
       continue;
     }
+    const here = entries.getAll('pin');
+    if (here.length) pins = here.slice(0, MAX_PINS).map((v) => v.slice(0, MAX_PIN));
     for (const [k, v] of entries) {
+      if (k === 'pin') continue;
       if (out.size >= MAX_PARAMS && !out.has(k)) break;
       out.set(k.slice(0, MAX_PARAM), v.slice(0, MAX_PARAM));
     }
   }
-  return out;
+  return { values: out, pins };
+}
+
+/** A pin's permalink form: its preset, schemes and changed fields. */
+export function writePin({ preset, schemes, overrides }) {
+  const p = new URLSearchParams({ preset, schemes: schemes.join(',') });
+  for (const [k, v] of Object.entries(overrides)) p.set(k, v);
+  return p.toString();
+}
+
+/** A pin read from its permalink form, or null when it names no preset. Fields not
+ *  in `fieldPaths` and schemes not in `schemeNames` are left out. */
+export function readPin(text, { presetNames, schemeNames, fieldPaths }) {
+  let p;
+  try {
+    p = new URLSearchParams(text);
+  } catch {
+    return null;
+  }
+  const preset = p.get('preset');
+  if (!presetNames.includes(preset)) return null;
+  const overrides = {};
+  for (const [k, v] of p) if (fieldPaths.includes(k)) overrides[k] = v.slice(0, MAX_PARAM);
+  return { preset, schemes: list(p.get('schemes') ?? '', schemeNames), overrides };
 }
 
 function list(value, allowed) {
@@ -39,7 +69,7 @@ function list(value, allowed) {
  * exists; `presetNames` which presets do. Unknown keys are reported in `ignored`.
  */
 export function readState(location, { fieldPaths, schemeNames, presetNames, signalNames, plantNames }) {
-  const p = params(location);
+  const { values: p, pins } = params(location);
   const ignored = [];
   const state = {
     preset: null,
@@ -51,8 +81,15 @@ export function readState(location, { fieldPaths, schemeNames, presetNames, sign
     window: null,
     plots: null,
     controls: null,
+    scales: {},
+    pins: [],
     ignored,
   };
+  for (const text of pins) {
+    const pin = readPin(text, { presetNames, schemeNames, fieldPaths });
+    if (pin) state.pins.push(pin);
+    else ignored.push(`pin=${text.slice(0, 40)}`);
+  }
   for (const [key, value] of p) {
     if (key === 'preset') {
       if (presetNames.includes(value)) state.preset = value;
@@ -72,6 +109,11 @@ export function readState(location, { fieldPaths, schemeNames, presetNames, sign
       state.plots = list(value, [...signalNames, ...SECTIONS]);
     } else if (key === 'controls') {
       state.controls = list(value, ['schemes', ...fieldPaths]);
+    } else if (key === 'scales') {
+      for (const item of value.split(',')) {
+        const [signal, scale] = item.split(':');
+        if (signalNames.includes(signal) && ['fit', 'bounds'].includes(scale)) state.scales[signal] = scale;
+      }
     } else if (fieldPaths.includes(key)) {
       state.overrides[key] = value;
     } else {
@@ -92,7 +134,10 @@ export function writeHash(state) {
   if (state.window) p.set('window', state.window);
   if (state.plots) p.set('plots', state.plots.join(','));
   if (state.controls) p.set('controls', state.controls.join(','));
+  const scales = Object.entries(state.scales).map(([signal, scale]) => `${signal}:${scale}`);
+  if (scales.length) p.set('scales', scales.join(','));
   for (const [k, v] of Object.entries(state.overrides)) p.set(k, v);
+  for (const pin of state.pins) p.append('pin', writePin(pin));
   return '#' + p.toString();
 }
 

@@ -1,0 +1,548 @@
+//! One chart panel over any plotters `DrawingBackend`: its lines, its y axis (fitted
+//! to the data or showing the bounds), a legend in a strip above the plotting area
+//! (never over the data), and the min/max decimation that keeps a chart's cost
+//! independent of the horizon.
+
+use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+/// Text sizes as plotters takes them; its SVG backend writes size / 1.24, so these
+/// are 15.3 px for the title and 12.9 px for every other text.
+const TITLE_SIZE: f64 = 19.0;
+const TEXT_SIZE: f64 = 16.0;
+/// Height of one legend row and the width of a legend swatch, in pixels.
+const LEGEND_ROW: i32 = 18;
+const SWATCH: i32 = 22;
+const MARGIN: i32 = 8;
+const Y_LABEL_AREA: i32 = 74;
+const X_LABEL_AREA: i32 = 38;
+
+pub const BOUND: RGBColor = RGBColor(120, 120, 120);
+/// The colour of a pinned run's legend entry (its curves keep their scheme's colour).
+const PIN_LEGEND: RGBColor = RGBColor(90, 90, 90);
+
+/// Keeps the first and last point and, per pixel column, the points holding the
+/// column's minimum and maximum, in time order: what a line chart `width` pixels
+/// wide can show.
+pub fn decimate(t: &[f64], y: &[f64], t_range: (f64, f64), width: usize) -> Vec<(f64, f64)> {
+    // Only the window, and one point either side of it so lines reach its edges.
+    let n = t.len().min(y.len());
+    let start = t[..n].partition_point(|&tk| tk < t_range.0).saturating_sub(1);
+    let end = (t[..n].partition_point(|&tk| tk <= t_range.1) + 1).min(n);
+    let (t, y) = (&t[start..end], &y[start..end]);
+    let n = t.len();
+    if n <= 2 * width.max(1) {
+        return (0..n)
+            .filter(|&k| y[k].is_finite())
+            .map(|k| (t[k], y[k]))
+            .collect();
+    }
+    let span = (t_range.1 - t_range.0).max(f64::MIN_POSITIVE);
+    let column = |tk: f64| (((tk - t_range.0) / span) * width as f64).floor() as i64;
+    let mut out = Vec::with_capacity(2 * width + 2);
+    let mut k = 0;
+    while k < n {
+        let c = column(t[k]);
+        let (mut lo, mut hi) = (k, k);
+        let mut j = k;
+        while j < n && column(t[j]) == c {
+            if y[j] < y[lo] {
+                lo = j;
+            }
+            if y[j] > y[hi] {
+                hi = j;
+            }
+            j += 1;
+        }
+        let first = if k == 0 { Some(0) } else { None };
+        let last = if j == n { Some(n - 1) } else { None };
+        let mut picks = [first, Some(lo.min(hi)), Some(lo.max(hi)), last];
+        picks.sort();
+        let mut prev = None;
+        for p in picks.into_iter().flatten() {
+            if Some(p) != prev && y[p].is_finite() {
+                out.push((t[p], y[p]));
+            }
+            prev = Some(p);
+        }
+        k = j;
+    }
+    out
+}
+
+/// One line of a panel: a run's curve (solid) or a pinned run's (dashed).
+pub struct Line<'a> {
+    /// The legend entry it belongs to: its scheme, or the pin's label.
+    pub label: String,
+    /// What a value read off it is called: the label, with the scheme for a pin.
+    pub name: String,
+    pub color: RGBColor,
+    pub dashed: bool,
+    pub t: &'a [f64],
+    pub y: &'a [f64],
+}
+
+impl Line<'_> {
+    /// The sample nearest to `t`, or None when `t` lies outside the line's time span
+    /// by more than half a sample (a run that stopped earlier) or the value is not
+    /// finite.
+    pub fn value_at(&self, t: f64) -> Option<f64> {
+        let n = self.t.len().min(self.y.len());
+        if n == 0 {
+            return None;
+        }
+        let k = self.t[..n].partition_point(|&tk| tk < t);
+        let nearest = match k {
+            0 => 0,
+            k if k == n => n - 1,
+            k if t - self.t[k - 1] <= self.t[k] - t => k - 1,
+            k => k,
+        };
+        let half = if n > 1 {
+            0.5 * (self.t[n - 1] - self.t[0]) / (n - 1) as f64
+        } else {
+            0.0
+        };
+        let inside = t >= self.t[0] - half && t <= self.t[n - 1] + half;
+        Some(self.y[nearest]).filter(|v| inside && v.is_finite())
+    }
+}
+
+/// How a panel's y axis is chosen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scale {
+    /// Fitted to the curves; bounds outside the range are marked by arrows.
+    Fit,
+    /// Fitted to the curves and the bounds.
+    Bounds,
+}
+
+impl Scale {
+    pub const NAMES: [&'static str; 2] = ["fit", "bounds"];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Scale::Fit => "fit",
+            Scale::Bounds => "bounds",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Scale> {
+        match name {
+            "fit" => Some(Scale::Fit),
+            "bounds" => Some(Scale::Bounds),
+            _ => None,
+        }
+    }
+}
+
+/// One chart panel: lines over time plus horizontal bounds (drawn grey).
+pub struct Panel<'a> {
+    pub title: String,
+    pub y_label: String,
+    pub lines: Vec<Line<'a>>,
+    pub bounds: Vec<f64>,
+    pub scale: Scale,
+}
+
+/// The y axis of a panel: its range, and whether values are shown as
+/// sgn(y)·log10(1 + |y|) because they span too many orders of magnitude (a run
+/// whose Θ̂ or ζ ran away) for a linear axis to show anything.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct YAxis {
+    pub lo: f64,
+    pub hi: f64,
+    pub symlog: bool,
+}
+
+/// Largest |y| a linear axis is used for.
+const LINEAR_LIMIT: f64 = 1e6;
+
+fn symlog(v: f64) -> f64 {
+    v.signum() * (1.0 + v.abs()).log10()
+}
+
+impl YAxis {
+    /// A value as drawn on this axis.
+    pub fn map(&self, v: f64) -> f64 {
+        if self.symlog {
+            symlog(v)
+        } else {
+            v
+        }
+    }
+
+    fn contains(&self, v: f64) -> bool {
+        (self.lo..=self.hi).contains(&self.map(v))
+    }
+}
+
+/// How a legend entry is marked.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mark {
+    Solid,
+    Dashed,
+    /// The note on bounds off the axis: an up and a down arrow.
+    Arrows,
+}
+
+/// One entry of a panel's legend.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LegendEntry {
+    pub label: String,
+    pub color: RGBColor,
+    pub mark: Mark,
+}
+
+impl Panel<'_> {
+    fn finite_values(&self) -> impl Iterator<Item = f64> + '_ {
+        let bounds = match self.scale {
+            Scale::Bounds => &self.bounds[..],
+            Scale::Fit => &[],
+        };
+        self.lines
+            .iter()
+            .flat_map(|l| l.y.iter().copied())
+            .chain(bounds.iter().copied())
+            .filter(|v| v.is_finite())
+    }
+
+    /// The axis that shows every finite value (and, under `Scale::Bounds`, every
+    /// bound), padded by 5 %.
+    pub fn y_axis(&self) -> YAxis {
+        let symlog = self.finite_values().any(|v| v.abs() > LINEAR_LIMIT);
+        let axis = YAxis {
+            lo: 0.0,
+            hi: 0.0,
+            symlog,
+        };
+        let (lo, hi) = self
+            .finite_values()
+            .map(|v| axis.map(v))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            });
+        if !lo.is_finite() {
+            return YAxis {
+                lo: -1.0,
+                hi: 1.0,
+                symlog,
+            };
+        }
+        let pad = ((hi - lo) * 0.05).max(1e-9 * hi.abs().max(1.0));
+        YAxis {
+            lo: lo - pad,
+            hi: hi + pad,
+            symlog,
+        }
+    }
+
+    /// The legend: one entry per label, in the lines' order; a pinned run's entry
+    /// is dashed and neutral, since its curves take each scheme's colour.
+    pub fn legend(&self) -> Vec<LegendEntry> {
+        let mut out: Vec<LegendEntry> = Vec::new();
+        for line in &self.lines {
+            if out.iter().all(|e| e.label != line.label) {
+                out.push(LegendEntry {
+                    label: line.label.clone(),
+                    color: if line.dashed { PIN_LEGEND } else { line.color },
+                    mark: if line.dashed { Mark::Dashed } else { Mark::Solid },
+                });
+            }
+        }
+        out
+    }
+
+    /// Each line's label, colour, dash and value at time `t` (see `Line::value_at`).
+    pub fn values_at(&self, t: f64) -> Vec<(&Line<'_>, Option<f64>)> {
+        self.lines.iter().map(|l| (l, l.value_at(t))).collect()
+    }
+}
+
+/// A rectangle in backend pixels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rect {
+    pub left: i32,
+    pub top: i32,
+    pub right: i32,
+    pub bottom: i32,
+}
+
+/// Where a panel's parts landed, in backend pixels: x from `plot.left` to
+/// `plot.right` covers the time window `t_range`; the legend lies in `legend`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlotArea {
+    pub plot: Rect,
+    pub legend: Rect,
+    pub t_range: (f64, f64),
+}
+
+fn text_style(size: f64, color: RGBColor) -> TextStyle<'static> {
+    ("sans-serif", size).into_font().color(&color)
+}
+
+/// Places legend items in rows across `width` pixels from `x0`: each item's x and
+/// row, the number of rows, and the right end of the widest row.
+fn layout_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    items: &[String],
+    x0: i32,
+    width: i32,
+) -> (Vec<(i32, i32)>, i32, i32) {
+    let style = text_style(TEXT_SIZE, BLACK);
+    let (mut x, mut row, mut right) = (x0, 0, x0);
+    let mut places = Vec::with_capacity(items.len());
+    for label in items {
+        let text = area
+            .estimate_text_size(label, &style)
+            .map_or(0, |(w, _)| w as i32);
+        let item = SWATCH + 5 + text;
+        if x > x0 && x + item > x0 + width {
+            x = x0;
+            row += 1;
+        }
+        places.push((x, row));
+        right = right.max(x + item);
+        x += item + 16;
+    }
+    (places, if items.is_empty() { 0 } else { row + 1 }, right)
+}
+
+/// Draws `panel` into `area` over the time window `t_range`, on the given y axis
+/// or the panel's own: the title, the legend strip below it, then the plot.
+pub fn draw_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    panel: &Panel,
+    t_range: (f64, f64),
+    y_axis: Option<YAxis>,
+) -> Result<PlotArea, DrawingAreaErrorKind<DB::ErrorType>> {
+    let axis = y_axis.unwrap_or_else(|| panel.y_axis());
+    let (width, _) = area.dim_in_pixel();
+    let (base_x, base_y) = area.get_base_pixel();
+
+    let mut legend = panel.legend();
+    let off_scale: Vec<f64> = panel
+        .bounds
+        .iter()
+        .copied()
+        .filter(|&b| !axis.contains(b))
+        .collect();
+    if !off_scale.is_empty() {
+        let text = match off_scale[..] {
+            [a, b] if a == -b => format!("±{:.3}", a.abs()),
+            _ => off_scale
+                .iter()
+                .map(|b| format!("{b:+.3}"))
+                .collect::<Vec<_>>()
+                .join(", "),
+        };
+        legend.push(LegendEntry {
+            label: format!("bounds {text} off scale"),
+            color: BOUND,
+            mark: Mark::Arrows,
+        });
+    }
+    let labels: Vec<String> = legend.iter().map(|e| e.label.clone()).collect();
+    let legend_x = MARGIN + Y_LABEL_AREA;
+    let (places, rows, legend_right) =
+        layout_legend(area, &labels, legend_x, width as i32 - legend_x - MARGIN);
+    let title_height = 24;
+    let legend_top = MARGIN + title_height;
+    let head = legend_top + rows * LEGEND_ROW + 4;
+
+    area.draw_text(
+        &panel.title,
+        &text_style(TITLE_SIZE, BLACK).pos(Pos::new(HPos::Center, VPos::Top)),
+        (width as i32 / 2, MARGIN),
+    )?;
+    for (entry, &(x, row)) in legend.iter().zip(&places) {
+        let y = legend_top + row * LEGEND_ROW + LEGEND_ROW / 2;
+        let style = entry.color.stroke_width(2);
+        match entry.mark {
+            Mark::Solid => area.draw(&PathElement::new(vec![(x, y), (x + SWATCH, y)], style))?,
+            Mark::Dashed => area.draw(&DashedPathElement::new(
+                vec![(x, y), (x + SWATCH, y)],
+                5,
+                3,
+                style,
+            ))?,
+            Mark::Arrows => {
+                let fill = entry.color.filled();
+                area.draw(&Polygon::new(
+                    vec![(x + 3, y - 1), (x + 9, y - 1), (x + 6, y - 7)],
+                    fill,
+                ))?;
+                area.draw(&Polygon::new(
+                    vec![(x + 13, y + 1), (x + 19, y + 1), (x + 16, y + 7)],
+                    fill,
+                ))?;
+            }
+        }
+        area.draw_text(
+            &entry.label,
+            &text_style(TEXT_SIZE, BLACK).pos(Pos::new(HPos::Left, VPos::Center)),
+            (x + SWATCH + 5, y),
+        )?;
+    }
+
+    let (_, body) = area.split_vertically(head);
+    let y_label = if axis.symlog {
+        format!("{}, as sgn·log10(1+|·|)", panel.y_label)
+    } else {
+        panel.y_label.clone()
+    };
+    let mut chart = ChartBuilder::on(&body)
+        .margin(MARGIN as u32)
+        .margin_top(0)
+        .x_label_area_size(X_LABEL_AREA as u32)
+        .y_label_area_size(Y_LABEL_AREA as u32)
+        .build_cartesian_2d(t_range.0..t_range.1, axis.lo..axis.hi)?;
+    chart
+        .configure_mesh()
+        .x_desc("t [s]")
+        .y_desc(y_label)
+        .label_style(("sans-serif", TEXT_SIZE))
+        .axis_desc_style(("sans-serif", TEXT_SIZE))
+        .max_light_lines(2)
+        .light_line_style(RGBColor(238, 238, 238))
+        .draw()?;
+    for &b in panel.bounds.iter().filter(|&&b| axis.contains(b)) {
+        let b = axis.map(b);
+        chart.draw_series(LineSeries::new(
+            [(t_range.0, b), (t_range.1, b)],
+            BOUND.stroke_width(1),
+        ))?;
+    }
+    let (xs, ys) = chart.plotting_area().get_pixel_range();
+    for line in &panel.lines {
+        let points: Vec<(f64, f64)> = decimate(line.t, line.y, t_range, (xs.end - xs.start).max(1) as usize)
+            .into_iter()
+            .map(|(t, y)| (t, axis.map(y)))
+            .collect();
+        let style = line.color.stroke_width(1);
+        if line.dashed {
+            chart.draw_series(DashedLineSeries::new(points, 6, 4, style))?;
+        } else {
+            chart.draw_series(LineSeries::new(points, style))?;
+        }
+    }
+    // An arrow at the plot's right end for each bound above or below the axis.
+    for &b in &off_scale {
+        let x = xs.end - base_x - 8;
+        let (tip, foot) = if axis.map(b) > axis.hi {
+            (ys.start - base_y + 1, ys.start - base_y + 8)
+        } else {
+            (ys.end - base_y - 1, ys.end - base_y - 8)
+        };
+        area.draw(&Polygon::new(
+            vec![(x - 4, foot), (x + 4, foot), (x, tip)],
+            BOUND.filled(),
+        ))?;
+    }
+    let legend_rect = Rect {
+        left: base_x + legend_x,
+        top: base_y + legend_top,
+        right: base_x + legend_right,
+        bottom: base_y + legend_top + rows * LEGEND_ROW,
+    };
+    Ok(PlotArea {
+        plot: Rect {
+            left: xs.start,
+            top: ys.start,
+            right: xs.end,
+            bottom: ys.end,
+        },
+        legend: legend_rect,
+        t_range,
+    })
+}
+
+/// Draws panels stacked top to bottom.
+pub fn draw_panels<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panels: &[Panel],
+    t_range: (f64, f64),
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    root.fill(&WHITE)?;
+    for (area, panel) in root.split_evenly((panels.len().max(1), 1)).iter().zip(panels) {
+        draw_panel(area, panel, t_range, None)?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decimation_keeps_the_extremes_of_every_column_in_time_order() {
+        let t: Vec<f64> = (0..10_000).map(|k| k as f64 * 1e-3).collect();
+        let y: Vec<f64> = t
+            .iter()
+            .map(|&t| (40.0 * t).sin() + if (t - 4.2).abs() < 5e-4 { 5.0 } else { 0.0 })
+            .collect();
+        let points = decimate(&t, &y, (0.0, 10.0), 200);
+        assert!(
+            points.len() <= 4 * 200 + 2 && points.len() > 200,
+            "{} points",
+            points.len()
+        );
+        assert!(points.windows(2).all(|w| w[0].0 < w[1].0), "time order");
+        assert_eq!(points.first(), Some(&(0.0, y[0])));
+        assert_eq!(points.last(), Some(&(t[9999], y[9999])));
+        let peak = points.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+        assert_eq!(
+            peak,
+            y.iter().copied().fold(f64::MIN, f64::max),
+            "a one-sample spike survives"
+        );
+        let short = decimate(&t[..100], &y[..100], (0.0, 0.1), 200);
+        assert_eq!(short.len(), 100, "few points are kept as they are");
+    }
+
+    #[test]
+    fn a_line_is_read_at_its_nearest_sample_and_not_past_its_end() {
+        let t = [0.0, 0.1, 0.2, 0.3];
+        let y = [1.0, 2.0, f64::NAN, 4.0];
+        let line = Line {
+            label: "x".into(),
+            name: "x".into(),
+            color: BLACK,
+            dashed: false,
+            t: &t,
+            y: &y,
+        };
+        assert_eq!(line.value_at(0.04), Some(1.0));
+        assert_eq!(line.value_at(0.06), Some(2.0));
+        assert_eq!(line.value_at(0.21), None, "not finite");
+        assert_eq!(line.value_at(0.34), Some(4.0), "within half a sample of the end");
+        assert_eq!(line.value_at(0.36), None, "past the end");
+    }
+
+    #[test]
+    fn fitting_leaves_bounds_out_of_the_axis_and_showing_them_puts_them_in() {
+        let t = [0.0, 1.0];
+        let y = [-0.1, 0.1];
+        let mut panel = Panel {
+            title: "e".into(),
+            y_label: "e".into(),
+            lines: vec![Line {
+                label: "x".into(),
+                name: "x".into(),
+                color: BLACK,
+                dashed: false,
+                t: &t,
+                y: &y,
+            }],
+            bounds: vec![1.2, -1.2],
+            scale: Scale::Fit,
+        };
+        let fit = panel.y_axis();
+        assert!(fit.hi < 0.2 && fit.lo > -0.2, "{fit:?}");
+        panel.scale = Scale::Bounds;
+        let shown = panel.y_axis();
+        assert!(shown.hi > 1.2 && shown.lo < -1.2, "{shown:?}");
+    }
+}
