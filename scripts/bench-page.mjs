@@ -23,8 +23,25 @@ async function changes(page, path, value) {
   console.log(`    per scheme simulated, in its worker (last change): ${Object.entries(last.schemeMs).map(([k, v]) => `${k} ${v.toFixed(0)} ms`).join(', ')}`);
 }
 
+/** Opening the page to the three default schemes drawn: from navigation start to
+ *  the end of the first `els:complete`, median of 5 fresh pages. */
+async function opening(context, url) {
+  const times = [];
+  for (let i = 0; i < 5; i++) {
+    const page = await openPage(context, url);
+    times.push(await page.evaluate(() => {
+      const done = performance.getEntriesByName('els:complete')[0];
+      return done.startTime + done.duration;
+    }));
+    await page.close();
+  }
+  times.sort((a, b) => a - b);
+  console.log(`  opening the page to the three default schemes drawn: median ${times[2].toFixed(0)} ms of 5 (${times.map((t) => t.toFixed(0)).join(', ')})`);
+}
+
 const env = await start();
 try {
+  await opening(env.context, env.base);
   const page = await openPage(env.context, env.base);
   const cores = await page.evaluate(() => navigator.hardwareConcurrency);
   console.log(`\npage, default view (kappa-c; direct, indirect, SMC), ${cores} cores seen by the page, median of 20 changes:`);

@@ -1,6 +1,7 @@
 // `npm run bench`, WASM half: times the cases the native bench wrote to
 // .bench-cache/cases.json in the WASM build under node (median of several runs
-// after a warm-up) and prints them beside the native times.
+// after a warm-up) and prints them beside the native times; then the cost of
+// streaming, a run handing its rows to a callback as the page's worker takes them.
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
@@ -14,13 +15,13 @@ const MIN_RUNS = 5;
 const MAX_RUNS = 21;
 const BUDGET_MS = 2000;
 
-function medianMs(scenario, scheme) {
-  pkg.runScheme(scenario, scheme).free();
+function medianMs(scenario, scheme, ...watch) {
+  pkg.runScheme(scenario, scheme, ...watch).free();
   const times = [];
   const sum = () => times.reduce((a, b) => a + b, 0);
   while (times.length < MIN_RUNS || (times.length < MAX_RUNS && sum() < BUDGET_MS)) {
     const t0 = performance.now();
-    const run = pkg.runScheme(scenario, scheme);
+    const run = pkg.runScheme(scenario, scheme, ...watch);
     times.push(performance.now() - t0);
     run.free();
   }
@@ -39,3 +40,21 @@ for (const c of cases) {
   console.log(`${pad(c.preset, 14)} ${pad(c.scheme, 9)} ${pad(c.integrator, 13)} ${num(c.native_ms, 10)} ${num(ms, 10)} ${num(ms / c.native_ms, 6)}`);
 }
 for (const [preset, ms] of Object.entries(totals)) console.log(`total WASM, ${preset}, five schemes one after another: ${ms.toFixed(1)} ms`);
+
+// Streaming as the page's worker does it: progress reports, and the new rows every
+// 1/400 of the horizon, gathered into one array per column every 1/40.
+console.log('\nstreaming cost (WASM under node, median of 5-21 runs): progress + chunks against a plain run');
+for (const c of cases.filter((c) => c.preset === 'kappa-c')) {
+  const points = Math.round(c.scenario.sim.t_f / c.scenario.sim.out_dt) + 1;
+  let parts = [];
+  const chunk = (rows) => {
+    parts.push(rows);
+    if (parts.length >= 10) {
+      for (const name of Object.keys(rows)) Float64Array.from(parts.flatMap((p) => [...p[name]]));
+      parts = [];
+    }
+  };
+  const plain = medianMs(c.scenario, c.scheme);
+  const streamed = medianMs(c.scenario, c.scheme, () => {}, chunk, Math.max(1, Math.floor(points / 400)));
+  console.log(`${pad(c.preset, 14)} ${pad(c.scheme, 9)} plain ${num(plain, 8)} ms, streamed ${num(streamed, 8)} ms: ${num(((streamed - plain) / plain) * 100, 5, 1)} %`);
+}

@@ -16,6 +16,8 @@ const TEXT_SIZE: f64 = 16.0;
 const LEGEND_ROW: i32 = 18;
 const SWATCH: i32 = 22;
 const MARGIN: i32 = 8;
+/// Room for half of the last time label right of the plot.
+const RIGHT_MARGIN: i32 = 20;
 const Y_LABEL_AREA: i32 = 74;
 const X_LABEL_AREA: i32 = 38;
 
@@ -279,6 +281,23 @@ pub struct PlotArea {
     pub t_range: (f64, f64),
 }
 
+/// A tick label on an axis spanning `span`: the decimals the tick spacing needs
+/// (plotters puts about ten ticks on an axis) without trailing zeros, never "-0".
+fn tick(v: f64, span: f64) -> String {
+    let decimals = (2.0 - (span / 10.0).log10().ceil()).clamp(0.0, 12.0) as usize;
+    let text = format!("{v:.decimals$}");
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        &text
+    };
+    if text == "-0" {
+        "0".into()
+    } else {
+        text.into()
+    }
+}
+
 fn text_style(size: f64, color: RGBColor) -> TextStyle<'static> {
     ("sans-serif", size).into_font().color(&color)
 }
@@ -331,10 +350,10 @@ pub fn draw_panel<DB: DrawingBackend>(
         .collect();
     if !off_scale.is_empty() {
         let text = match off_scale[..] {
-            [a, b] if a == -b => format!("±{:.3}", a.abs()),
+            [a, b] if a == -b => format!("±{}", tick(a.abs(), 1e-2)),
             _ => off_scale
                 .iter()
-                .map(|b| format!("{b:+.3}"))
+                .map(|&b| format!("{}{}", if b > 0.0 { "+" } else { "" }, tick(b, 1e-2)))
                 .collect::<Vec<_>>()
                 .join(", "),
         };
@@ -396,6 +415,7 @@ pub fn draw_panel<DB: DrawingBackend>(
     let mut chart = ChartBuilder::on(&body)
         .margin(MARGIN as u32)
         .margin_top(0)
+        .margin_right(RIGHT_MARGIN as u32)
         .x_label_area_size(X_LABEL_AREA as u32)
         .y_label_area_size(Y_LABEL_AREA as u32)
         .build_cartesian_2d(t_range.0..t_range.1, axis.lo..axis.hi)?;
@@ -404,6 +424,8 @@ pub fn draw_panel<DB: DrawingBackend>(
         .x_desc("t [s]")
         .y_desc(y_label)
         .label_style(("sans-serif", TEXT_SIZE))
+        .x_label_formatter(&|t| tick(*t, t_range.1 - t_range.0))
+        .y_label_formatter(&|v| tick(*v, axis.hi - axis.lo))
         .axis_desc_style(("sans-serif", TEXT_SIZE))
         .max_light_lines(2)
         .light_line_style(RGBColor(238, 238, 238))
@@ -500,6 +522,15 @@ mod tests {
         );
         let short = decimate(&t[..100], &y[..100], (0.0, 0.1), 200);
         assert_eq!(short.len(), 100, "few points are kept as they are");
+    }
+
+    #[test]
+    fn tick_labels_have_the_decimals_the_spacing_needs_and_no_negative_zero() {
+        assert_eq!(tick(35.0, 40.0), "35");
+        assert_eq!(tick(0.15, 0.3), "0.15");
+        assert_eq!(tick(-1e-17, 0.3), "0");
+        assert_eq!(tick(-0.05, 0.3), "-0.05");
+        assert_eq!(tick(2.5e-5, 1e-4), "0.000025");
     }
 
     #[test]

@@ -187,7 +187,7 @@ describe('live page', () => {
     const error = page.locator('figure.plot[data-signal=error1]');
     assert.equal(await error.getAttribute('data-scale'), 'fit');
     const note = await chartSvg(page, 'error1');
-    assert.match(note, /bounds ±1\.220 off scale/);
+    assert.match(note, /bounds ±1\.22 off scale/);
     assert.equal(await page.locator('figure.plot[data-signal=tracking1]').getAttribute('data-scale'), 'bounds');
     await error.locator('button.scale').click();
     await page.waitForFunction(() => document.querySelector('figure.plot[data-signal=error1]').dataset.scale === 'bounds');
