@@ -86,7 +86,15 @@ impl Scheme {
     /// The scenario's top-level groups a run of this scheme reads: a change
     /// anywhere else leaves its run exactly as it was, so the page reuses it.
     pub fn inputs(self) -> Vec<&'static str> {
-        const SHARED: [&str; 6] = ["plant", "actuator", "disturbance", "task", "network", "sim"];
+        const SHARED: [&str; 7] = [
+            "plant",
+            "actuator",
+            "disturbance",
+            "task",
+            "network",
+            "sim",
+            "digital",
+        ];
         let own: &[&str] = match self {
             Scheme::Direct | Scheme::Damwooc => &["nussbaum", "direct"],
             Scheme::Indirect | Scheme::Iamwooc => &["nussbaum", "indirect"],

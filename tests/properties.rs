@@ -76,55 +76,68 @@ fn valid_scenario() -> impl Strategy<Value = Value> {
         prop::sample::select(vec![1e-3, 5e-4, 2e-4, 1e-4]),
         0usize..3,
         any::<bool>(),
+        (0usize..3, 1u64..4),
     )
-        .prop_map(|(u, integrator, steps, every, dt, model, deterministic)| {
-            let mut tree: Value = serde_json::from_str(&Scenario::default().to_json()).unwrap();
-            for (k, f) in arm_fields().iter().enumerate() {
-                if f.min.is_none() && f.max.is_none() {
-                    continue;
+        .prop_map(
+            |(u, integrator, steps, every, dt, model, deterministic, (digital, ratio))| {
+                let mut tree: Value = serde_json::from_str(&Scenario::default().to_json()).unwrap();
+                for (k, f) in arm_fields().iter().enumerate() {
+                    if f.min.is_none() && f.max.is_none() {
+                        continue;
+                    }
+                    let integer = f.kind == els_playground::scenario::FieldKind::Integer;
+                    let draw = |i: usize| inside(f.min, f.max, integer, u[2 * k + i]);
+                    let v = if integer {
+                        json!(draw(0) as u64)
+                    } else if f.per_joint {
+                        json!([draw(0), draw(1)])
+                    } else {
+                        json!(draw(0))
+                    };
+                    set(&mut tree, f.path, v);
                 }
-                let integer = f.kind == els_playground::scenario::FieldKind::Integer;
-                let draw = |i: usize| inside(f.min, f.max, integer, u[2 * k + i]);
-                let v = if integer {
-                    json!(draw(0) as u64)
-                } else if f.per_joint {
-                    json!([draw(0), draw(1)])
-                } else {
-                    json!(draw(0))
-                };
-                set(&mut tree, f.path, v);
-            }
-            // The rules that tie fields together.
-            for i in 0..2 {
-                let kd = tree["task"]["kappa_d"][i].as_f64().unwrap().min(2.0);
-                let kc = (kd + 0.05 + tree["task"]["kappa_c"][i].as_f64().unwrap() * 0.3).min(3.2);
-                tree["task"]["kappa_d"][i] = json!(kd);
-                tree["task"]["kappa_c"][i] = json!(kc);
-                // Keep the initial error inside the bound so constrained schemes run.
-                let qd0 = if i == 0 { 0.0 } else { 1.0 };
-                let kappa = kc - kd;
-                let frac = tree["task"]["q0"][i].as_f64().unwrap() / 3.2;
-                tree["task"]["q0"][i] = json!(qd0 + 0.9 * kappa * frac);
-            }
-            let lo = tree["network"]["center_min"].as_f64().unwrap();
-            let hi = tree["network"]["center_max"].as_f64().unwrap();
-            if hi <= lo {
-                tree["network"]["center_min"] = json!(hi.min(lo).min(99.0));
-                tree["network"]["center_max"] = json!(hi.min(lo).min(99.0) + 1.0);
-            }
-            tree["network"]["ell"] = json!(tree["network"]["ell"].as_u64().unwrap().min(24));
-            let integrator = ["rk4", "euler", "ros2", "auto"][integrator];
-            tree["sim"] = json!({
-                "integrator": integrator,
-                "dt": dt, "t_f": dt * steps as f64, "out_dt": dt * every.min(steps) as f64,
-                "rtol": tree["sim"]["rtol"], "atol": tree["sim"]["atol"],
-            });
-            tree["disturbance"]["h_w"] = json!(dt * (1 + steps % 5) as f64);
-            tree["disturbance"]["deterministic"] = json!(deterministic);
-            let model = ["saturation", "erf", "saturation"][model];
-            tree["actuator"]["model"] = json!(model);
-            tree
-        })
+                // The rules that tie fields together.
+                for i in 0..2 {
+                    let kd = tree["task"]["kappa_d"][i].as_f64().unwrap().min(2.0);
+                    let kc = (kd + 0.05 + tree["task"]["kappa_c"][i].as_f64().unwrap() * 0.3).min(3.2);
+                    tree["task"]["kappa_d"][i] = json!(kd);
+                    tree["task"]["kappa_c"][i] = json!(kc);
+                    // Keep the initial error inside the bound so constrained schemes run.
+                    let qd0 = if i == 0 { 0.0 } else { 1.0 };
+                    let kappa = kc - kd;
+                    let frac = tree["task"]["q0"][i].as_f64().unwrap() / 3.2;
+                    tree["task"]["q0"][i] = json!(qd0 + 0.9 * kappa * frac);
+                }
+                let lo = tree["network"]["center_min"].as_f64().unwrap();
+                let hi = tree["network"]["center_max"].as_f64().unwrap();
+                if hi <= lo {
+                    tree["network"]["center_min"] = json!(hi.min(lo).min(99.0));
+                    tree["network"]["center_max"] = json!(hi.min(lo).min(99.0) + 1.0);
+                }
+                tree["network"]["ell"] = json!(tree["network"]["ell"].as_u64().unwrap().min(24));
+                let integrator = ["rk4", "euler", "ros2", "auto"][integrator];
+                tree["sim"] = json!({
+                    "integrator": integrator,
+                    "dt": dt, "t_f": dt * steps as f64, "out_dt": dt * every.min(steps) as f64,
+                    "rtol": tree["sim"]["rtol"], "atol": tree["sim"]["atol"],
+                });
+                tree["disturbance"]["h_w"] = json!(dt * (1 + steps % 5) as f64);
+                tree["disturbance"]["deterministic"] = json!(deterministic);
+                let model = ["saturation", "erf", "saturation"][model];
+                tree["actuator"]["model"] = json!(model);
+                // Continuous time, or a sampling period a whole multiple of dt or dividing
+                // it (then h_w, a multiple of dt, is one of T_s too).
+                match digital {
+                    0 => tree["digital"] = json!({}),
+                    1 => tree["digital"]["ts"] = json!(dt * ratio.min(steps) as f64),
+                    _ => tree["digital"]["ts"] = json!(dt / ratio as f64),
+                }
+                if digital == 1 {
+                    tree["disturbance"]["h_w"] = json!(dt * ratio.min(steps) as f64 * (1 + steps % 3) as f64);
+                }
+                tree
+            },
+        )
 }
 
 fn finite_or_stopped(scenario: &Scenario, scheme: Scheme) -> Result<(), TestCaseError> {

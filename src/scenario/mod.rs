@@ -17,6 +17,7 @@ use crate::model::actuator::Actuator;
 use crate::model::disturbance::DisturbanceParams;
 use crate::model::vessel::Vessel;
 use crate::model::{two_link, vessel, PlantVisitor, TwoLinkArm};
+use crate::sim::digital::DigitalParams;
 
 /// Most integrator steps one run may take.
 pub const MAX_STEPS: f64 = 1e7;
@@ -371,6 +372,8 @@ pub struct Scenario {
     pub indirect: IndirectGains,
     pub smc: SmcGains,
     pub sim: SimParams,
+    /// The controller as a computer runs it; off (continuous time) by default.
+    pub digital: DigitalParams,
 }
 
 /// Why a scenario was refused.
@@ -434,6 +437,7 @@ impl Scenario {
                 SmcGains::FIELDS,
                 DisturbanceParams::FIELDS,
                 SimParams::FIELDS,
+                DigitalParams::FIELDS,
             ]
             .into_iter()
             .flatten(),

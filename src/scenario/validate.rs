@@ -5,6 +5,7 @@ use super::{PlantModel, Scenario, ScenarioError, MAX_OUTPUT_POINTS, MAX_STEPS, M
 use crate::catalog::{FieldKind, FieldSpec, Limit::Exclusive as Gt, Limit::Inclusive as Ge};
 use crate::model::{Plant, PlantVisitor};
 use crate::scenario::Integrator;
+use crate::sim::digital::RateMeasure;
 
 fn describe_range(spec: &FieldSpec, unit: &str) -> String {
     let lo = match spec.min {
@@ -181,6 +182,70 @@ impl Scenario {
                 format!(
                     "t_f / out_dt = {points:.0} output points is more than the limit of {MAX_OUTPUT_POINTS:.0}: raise out_dt to ≥ {} s",
                     s.t_f / MAX_OUTPUT_POINTS
+                ),
+            ));
+        }
+        self.validate_digital(noisy)
+    }
+
+    /// The rules of a sampled-data controller: its fields need a sampling period,
+    /// and the samples, the output grid and the noise grid's cell edges all land on
+    /// the plant's steps of min(dt, T_s).
+    fn validate_digital(&self, noisy: bool) -> Result<(), ScenarioError> {
+        let (d, s) = (&self.digital, &self.sim);
+        if d.ts == 0.0 {
+            let set = [
+                ("digital.delay", d.delay != 0, d.delay.to_string()),
+                ("digital.q_counts", d.q_counts != 0, d.q_counts.to_string()),
+                ("digital.dq", d.dq != RateMeasure::Exact, "difference".into()),
+                ("digital.tau_bits", d.tau_bits != 0, d.tau_bits.to_string()),
+            ];
+            return match set.into_iter().find(|(_, on, _)| *on) {
+                Some((field, _, value)) => Err(ScenarioError::Invalid {
+                    field: field.into(),
+                    value,
+                    allowed:
+                        "needs a sampling period digital.ts > 0 (0 runs the controller in continuous time)"
+                            .into(),
+                }),
+                None => Ok(()),
+            };
+        }
+        if d.ts > s.t_f {
+            return Err(ScenarioError::invalid(
+                "digital.ts",
+                d.ts,
+                format!("must be ≤ the horizon sim.t_f = {} s", s.t_f),
+            ));
+        }
+        if !is_multiple(d.ts, s.dt) && !is_multiple(s.dt, d.ts) {
+            return Err(ScenarioError::invalid(
+                "digital.ts",
+                d.ts,
+                format!(
+                    "must be a whole multiple of sim.dt = {} s or divide it, so that the plant's steps land on the samples",
+                    s.dt
+                ),
+            ));
+        }
+        let h = d.ts / d.plant_steps(s.dt) as f64;
+        let steps = s.t_f / h;
+        if steps > MAX_STEPS {
+            return Err(ScenarioError::invalid(
+                "digital.ts",
+                d.ts,
+                format!(
+                    "t_f / T_s = {steps:.0} plant steps is more than the limit of {MAX_STEPS:.0}: raise T_s to ≥ {} s or shorten t_f",
+                    s.t_f / MAX_STEPS
+                ),
+            ));
+        }
+        if noisy && !is_multiple(self.disturbance.h_w, h) {
+            return Err(ScenarioError::invalid(
+                "disturbance.h_w",
+                self.disturbance.h_w,
+                format!(
+                    "must be a whole multiple of the plant step min(dt, T_s) = {h} s of a digital run, so that its steps land on the noise grid's cell edges"
                 ),
             ));
         }

@@ -3,6 +3,7 @@
 //! generic over the plant and its number N of degrees of freedom; [`simulate`]
 //! picks the scenario's plant and runs the loop compiled for it.
 
+pub mod digital;
 pub mod integrator;
 pub mod metrics;
 pub mod rosenbrock;
@@ -435,6 +436,9 @@ fn run<const N: usize, P: Plant<N>>(
     scheme: Scheme,
     watch: &mut dyn Watch,
 ) -> Result<Run, ScenarioError> {
+    if !scenario.digital.is_off() {
+        return digital::run(plant, scenario, scheme, watch);
+    }
     let chunk = watch.chunk_points();
     let mut shown = 0;
     let controller = scheme.controller::<N>(scenario)?;
