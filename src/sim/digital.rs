@@ -215,7 +215,14 @@ pub(super) fn run<const N: usize, P: Plant<N>>(
     let h = d.ts / per_sample as f64;
     let steps = (sim.t_f / h).round() as u64;
     let every = ((sim.out_dt / h).round() as u64).max(1);
-    let grid = |n: u64| n as f64 * sim.t_f / steps as f64;
+    // n t_f / N as in continuous time, and t_f itself at the end.
+    let grid = |n: u64| {
+        if n == steps {
+            sim.t_f
+        } else {
+            n as f64 * sim.t_f / steps as f64
+        }
+    };
     let io = Converters::<N>::new(d, &scenario.actuator.tau_m);
 
     let mut x: PlantState<N> = (
