@@ -85,12 +85,13 @@ fn kinetic_energy_is_conserved_without_torque_friction_or_gravity() {
     let mut x = vec![0.3, -0.8, 2.0, -3.0];
     let energy = |x: &[f64]| arm.kinetic_energy(&JointVector::new(x[0], x[1]), &JointVector::new(x[2], x[3]));
     let e0 = energy(&x);
-    let (mut rk4, mut k1, dt) = (Rk4::new(4), vec![0.0; 4], 1e-3);
+    let (mut rk4, mut k1, mut next, dt) = (Rk4::new(4), vec![0.0; 4], vec![0.0; 4], 1e-3);
     let mut worst: f64 = 0.0;
     for n in 0..10_000 {
         let t = n as f64 * dt;
         sys.derivatives(t, &x, &mut k1).unwrap();
-        rk4.step(&mut sys, t, dt, &mut x, &k1).unwrap();
+        rk4.step(&mut sys, t, dt, &x, &k1, &mut next).unwrap();
+        std::mem::swap(&mut x, &mut next);
         worst = worst.max((energy(&x) - e0).abs() / e0);
     }
     // RK4 at dt = 1 ms over 10 s of fast free motion: drift stays below 1e-9.
@@ -131,7 +132,7 @@ fn oscillator_error<M: Method>(method: M, substeps: u32) -> (f64, usize) {
 #[test]
 fn fixed_step_methods_converge_at_their_order() {
     for (name, order, errors) in [
-        ("euler", 1, [100, 200].map(|m| oscillator_error(Euler::new(2), m))),
+        ("euler", 1, [100, 200].map(|m| oscillator_error(Euler, m))),
         ("rk4", 4, [100, 200].map(|m| oscillator_error(Rk4::new(2), m))),
     ] {
         // Every step point inside the segment is shown to the caller.

@@ -72,15 +72,17 @@ pub trait Stepper<S: System> {
 pub trait Method {
     /// Right-hand-side evaluations per step besides the given first stage.
     const EXTRA_EVALS: u64;
-    /// Advances `x` from `t` to `t + dt`, given k1 = f(t, x). On a breach in any
-    /// stage or at the end, `x` is left as it was.
+    /// Writes into `next` the state at `t + dt` reached from `x` at `t`, given
+    /// k1 = f(t, x), or says which stage could not be used. The caller checks the
+    /// domain of `next`.
     fn step<S: System>(
         &mut self,
         sys: &mut S,
         t: f64,
         dt: f64,
-        x: &mut [f64],
+        x: &[f64],
         k1: &[f64],
+        next: &mut [f64],
     ) -> Result<(), Breach>;
 }
 
@@ -98,7 +100,6 @@ pub struct Rk4 {
     k3: Vec<f64>,
     k4: Vec<f64>,
     stage: Vec<f64>,
-    next: Vec<f64>,
 }
 
 impl Rk4 {
@@ -109,8 +110,7 @@ impl Rk4 {
             k2: z.clone(),
             k3: z.clone(),
             k4: z.clone(),
-            stage: z.clone(),
-            next: z,
+            stage: z,
         }
     }
 }
@@ -123,8 +123,9 @@ impl Method for Rk4 {
         sys: &mut S,
         t: f64,
         dt: f64,
-        x: &mut [f64],
+        x: &[f64],
         k1: &[f64],
+        next: &mut [f64],
     ) -> Result<(), Breach> {
         let half = 0.5 * dt;
         axpy(&mut self.stage, x, half, k1);
@@ -134,11 +135,9 @@ impl Method for Rk4 {
         axpy(&mut self.stage, x, dt, &self.k3);
         sys.derivatives(t + dt, &self.stage, &mut self.k4)?;
         let sixth = dt / 6.0;
-        for (i, next) in self.next.iter_mut().enumerate() {
+        for (i, next) in next.iter_mut().enumerate() {
             *next = x[i] + sixth * (k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
         }
-        sys.admissible(t + dt, &self.next)?;
-        x.copy_from_slice(&self.next);
         Ok(())
     }
 }
@@ -147,52 +146,96 @@ impl Method for Rk4 {
 /// b_δ S/||S||) every explicit method is first order near the switching surface,
 /// and the numerical chattering there is set by the step alone; spending the
 /// evaluations on shorter steps than RK4's then buys more accuracy per evaluation.
-#[derive(Clone, Debug)]
-pub struct Euler {
-    next: Vec<f64>,
-}
-
-impl Euler {
-    /// Forward Euler for states of dimension `dim`.
-    pub fn new(dim: usize) -> Self {
-        Self { next: vec![0.0; dim] }
-    }
-}
+#[derive(Clone, Copy, Debug)]
+pub struct Euler;
 
 impl Method for Euler {
     const EXTRA_EVALS: u64 = 0;
 
     fn step<S: System>(
         &mut self,
-        sys: &mut S,
-        t: f64,
+        _sys: &mut S,
+        _t: f64,
         dt: f64,
-        x: &mut [f64],
+        x: &[f64],
         k1: &[f64],
+        next: &mut [f64],
     ) -> Result<(), Breach> {
-        axpy(&mut self.next, x, dt, k1);
-        sys.admissible(t + dt, &self.next)?;
-        x.copy_from_slice(&self.next);
+        axpy(next, x, dt, k1);
         Ok(())
     }
 }
 
 /// A one-step method taking a fixed number of equal steps per segment.
+///
+/// The end of a step inside the segment is the next step's first stage, and that
+/// evaluation checks the state's domain before anything else: the state is checked
+/// once, and the buffers of the current and the next point are swapped, not copied.
 #[derive(Clone, Debug)]
 pub struct FixedStep<M> {
     method: M,
     substeps: u32,
-    k1: Vec<f64>,
+    /// The last accepted state and f there.
+    x: Vec<f64>,
+    k: Vec<f64>,
+    /// The end of the step being taken and f there.
+    next: Vec<f64>,
+    k_next: Vec<f64>,
 }
 
 impl<M> FixedStep<M> {
     /// `method` on states of dimension `dim`, with `substeps` steps per segment.
     pub fn new(method: M, dim: usize, substeps: u32) -> Self {
+        let z = vec![0.0; dim];
         Self {
             method,
             substeps: substeps.max(1),
-            k1: vec![0.0; dim],
+            x: z.clone(),
+            k: z.clone(),
+            next: z.clone(),
+            k_next: z,
         }
+    }
+}
+
+impl<M: Method> FixedStep<M> {
+    /// The steps of [`Stepper::advance`] from `self.x`, leaving the last accepted
+    /// state in `self.x`.
+    fn steps<S: System>(
+        &mut self,
+        sys: &mut S,
+        t0: f64,
+        t1: f64,
+        visit: &mut dyn FnMut(&S::Sample),
+    ) -> Result<(), (f64, Breach)> {
+        let m = self.substeps;
+        let h = (t1 - t0) / f64::from(m);
+        let time = |i: u32| if i == m { t1 } else { t0 + f64::from(i) * h };
+        for i in 0..m {
+            let (t, t_next) = (time(i), time(i + 1));
+            // t + (t_next - t) is t_next exactly (Sterbenz), so a step ends on the
+            // time its successor starts from.
+            self.method
+                .step(sys, t, t_next - t, &self.x, &self.k, &mut self.next)
+                .map_err(|b| (t, b))?;
+            if i + 1 == m {
+                // The caller evaluates the segment's end.
+                sys.admissible(t_next, &self.next).map_err(|b| (t, b))?;
+                std::mem::swap(&mut self.x, &mut self.next);
+                break;
+            }
+            let evaluation = sys.derivatives(t_next, &self.next, &mut self.k_next);
+            if evaluation.is_err() {
+                // Outside the domain, the step was not taken; otherwise its end was
+                // reached and the evaluation there failed.
+                sys.admissible(t_next, &self.next).map_err(|b| (t, b))?;
+            }
+            std::mem::swap(&mut self.x, &mut self.next);
+            std::mem::swap(&mut self.k, &mut self.k_next);
+            sys.accept(t_next);
+            visit(&evaluation.map_err(|b| (t_next, b))?);
+        }
+        Ok(())
     }
 }
 
@@ -207,26 +250,12 @@ impl<S: System, M: Method> Stepper<S> for FixedStep<M> {
         k1: &[f64],
         visit: &mut dyn FnMut(&S::Sample),
     ) -> Result<Work, (f64, Breach)> {
-        let m = self.substeps;
-        let h = (t1 - t0) / f64::from(m);
-        let time = |i: u32| if i == m { t1 } else { t0 + f64::from(i) * h };
-        self.k1.copy_from_slice(k1);
-        for i in 0..m {
-            let (t, t_next) = (time(i), time(i + 1));
-            // t + (t_next - t) is t_next exactly (Sterbenz), so a step ends on the
-            // time its successor starts from.
-            self.method
-                .step(sys, t, t_next - t, x, &self.k1)
-                .map_err(|b| (t, b))?;
-            if i + 1 < m {
-                sys.accept(t_next);
-                let sample = sys
-                    .derivatives(t_next, x, &mut self.k1)
-                    .map_err(|b| (t_next, b))?;
-                visit(&sample);
-            }
-        }
-        let m = u64::from(m);
+        self.x.copy_from_slice(x);
+        self.k.copy_from_slice(k1);
+        let result = self.steps(sys, t0, t1, visit);
+        x.copy_from_slice(&self.x);
+        result?;
+        let m = u64::from(self.substeps);
         Ok(Work {
             steps: m,
             rejected: 0,

@@ -422,7 +422,7 @@ fn stepper<const N: usize, P: Plant<N>>(
     };
     match integrator {
         Integrator::Rk4 => Box::new(FixedStep::new(Rk4::new(dim), dim, substeps)),
-        Integrator::Euler => Box::new(FixedStep::new(Euler::new(dim), dim, substeps)),
+        Integrator::Euler => Box::new(FixedStep::new(Euler, dim, substeps)),
         // `for_law` has resolved `Auto`.
         Integrator::Ros2 | Integrator::Auto => ros2(dim),
     }
