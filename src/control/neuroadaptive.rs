@@ -268,7 +268,7 @@ impl<const N: usize> Controller<N> for Neuroadaptive<N> {
         let (chi, e2_term) = self.shaping.shape(&ctx.e1, &ctx.e2);
         network_input(&mut self.z, &ctx.q, &ctx.dq);
         // ς(Z) of (26) / ς̄(Z) of (39).
-        let varsigma = libm::sqrt(self.networks as f64) * self.rbf.norm(&self.z) + e2_term + 1.0;
+        let varsigma = (self.networks as f64).sqrt() * self.rbf.norm(&self.z) + e2_term + 1.0;
         let varsigma2 = varsigma * varsigma;
         let eta = self.gains.k + theta * varsigma2; // (32) / (43)
         let n_zeta = self.nussbaum.value(zeta);

@@ -120,7 +120,7 @@ impl Rbf {
     pub fn norm(&self, x: &[f64]) -> f64 {
         let mut sum = 0.0;
         self.visit(x, |_, b| sum += b * b);
-        libm::sqrt(sum)
+        sum.sqrt()
     }
 
     /// β_j(x) straight from eq. (13), one exponential per node: the reference the

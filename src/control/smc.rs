@@ -117,7 +117,7 @@ impl<const N: usize> Controller<N> for Smc<N> {
         Command {
             tau_c: -g.a * sig(&s, g.h) - compensation - robust, // (52)
             chi: s,
-            estimate: libm::sqrt(weight_norm2),
+            estimate: weight_norm2.sqrt(),
             nussbaum: None,
         }
     }

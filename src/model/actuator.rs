@@ -48,7 +48,7 @@ impl Actuator {
             let (c, m) = (tau_c[i], self.tau_m[i]);
             match self.model {
                 ActuatorModel::Saturation => c.clamp(-m, m),
-                ActuatorModel::Erf => m * libm::erf(libm::sqrt(core::f64::consts::PI) * c / (2.0 * m)),
+                ActuatorModel::Erf => m * libm::erf(core::f64::consts::PI.sqrt() * c / (2.0 * m)),
             }
         })
     }

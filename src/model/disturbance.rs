@@ -51,9 +51,10 @@ fn standard_normals(seed: u64, k: u64, pairs: usize, mut each: impl FnMut(f64, f
     for _ in 0..pairs {
         let u1 = 1.0 - unit(rng.next_u64()); // in (0, 1], so the logarithm is finite
         let u2 = unit(rng.next_u64());
-        let r = libm::sqrt(-2.0 * libm::log(u1));
+        let r = (-2.0 * libm::log(u1)).sqrt();
         let angle = 2.0 * core::f64::consts::PI * u2;
-        each(r * libm::cos(angle), r * libm::sin(angle));
+        let (sin, cos) = libm::sincos(angle);
+        each(r * cos, r * sin);
     }
 }
 
@@ -116,7 +117,7 @@ impl<const N: usize> Disturbance<N> {
                 i += 1;
             }
         });
-        let scale = 1.0 / libm::sqrt(self.params.h_w);
+        let scale = 1.0 / self.params.h_w.sqrt();
         Vector::<N>::from_fn(|i, _| self.params.v[i] * z[i] * scale)
     }
 
@@ -131,7 +132,7 @@ impl<const N: usize> Disturbance<N> {
 
     fn cell_index(&self, t: f64) -> u64 {
         // Times are never negative; `as` saturates, and NaN maps to cell 0.
-        libm::floor(t / self.params.h_w) as u64
+        (t / self.params.h_w).floor() as u64
     }
 
     /// The filtered noise τ_w(t) in N·m.

@@ -40,7 +40,7 @@ pub const OMEGA: f64 = 0.05 * core::f64::consts::PI;
 /// The desired trajectory of model spec §2 and its analytic derivatives at `t`.
 pub fn reference(t: f64) -> Reference<DOF> {
     let w = OMEGA;
-    let (s, c) = (libm::sin(w * t), libm::cos(w * t));
+    let (s, c) = libm::sincos(w * t);
     Reference {
         q: JointVector::new(s, c),
         dq: JointVector::new(w * c, -w * s),
@@ -109,10 +109,11 @@ struct Angles {
 
 impl Angles {
     fn of(q: &JointVector) -> Self {
+        let (s2, c2) = libm::sincos(q[1]);
         Self {
             c1: libm::cos(q[0]),
-            c2: libm::cos(q[1]),
-            s2: libm::sin(q[1]),
+            c2,
+            s2,
             c12: libm::cos(q[0] + q[1]),
         }
     }

@@ -181,7 +181,7 @@ const PATH: &str = "Figure-of-eight path";
 
 /// The rotation R(ψ) from the body frame to the earth-fixed frame.
 pub fn rotation(psi: f64) -> Matrix3 {
-    let (s, c) = (libm::sin(psi), libm::cos(psi));
+    let (s, c) = libm::sincos(psi);
     Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
 }
 
@@ -447,8 +447,8 @@ impl Plant<DOF> for Vessel {
     fn reference(&self, t: f64) -> Reference<DOF> {
         let (a, w) = (self.path_a, self.omega());
         let s = w * t;
-        let (s1, c1) = (libm::sin(s), libm::cos(s));
-        let (s2, c2) = (libm::sin(2.0 * s), libm::cos(2.0 * s));
+        let (s1, c1) = libm::sincos(s);
+        let (s2, c2) = libm::sincos(2.0 * s);
         // ψ̇_d = ω f/g and ψ̈_d = ω² (f' g - f g')/g² with f = 2 c1 s2 - c2 s1,
         // g = c1² + c2², f' = 3 c1 c2, g' = -2 c1 s1 - 4 c2 s2 (derivatives in s).
         let f = 2.0 * c1 * s2 - c2 * s1;
