@@ -108,6 +108,11 @@ impl<const N: usize> Accumulator<N> {
         self.prev = Some(*s);
     }
 
+    /// The last step point added.
+    pub fn last(&self) -> Option<&Sample<N>> {
+        self.prev.as_ref()
+    }
+
     /// Time of the last step point added.
     pub fn t_end(&self) -> f64 {
         self.prev.map_or(0.0, |p| p.t)

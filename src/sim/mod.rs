@@ -456,7 +456,8 @@ fn run<const N: usize, P: Plant<N>>(
     let mut acc = metrics::Accumulator::<N>::new(&scenario.task.kappa_c, &scenario.actuator.tau_m);
     let mut status = Status::Ok;
     let mut work = Work::default();
-    let mut last: Option<(Sample<N>, bool)> = None; // last step point, and whether it is in the trace
+    // Whether the last step point (the accumulator's last) is in the trace.
+    let mut recorded = false;
     let report_every = (steps / PROGRESS_REPORTS).max(1);
     // n t_f / N rather than n dt: the grid times are then the correctly rounded
     // decimals (144.98, not 144.98000000000002) and the last one is t_f exactly.
@@ -484,13 +485,13 @@ fn run<const N: usize, P: Plant<N>>(
                 shown = trace.len();
             }
         }
-        last = Some((sample, record));
+        recorded = record;
         if n == steps {
             break;
         }
         let mut visit = |s: &Sample<N>| {
             acc.add(s);
-            last = Some((*s, false));
+            recorded = false;
         };
         match stepper.advance(&mut sys, t, grid(n + 1), &mut x, &k1, &mut visit) {
             Ok(w) => work += w,
@@ -503,21 +504,21 @@ fn run<const N: usize, P: Plant<N>>(
     // A stop in the first stage of a step leaves the state it started from
     // unrecorded: the trace still ends on it, with the values that stopped the run.
     if let Some(t_stop) = status.stop_time() {
-        if last.is_none_or(|(s, _)| s.t < t_stop) {
+        if acc.last().is_none_or(|s| s.t < t_stop) {
             if let Some(sample) = sys.observe(t_stop, &x) {
-                if let Some((previous, false)) = last {
-                    trace.push(&previous);
+                if let (Some(previous), false) = (acc.last(), recorded) {
+                    trace.push(previous);
                 }
                 if sample.is_finite() {
                     acc.add(&sample);
                 }
                 trace.push(&sample);
-                last = Some((sample, true));
+                recorded = true;
             }
         }
     }
-    if let Some((sample, false)) = last {
-        trace.push(&sample);
+    if let (Some(sample), false) = (acc.last(), recorded) {
+        trace.push(sample);
     }
     watch.chunk(&trace, shown);
     Ok(Run {
@@ -550,3 +551,4 @@ fn stop(t: f64, breach: Breach) -> Status {
         Breach::StepBudget => Status::StepBudget { t },
     }
 }
+
