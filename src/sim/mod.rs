@@ -198,10 +198,20 @@ impl<const N: usize, P: Plant<N>> System for ClosedLoop<N, P> {
     }
 }
 
-/// Whether every entry is finite: a branch-free scan, since it runs on every state
-/// and derivative (the sliding-mode law's carries 44 entries).
+/// Whether every entry is finite, scanned without branches since it runs on every
+/// state and derivative (the sliding-mode law's carry 44 entries): x·0 is ±0 for a
+/// finite x and NaN otherwise, so a sum of them is NaN exactly when an entry is not
+/// finite. Four partial sums keep the additions independent.
 fn all_finite(v: &[f64]) -> bool {
-    v.iter().fold(true, |ok, x| ok & x.is_finite())
+    let mut sums = [0.0; 4];
+    let mut chunks = v.chunks_exact(4);
+    for chunk in &mut chunks {
+        for (sum, x) in sums.iter_mut().zip(chunk) {
+            *sum += x * 0.0;
+        }
+    }
+    let rest: f64 = chunks.remainder().iter().map(|x| x * 0.0).sum();
+    sums.iter().sum::<f64>() + rest == 0.0
 }
 
 /// How a run ended.
@@ -552,3 +562,22 @@ fn stop(t: f64, breach: Breach) -> Status {
     }
 }
 
+#[cfg(test)]
+mod tests {
+    use super::all_finite;
+
+    #[test]
+    fn all_finite_finds_any_non_finite_entry() {
+        for len in 0..10 {
+            let v: Vec<f64> = (0..len).map(|i| [-0.0, 1e308, -3.5, 5e-324][i % 4]).collect();
+            assert!(all_finite(&v), "{v:?}");
+            for i in 0..len {
+                for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+                    let mut w = v.clone();
+                    w[i] = bad;
+                    assert!(!all_finite(&w), "{w:?}");
+                }
+            }
+        }
+    }
+}
