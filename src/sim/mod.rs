@@ -199,10 +199,20 @@ impl<const N: usize, P: Plant<N>> System for ClosedLoop<N, P> {
     }
 }
 
-/// Whether every entry is finite: a branch-free scan, since it runs on every state
-/// and derivative (the sliding-mode law's carries 44 entries).
+/// Whether every entry is finite, scanned without branches since it runs on every
+/// state and derivative (the sliding-mode law's carry 44 entries): x·0 is ±0 for a
+/// finite x and NaN otherwise, so a sum of them is NaN exactly when an entry is not
+/// finite. Four partial sums keep the additions independent.
 fn all_finite(v: &[f64]) -> bool {
-    v.iter().fold(true, |ok, x| ok & x.is_finite())
+    let mut sums = [0.0; 4];
+    let mut chunks = v.chunks_exact(4);
+    for chunk in &mut chunks {
+        for (sum, x) in sums.iter_mut().zip(chunk) {
+            *sum += x * 0.0;
+        }
+    }
+    let rest: f64 = chunks.remainder().iter().map(|x| x * 0.0).sum();
+    sums.iter().sum::<f64>() + rest == 0.0
 }
 
 /// How a run ended.
@@ -423,7 +433,7 @@ fn stepper<const N: usize, P: Plant<N>>(
     };
     match integrator {
         Integrator::Rk4 => Box::new(FixedStep::new(Rk4::new(dim), dim, substeps)),
-        Integrator::Euler => Box::new(FixedStep::new(Euler::new(dim), dim, substeps)),
+        Integrator::Euler => Box::new(FixedStep::new(Euler, dim, substeps)),
         // `for_law` has resolved `Auto`.
         Integrator::Ros2 | Integrator::Auto => ros2(dim),
     }
@@ -460,7 +470,8 @@ fn run<const N: usize, P: Plant<N>>(
     let mut acc = metrics::Accumulator::<N>::new(&scenario.task.kappa_c, &scenario.actuator.tau_m);
     let mut status = Status::Ok;
     let mut work = Work::default();
-    let mut last: Option<(Sample<N>, bool)> = None; // last step point, and whether it is in the trace
+    // Whether the last step point (the accumulator's last) is in the trace.
+    let mut recorded = false;
     let report_every = (steps / PROGRESS_REPORTS).max(1);
     // n t_f / N rather than n dt: the grid times are then the correctly rounded
     // decimals (144.98, not 144.98000000000002) and the last one is t_f exactly.
@@ -488,13 +499,13 @@ fn run<const N: usize, P: Plant<N>>(
                 shown = trace.len();
             }
         }
-        last = Some((sample, record));
+        recorded = record;
         if n == steps {
             break;
         }
         let mut visit = |s: &Sample<N>| {
             acc.add(s);
-            last = Some((*s, false));
+            recorded = false;
         };
         match stepper.advance(&mut sys, t, grid(n + 1), &mut x, &k1, &mut visit) {
             Ok(w) => work += w,
@@ -507,21 +518,21 @@ fn run<const N: usize, P: Plant<N>>(
     // A stop in the first stage of a step leaves the state it started from
     // unrecorded: the trace still ends on it, with the values that stopped the run.
     if let Some(t_stop) = status.stop_time() {
-        if last.is_none_or(|(s, _)| s.t < t_stop) {
+        if acc.last().is_none_or(|s| s.t < t_stop) {
             if let Some(sample) = sys.observe(t_stop, &x) {
-                if let Some((previous, false)) = last {
-                    trace.push(&previous);
+                if let (Some(previous), false) = (acc.last(), recorded) {
+                    trace.push(previous);
                 }
                 if sample.is_finite() {
                     acc.add(&sample);
                 }
                 trace.push(&sample);
-                last = Some((sample, true));
+                recorded = true;
             }
         }
     }
-    if let Some((sample, false)) = last {
-        trace.push(&sample);
+    if let (Some(sample), false) = (acc.last(), recorded) {
+        trace.push(sample);
     }
     watch.chunk(&trace, shown);
     Ok(Run {
@@ -552,5 +563,25 @@ fn stop(t: f64, breach: Breach) -> Status {
         Breach::Barrier { joint } => Status::Barrier { t, joint: joint + 1 },
         Breach::NonFinite => Status::Diverged { t },
         Breach::StepBudget => Status::StepBudget { t },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::all_finite;
+
+    #[test]
+    fn all_finite_finds_any_non_finite_entry() {
+        for len in 0..10 {
+            let v: Vec<f64> = (0..len).map(|i| [-0.0, 1e308, -3.5, 5e-324][i % 4]).collect();
+            assert!(all_finite(&v), "{v:?}");
+            for i in 0..len {
+                for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+                    let mut w = v.clone();
+                    w[i] = bad;
+                    assert!(!all_finite(&w), "{w:?}");
+                }
+            }
+        }
     }
 }
