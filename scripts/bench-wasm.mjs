@@ -42,19 +42,27 @@ for (const c of cases) {
 for (const [preset, ms] of Object.entries(totals)) console.log(`total WASM, ${preset}, five schemes one after another: ${ms.toFixed(1)} ms`);
 
 // Streaming as the page's worker does it: progress reports, and the new rows every
-// 1/400 of the horizon, gathered into one array per column every 1/40.
+// 1/80 of the horizon, joined into one typed array per column every 1/40.
 console.log('\nstreaming cost (WASM under node, median of 5-21 runs): progress + chunks against a plain run');
 for (const c of cases.filter((c) => c.preset === 'kappa-c')) {
   const points = Math.round(c.scenario.sim.t_f / c.scenario.sim.out_dt) + 1;
-  let parts = [];
-  const chunk = (rows) => {
-    parts.push(rows);
-    if (parts.length >= 10) {
-      for (const name of Object.keys(rows)) Float64Array.from(parts.flatMap((p) => [...p[name]]));
-      parts = [];
+  const flushRows = Math.max(1, Math.ceil(points / 40));
+  let pending = null;
+  const flush = () => {
+    for (const parts of Object.values(pending.columns)) {
+      const all = new Float64Array(parts.reduce((n, a) => n + a.length, 0));
+      let k = 0;
+      for (const a of parts) { all.set(a, k); k += a.length; }
     }
+    pending = null;
+  };
+  const chunk = (rows) => {
+    if (!pending) pending = { rows: 0, columns: Object.fromEntries(Object.keys(rows).map((k) => [k, []])) };
+    for (const [name, values] of Object.entries(rows)) pending.columns[name].push(values);
+    pending.rows += rows.t.length;
+    if (pending.rows >= flushRows) flush();
   };
   const plain = medianMs(c.scenario, c.scheme);
-  const streamed = medianMs(c.scenario, c.scheme, () => {}, chunk, Math.max(1, Math.floor(points / 400)));
+  const streamed = medianMs(c.scenario, c.scheme, () => {}, chunk, Math.max(1, Math.floor(points / 80)));
   console.log(`${pad(c.preset, 14)} ${pad(c.scheme, 9)} plain ${num(plain, 8)} ms, streamed ${num(streamed, 8)} ms: ${num(((streamed - plain) / plain) * 100, 5, 1)} %`);
 }

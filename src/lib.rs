@@ -16,6 +16,7 @@ pub mod control;
 pub mod ensemble;
 pub mod model;
 pub mod plot;
+pub mod rates;
 pub mod report;
 pub mod scenario;
 pub mod scheme;

@@ -308,3 +308,81 @@ fn ensemble_writes_one_line_per_run_and_a_summary() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--seeds 0: must be between 1 and 100000"));
 }
+
+#[test]
+fn rates_writes_one_line_per_rate_a_summary_and_a_chart() {
+    let dir = temp_dir("rates");
+    let out = els(&[
+        "rates",
+        "--config",
+        "scenarios/kappa-c.json",
+        "--tf",
+        "1",
+        "--from",
+        "500",
+        "--to",
+        "20000",
+        "--scheme",
+        "direct",
+        "--scheme",
+        "smc",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let csv = std::fs::read_to_string(dir.join("rates.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert!(lines[0].starts_with("scheme,rate_hz,ts,status,t_end,iae1,iae2,iae_rel1"));
+    // Continuous time, then 500, 1000, 2000, 5000, 10000 and 20000 Hz, per scheme.
+    assert_eq!(lines.len(), 1 + 2 * 7, "{csv}");
+    assert!(lines[1].starts_with("direct,0,0,ok,1,"), "{}", lines[1]);
+    assert!(lines[2].starts_with("direct,500,0.002,"), "{}", lines[2]);
+    assert!(lines[8].starts_with("smc,0,0,ok,"), "{}", lines[8]);
+    // The 20-kHz line is the single digital run of that scenario, to the bit.
+    let mut tree: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string("scenarios/kappa-c.json").unwrap()).unwrap();
+    tree["digital"] = serde_json::json!({ "ts": 1.0 / 20000.0 });
+    tree["sim"]["t_f"] = 1.0.into();
+    let config = dir.join("digital.json");
+    std::fs::write(&config, tree.to_string()).unwrap();
+    let single = temp_dir("rates-single");
+    let one = els(&[
+        "run",
+        "--config",
+        config.to_str().unwrap(),
+        "--scheme",
+        "smc",
+        "--out",
+        single.to_str().unwrap(),
+    ]);
+    assert!(one.status.success(), "{}", String::from_utf8_lossy(&one.stderr));
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(single.join("metrics.json")).unwrap()).unwrap();
+    let line: Vec<&str> = lines[14].split(',').collect();
+    assert_eq!(line[1], "20000");
+    assert_eq!(
+        line[5].parse::<f64>().unwrap(),
+        metrics["smc"]["iae"][0].as_f64().unwrap()
+    );
+    let summary = std::fs::read_to_string(dir.join("summary.txt")).unwrap();
+    assert!(
+        summary.contains("smc: runs the horizon down to 500 Hz"),
+        "{summary}"
+    );
+    assert!(std::fs::read_to_string(dir.join("rates.svg"))
+        .unwrap()
+        .starts_with("<svg"));
+    let bad = els(&[
+        "rates",
+        "--config",
+        "scenarios/kappa-c.json",
+        "--from",
+        "3",
+        "--to",
+        "4",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("no rate of the 1-2-5 series"));
+}

@@ -8,6 +8,7 @@ use std::time::Instant;
 
 use clap::{Args, Parser, Subcommand};
 use els_playground::ensemble::RunLine;
+use els_playground::rates::RateLine;
 use els_playground::{plot, report, simulate, Run, Scenario, Scheme};
 
 #[derive(Parser)]
@@ -77,6 +78,24 @@ enum Command {
         /// First seed; the ensemble takes seeds first..first+N [default: 1].
         #[arg(long, value_name = "N", default_value_t = 1)]
         first_seed: u64,
+        /// Output folder.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
+    /// Run schemes as sampled-data controllers over a range of sampling rates beside
+    /// continuous time; write rates.csv, summary.txt and rates.svg.
+    Rates {
+        #[command(flatten)]
+        setup: Setup,
+        /// Scheme to run (repeatable) [default: all].
+        #[arg(long = "scheme", value_name = "NAME")]
+        schemes: Vec<String>,
+        /// Slowest sampling rate in Hz (the study takes the 1-2-5 series).
+        #[arg(long, value_name = "HZ", default_value_t = 100.0)]
+        from: f64,
+        /// Fastest sampling rate in Hz.
+        #[arg(long, value_name = "HZ", default_value_t = 100_000.0)]
+        to: f64,
         /// Output folder.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
@@ -183,6 +202,33 @@ fn ensemble(scenario: &Scenario, schemes: &[Scheme], first: u64, n: u64) -> Resu
         .map(|&(scheme, member)| {
             let run = simulate(member, scheme).map_err(|e| e.to_string())?;
             Ok(RunLine::of(&run, member.disturbance.seed))
+        })
+        .collect()
+}
+
+/// Every scheme in continuous time (rate 0) and at each of `rates`, on every core;
+/// lines come back scheme by scheme, continuous time first, then the rates in order.
+fn rate_study(scenario: &Scenario, schemes: &[Scheme], rates: &[f64]) -> Result<Vec<RateLine>, String> {
+    use rayon::prelude::*;
+    let jobs: Vec<(Scheme, f64)> = schemes
+        .iter()
+        .flat_map(|&k| {
+            std::iter::once(0.0)
+                .chain(rates.iter().copied())
+                .map(move |r| (k, r))
+        })
+        .collect();
+    jobs.par_iter()
+        .map(|&(scheme, rate)| {
+            let member = if rate > 0.0 {
+                els_playground::rates::member(scenario, rate)
+            } else {
+                let mut s = scenario.clone();
+                s.digital = Default::default();
+                s
+            };
+            let run = simulate(&member, scheme).map_err(|e| e.to_string())?;
+            Ok(RateLine::of(&run, rate))
         })
         .collect()
 }
@@ -457,6 +503,45 @@ fn execute(command: Command) -> Result<(), String> {
             println!(
                 "simulated {} runs in {:.1} s wall time on {} threads; wrote {}",
                 lines.len(),
+                start.elapsed().as_secs_f64(),
+                rayon::current_num_threads(),
+                out.display()
+            );
+        }
+        Command::Rates {
+            setup,
+            schemes,
+            from,
+            to,
+            out,
+        } => {
+            if !(from.is_finite() && to.is_finite() && 0.0 < from && from <= to) {
+                return Err(format!("--from {from} --to {to}: need 0 < from ≤ to, in Hz"));
+            }
+            let scenario = setup.scenario()?;
+            let schemes = parse_schemes(&schemes)?;
+            let rates = els_playground::rates::rates(&scenario, from, to);
+            if rates.is_empty() {
+                return Err(format!(
+                    "--from {from} --to {to}: no rate of the 1-2-5 series in that range gives a sampling period that is a whole multiple of sim.dt = {} s or divides it",
+                    scenario.sim.dt
+                ));
+            }
+            std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+            let start = Instant::now();
+            let lines = rate_study(&scenario, &schemes, &rates)?;
+            write(&out.join("rates.csv"), &els_playground::rates::rates_csv(&lines))?;
+            let summary = els_playground::rates::summary(&lines);
+            write(&out.join("summary.txt"), &summary)?;
+            let effort = scenario.plant.dof_names()[0].effort;
+            write(&out.join("rates.svg"), &plot::rates_svg(&lines, effort)?)?;
+            print!("{summary}");
+            println!(
+                "simulated {} runs ({} rates, {} to {} Hz) in {:.1} s wall time on {} threads; wrote {}",
+                lines.len(),
+                rates.len(),
+                rates[0],
+                rates[rates.len() - 1],
                 start.elapsed().as_secs_f64(),
                 rayon::current_num_threads(),
                 out.display()

@@ -1,10 +1,12 @@
 //! The paper's figures as charts over any plotters `DrawingBackend`: the signals a
 //! panel shows and one function per figure, so the CLI draws SVG files and the page
-//! draws the same charts (`panel` draws one).
+//! draws the same charts (`panel` draws one; `rates` the rate-study chart).
 
 mod panel;
+mod rates;
 
 pub use panel::{decimate, draw_panel, draw_panels, Line, Mark, Panel, PlotArea, Rect, Scale, YAxis};
+pub use rates::{draw_rates, rates_svg};
 
 use plotters::coord::Shift;
 use plotters::prelude::*;

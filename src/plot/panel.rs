@@ -316,7 +316,8 @@ fn layout_legend<DB: DrawingBackend>(
     for label in items {
         let text = area
             .estimate_text_size(label, &style)
-            .map_or(0, |(w, _)| w as i32);
+            // With room to spare: the native build only estimates text widths.
+            .map_or(0, |(w, _)| (f64::from(w) * 1.15) as i32);
         let item = SWATCH + 5 + text;
         if x > x0 && x + item > x0 + width {
             x = x0;
@@ -329,50 +330,23 @@ fn layout_legend<DB: DrawingBackend>(
     (places, if items.is_empty() { 0 } else { row + 1 }, right)
 }
 
-/// Draws `panel` into `area` over the time window `t_range`, on the given y axis
-/// or the panel's own: the title, the legend strip below it, then the plot.
-pub fn draw_panel<DB: DrawingBackend>(
+/// Draws `title` centred at the top of `area` and the `legend` in rows below it:
+/// the height they take and where the legend lies, in backend pixels.
+pub fn draw_head<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    panel: &Panel,
-    t_range: (f64, f64),
-    y_axis: Option<YAxis>,
-) -> Result<PlotArea, DrawingAreaErrorKind<DB::ErrorType>> {
-    let axis = y_axis.unwrap_or_else(|| panel.y_axis());
+    title: &str,
+    legend: &[LegendEntry],
+) -> Result<(i32, Rect), DrawingAreaErrorKind<DB::ErrorType>> {
     let (width, _) = area.dim_in_pixel();
     let (base_x, base_y) = area.get_base_pixel();
-
-    let mut legend = panel.legend();
-    let off_scale: Vec<f64> = panel
-        .bounds
-        .iter()
-        .copied()
-        .filter(|&b| !axis.contains(b))
-        .collect();
-    if !off_scale.is_empty() {
-        let text = match off_scale[..] {
-            [a, b] if a == -b => format!("±{}", tick(a.abs(), 1e-2)),
-            _ => off_scale
-                .iter()
-                .map(|&b| format!("{}{}", if b > 0.0 { "+" } else { "" }, tick(b, 1e-2)))
-                .collect::<Vec<_>>()
-                .join(", "),
-        };
-        legend.push(LegendEntry {
-            label: format!("bounds {text} off scale"),
-            color: BOUND,
-            mark: Mark::Arrows,
-        });
-    }
     let labels: Vec<String> = legend.iter().map(|e| e.label.clone()).collect();
     let legend_x = MARGIN + Y_LABEL_AREA;
     let (places, rows, legend_right) =
         layout_legend(area, &labels, legend_x, width as i32 - legend_x - MARGIN);
     let title_height = 24;
     let legend_top = MARGIN + title_height;
-    let head = legend_top + rows * LEGEND_ROW + 4;
-
     area.draw_text(
-        &panel.title,
+        title,
         &text_style(TITLE_SIZE, BLACK).pos(Pos::new(HPos::Center, VPos::Top)),
         (width as i32 / 2, MARGIN),
     )?;
@@ -405,7 +379,49 @@ pub fn draw_panel<DB: DrawingBackend>(
             (x + SWATCH + 5, y),
         )?;
     }
+    let rect = Rect {
+        left: base_x + legend_x,
+        top: base_y + legend_top,
+        right: base_x + legend_right,
+        bottom: base_y + legend_top + rows * LEGEND_ROW,
+    };
+    Ok((legend_top + rows * LEGEND_ROW + 4, rect))
+}
 
+/// Draws `panel` into `area` over the time window `t_range`, on the given y axis
+/// or the panel's own: the title, the legend strip below it, then the plot.
+pub fn draw_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    panel: &Panel,
+    t_range: (f64, f64),
+    y_axis: Option<YAxis>,
+) -> Result<PlotArea, DrawingAreaErrorKind<DB::ErrorType>> {
+    let axis = y_axis.unwrap_or_else(|| panel.y_axis());
+    let (base_x, base_y) = area.get_base_pixel();
+
+    let mut legend = panel.legend();
+    let off_scale: Vec<f64> = panel
+        .bounds
+        .iter()
+        .copied()
+        .filter(|&b| !axis.contains(b))
+        .collect();
+    if !off_scale.is_empty() {
+        let text = match off_scale[..] {
+            [a, b] if a == -b => format!("±{}", tick(a.abs(), 1e-2)),
+            _ => off_scale
+                .iter()
+                .map(|&b| format!("{}{}", if b > 0.0 { "+" } else { "" }, tick(b, 1e-2)))
+                .collect::<Vec<_>>()
+                .join(", "),
+        };
+        legend.push(LegendEntry {
+            label: format!("bounds {text} off scale"),
+            color: BOUND,
+            mark: Mark::Arrows,
+        });
+    }
+    let (head, legend_rect) = draw_head(area, &panel.title, &legend)?;
     let (_, body) = area.split_vertically(head);
     let y_label = if axis.symlog {
         format!("{}, as sgn·log10(1+|·|)", panel.y_label)
@@ -463,12 +479,6 @@ pub fn draw_panel<DB: DrawingBackend>(
             BOUND.filled(),
         ))?;
     }
-    let legend_rect = Rect {
-        left: base_x + legend_x,
-        top: base_y + legend_top,
-        right: base_x + legend_right,
-        bottom: base_y + legend_top + rows * LEGEND_ROW,
-    };
     Ok(PlotArea {
         plot: Rect {
             left: xs.start,

@@ -6,6 +6,9 @@
 import { Charts } from '../pkg/els_playground.js';
 import { $, fatal } from './dom.js';
 
+/** Least time between two draws of partial curves, in ms. */
+const PARTIAL_MS = 150;
+
 /** Methods of the page's App. */
 export const session = {
   refresh() {
@@ -142,17 +145,22 @@ export const session = {
     this.statusOf(scheme, m.status === 'ok' ? `ran to t = ${m.t_end} s` : m.message, m.status);
   },
 
+  /** Draws the curves as far as the runs have got on the next frame: the first
+   *  time at once, then at most every PARTIAL_MS, so that drawing leaves the cores
+   *  to the runs. */
   scheduleDraw() {
     if (this.drawPending) return;
     this.drawPending = true;
-    requestAnimationFrame(() => {
+    const wait = this.awaitingFeedback ? 0 : Math.max(0, (this.drawnAt ?? 0) + PARTIAL_MS - performance.now());
+    setTimeout(() => requestAnimationFrame(() => {
       this.drawPending = false;
       if (document.body.dataset.state === 'running') this.draw();
+      this.drawnAt = performance.now();
       if (this.awaitingFeedback) {
         this.awaitingFeedback = false;
         performance.measure('els:first-feedback', 'els:change');
       }
-    });
+    }), wait);
   },
 
   statuses(schemes) {

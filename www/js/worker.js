@@ -23,7 +23,7 @@ self.onmessage = ({ data: msg }) => {
         self.postMessage({ type: 'progress', id, scheme, fraction });
       }
     };
-    // The run hands over its new rows every 1/400 of the horizon; they are posted
+    // The run hands over its new rows every 1/80 of the horizon; they are posted
     // every 1/40 of it or every 30 ms of computing, whichever comes first.
     const points = Math.round(scenario.sim.t_f / scenario.sim.out_dt) + 1;
     const flushRows = Math.max(1, Math.ceil(points / 40));
@@ -47,7 +47,7 @@ self.onmessage = ({ data: msg }) => {
       if (pending.rows >= flushRows || performance.now() - lastPost >= 30) post();
     };
     const started = performance.now();
-    const result = runScheme(scenario, scheme, progress, chunk, Math.max(1, Math.floor(points / 400)));
+    const result = runScheme(scenario, scheme, progress, chunk, Math.max(1, Math.floor(points / 80)));
     const metrics = result.metrics();
     const rows = result.metricRows();
     const columns = result.columns();
