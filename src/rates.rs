@@ -6,6 +6,8 @@
 
 use std::fmt::Write;
 
+use serde::{Deserialize, Serialize};
+
 use crate::report::num;
 use crate::scenario::Scenario;
 use crate::scheme::Scheme;
@@ -31,6 +33,18 @@ pub fn rates(base: &Scenario, from: f64, to: f64) -> Vec<f64> {
     out
 }
 
+/// The lines of `scheme` in continuous time and at each of `rates`, in that order,
+/// one run after another (the CLI maps the members over cores instead).
+pub fn study(base: &Scenario, scheme: Scheme, rates: &[f64]) -> Result<Vec<RateLine>, crate::ScenarioError> {
+    let mut continuous = base.clone();
+    continuous.digital = Default::default();
+    let mut lines = vec![RateLine::of(&crate::simulate(&continuous, scheme)?, 0.0)];
+    for &rate in rates {
+        lines.push(RateLine::of(&crate::simulate(&member(base, rate), scheme)?, rate));
+    }
+    Ok(lines)
+}
+
 /// `base` sampled at `rate` Hz; its other digital fields are kept.
 pub fn member(base: &Scenario, rate: f64) -> Scenario {
     let mut s = base.clone();
@@ -39,7 +53,7 @@ pub fn member(base: &Scenario, rate: f64) -> Scenario {
 }
 
 /// What a rate study keeps of one run: its rate (0 for continuous time).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RateLine {
     pub scheme: Scheme,
     pub rate: f64,

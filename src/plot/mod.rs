@@ -113,6 +113,8 @@ impl Signal {
         let task = &scenario.task;
         let kappa = task.kappa();
         let dofs = scenario.plant.dof_names();
+        // A digital controller holds its torque between samples.
+        let held = matches!(self, Signal::Torque(_)) && scenario.digital.ts > 0.0;
         let lines = |pick: &dyn Fn(&'a Trace) -> &'a [f64], only_nussbaum: bool| -> Vec<Line<'a>> {
             curves
                 .iter()
@@ -125,6 +127,7 @@ impl Signal {
                     ),
                     color: color(c.scheme),
                     dashed: c.pin.is_some(),
+                    steps: held,
                     t: &c.trace.t,
                     y: pick(c.trace),
                 })
@@ -145,6 +148,7 @@ impl Signal {
                         name: format!("{}_d", d.symbol),
                         color: REFERENCE,
                         dashed: false,
+                        steps: false,
                         t: &c.trace.t,
                         y: &c.trace.qd[i],
                     };

@@ -82,6 +82,8 @@ pub struct Line<'a> {
     pub name: String,
     pub color: RGBColor,
     pub dashed: bool,
+    /// Drawn as a staircase: a signal held between samples (a digital torque).
+    pub steps: bool,
     pub t: &'a [f64],
     pub y: &'a [f64],
 }
@@ -281,6 +283,18 @@ pub struct PlotArea {
     pub t_range: (f64, f64),
 }
 
+/// `points` held from each to the next: a corner before every change.
+fn staircase(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(2 * points.len());
+    for (k, &p) in points.iter().enumerate() {
+        if k > 0 {
+            out.push((p.0, points[k - 1].1));
+        }
+        out.push(p);
+    }
+    out
+}
+
 /// A tick label on an axis spanning `span`: the decimals the tick spacing needs
 /// (plotters puts about ten ticks on an axis) without trailing zeros, never "-0".
 fn tick(v: f64, span: f64) -> String {
@@ -459,6 +473,7 @@ pub fn draw_panel<DB: DrawingBackend>(
             .into_iter()
             .map(|(t, y)| (t, axis.map(y)))
             .collect();
+        let points = if line.steps { staircase(&points) } else { points };
         let style = line.color.stroke_width(1);
         if line.dashed {
             chart.draw_series(DashedLineSeries::new(points, 6, 4, style))?;
@@ -544,6 +559,15 @@ mod tests {
     }
 
     #[test]
+    fn a_staircase_holds_each_value_until_the_next() {
+        let held = staircase(&[(0.0, 1.0), (1.0, 3.0), (2.0, 2.0)]);
+        assert_eq!(
+            held,
+            vec![(0.0, 1.0), (1.0, 1.0), (1.0, 3.0), (2.0, 3.0), (2.0, 2.0)]
+        );
+    }
+
+    #[test]
     fn a_line_is_read_at_its_nearest_sample_and_not_past_its_end() {
         let t = [0.0, 0.1, 0.2, 0.3];
         let y = [1.0, 2.0, f64::NAN, 4.0];
@@ -552,6 +576,7 @@ mod tests {
             name: "x".into(),
             color: BLACK,
             dashed: false,
+            steps: false,
             t: &t,
             y: &y,
         };
@@ -574,6 +599,7 @@ mod tests {
                 name: "x".into(),
                 color: BLACK,
                 dashed: false,
+                steps: false,
                 t: &t,
                 y: &y,
             }],

@@ -197,4 +197,24 @@ describe('live page', () => {
     assert.deepEqual(page.errors, []);
     await page.close();
   });
+
+  test('a digital controller from the link runs, and the rate study draws every enabled scheme against the rate', async () => {
+    const page = await openPage(env.context, `${env.base}#preset=kappa-c&schemes=direct,smc&sim.t_f=2&digital.ts=0.002`);
+    assert.equal(await page.locator('.field[data-path="digital.ts"] input').inputValue(), '0.002');
+    assert.match(await page.locator('#statuses li[data-scheme=smc]').innerText(), /ran to t = 2 s/);
+    assert.match(await page.locator('#statuses li[data-scheme=direct]').innerText(), /stopped/, 'the direct law breaks down at 500 Hz');
+    await page.locator('#rate-study').click();
+    await page.waitForSelector('#rate-section[data-state=done]', { timeout: 120_000 });
+    const summary = await page.locator('.rate-summary').innerText();
+    assert.match(summary, /^direct: runs the horizon down to/m);
+    assert.match(summary, /^smc: runs the horizon down to 100 Hz/m);
+    await page.waitForFunction(() => document.querySelector('.rate-chart')?.complete && document.querySelector('.rate-chart').naturalWidth > 0);
+    const download = page.waitForEvent('download');
+    await page.locator('#rate-result button', { hasText: 'rates.csv' }).click();
+    const csv = readFileSync(await (await download).path(), 'utf8').trim().split('\n');
+    assert.equal(csv[0].split(',').slice(0, 4).join(','), 'scheme,rate_hz,ts,status');
+    assert.equal(csv.length, 1 + 2 * 9, 'continuous time and 100 Hz to 20 kHz, per scheme');
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
 });

@@ -18,6 +18,7 @@ import { session } from './session.js';
 import { exports } from './exports.js';
 import { player } from './player.js';
 import { pins } from './pins.js';
+import { rates } from './rates.js';
 
 async function loadModule() {
   const url = new URL('../pkg/els_playground_bg.wasm', import.meta.url);
@@ -88,6 +89,7 @@ class App {
     this.applyEmbed();
     this.buildArmControls();
     this.buildPins();
+    this.buildRateStudy();
     if (this.state.ignored.length) this.note(`Ignored unknown link parameters: ${this.state.ignored.join(', ')}`);
     this.refresh();
     new ResizeObserver(() => this.onResize()).observe($('plots'));
@@ -165,7 +167,7 @@ class App {
   }
 }
 
-Object.assign(App.prototype, model, toolbar, session, exports, player, pins);
+Object.assign(App.prototype, model, toolbar, session, exports, player, pins, rates);
 
 async function boot() {
   let module;

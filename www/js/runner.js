@@ -40,10 +40,13 @@ export class Runner {
    * `onChunk(scheme, from, columns)` (new trace rows) and `onResult(scheme, message)`
    * report as the job goes; the promise resolves when
    * every scheme is done, or with { cancelled: true } when a newer job took over.
+   * `job` is the message a worker gets per scheme besides its id, scheme and
+   * scenario: { type: 'run' }, or { type: 'rates', from, to } for a rate study.
    */
-  run(scenario, schemes, { onProgress, onChunk, onResult }) {
+  run(scenario, schemes, { onProgress, onChunk, onResult }, job = { type: 'run' }) {
     this.cancel();
     const id = this.job;
+    this.message = job;
     this.queue = [...schemes];
     this.callbacks = { onProgress, onChunk, onResult };
     this.remaining = schemes.length;
@@ -63,7 +66,7 @@ export class Runner {
     if (slot.busy || id !== this.job || this.queue.length === 0) return;
     const scheme = this.queue.shift();
     Object.assign(slot, { busy: true, job: id, scheme });
-    slot.worker.postMessage({ type: 'run', id, scheme, scenario: this.scenario });
+    slot.worker.postMessage({ ...this.message, id, scheme, scenario: this.scenario });
   }
 
   onMessage(slot, data) {

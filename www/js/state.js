@@ -8,7 +8,7 @@
 // Field values stay text here: they are validated like typed input by the
 // controls, and never inserted as HTML.
 
-export const SECTIONS = ['arm', 'metrics', 'status'];
+export const SECTIONS = ['arm', 'metrics', 'status', 'rates'];
 export const MAX_PINS = 6;
 const MAX_PARAM = 200;
 const MAX_PIN = 2000;

@@ -122,6 +122,7 @@ export const toolbar = {
       $('arm-section').hidden = !plots.includes('arm');
       $('metrics-section').hidden = !plots.includes('metrics');
       $('statuses').hidden = !plots.includes('status');
+      $('rate-section').hidden = !plots.includes('rates');
     }
     // Tell an embedding page how tall we are, so its iframe can fit us.
     if (window.parent !== window) {

@@ -1,6 +1,7 @@
 // A simulation worker: runs one scheme at a time in its own WASM instance, so the
-// page never waits on a simulation. Traces leave as transferred Float64Arrays.
-import { initSync, runScheme } from '../pkg/els_playground.js';
+// page never waits on a simulation. Traces leave as transferred Float64Arrays; a
+// rate study's lines leave as plain objects.
+import { initSync, runScheme, rateStudy } from '../pkg/els_playground.js';
 
 const text = (err) => String(err?.message ?? err);
 
@@ -13,8 +14,18 @@ self.onmessage = ({ data: msg }) => {
     }
     return;
   }
-  if (msg.type !== 'run') return;
   const { id, scheme, scenario } = msg;
+  if (msg.type === 'rates') {
+    try {
+      const started = performance.now();
+      const lines = rateStudy(scenario, scheme, msg.from, msg.to);
+      self.postMessage({ type: 'done', id, scheme, lines, ms: performance.now() - started });
+    } catch (err) {
+      self.postMessage({ type: 'failed', id, scheme, message: text(err) });
+    }
+    return;
+  }
+  if (msg.type !== 'run') return;
   try {
     let reported = 0;
     const progress = (fraction) => {
