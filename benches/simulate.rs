@@ -131,6 +131,49 @@ fn main() {
             }));
         }
     }
+    // Sampled-data control at 1 kHz: the controller held over each 1-ms sample, the
+    // plant in RK4 steps of 1 ms between samples.
+    println!("\ndigital, kappa-c at 1 kHz (T_s = 1 ms, plant RK4 at 1 ms)");
+    let mut digital = preset("kappa-c");
+    digital.digital.ts = 1e-3;
+    for scheme in Scheme::ALL {
+        let (ms, run) = median_ms(&digital, scheme);
+        println!(
+            "kappa-c-1khz   {:<9} {:>8} steps  native {ms:>8.2} ms  {}",
+            scheme.name(),
+            run.stats.steps,
+            run.status.describe(run.dofs)
+        );
+        cases.push(json!({
+            "preset": "kappa-c-1khz", "scheme": scheme.name(), "scenario": digital, "native_ms": ms,
+            "steps": run.stats.steps, "rhs_evals": run.stats.rhs_evals,
+            "integrator": format!("digital 1 kHz, rk4 {}", run.stats.dt), "reference": null, "error": null,
+        }));
+    }
+    // A digital run converges as the plant's step shrinks at a fixed sampling period.
+    println!(
+        "\ndigital work-precision: kappa-c at 1 kHz, the plant's RK4 step refined (IAE e1 against dt = 1e-5)"
+    );
+    for scheme in [Scheme::Smc] {
+        let at = |dt: f64| {
+            let mut s = digital.clone();
+            s.sim.dt = dt;
+            s
+        };
+        let fine = els_playground::simulate(&at(1e-5), scheme).unwrap();
+        for dt in [1e-3, 5e-4, 2.5e-4, 1e-4] {
+            let (ms, run) = median_ms(&at(dt), scheme);
+            let err = (0..2)
+                .map(|i| (run.metrics.iae[i] / fine.metrics.iae[i] - 1.0).abs())
+                .fold(0.0, f64::max);
+            println!(
+                "kappa-c-1khz   {:<9} rk4 dt={dt:e}   {:>8} steps  native {ms:>8.2} ms  IAE err {:.4} %",
+                scheme.name(),
+                run.stats.steps,
+                100.0 * err
+            );
+        }
+    }
     std::fs::write(
         format!("{CACHE}/cases.json"),
         serde_json::to_string(&cases).unwrap(),
