@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { wasm, repo } from './wasm.mjs';
@@ -56,5 +56,27 @@ test('a streamed run gives the same bytes, and its chunks make up its trace', ()
     streamed.free();
     assert.ok(chunks >= 12, `${scheme}: ${chunks} chunks`);
     for (const [name, values] of Object.entries(columns)) assert.deepEqual(seen[name], [...values], `${scheme}: ${name}`);
+  }
+});
+
+test('digital runs (sampled, delayed, quantised) give the native bytes in WASM', () => {
+  const out = mkdtempSync(join(tmpdir(), 'els-bits-digital-'));
+  try {
+    const scenario = JSON.parse(readFileSync(join(repo, 'scenarios', 'kappa-c.json'), 'utf8'));
+    scenario.sim = { ...scenario.sim, t_f: 5, out_dt: 0.001 };
+    scenario.digital = { ts: 0.0005, delay: 1, q_counts: 65536, dq: 'difference', tau_bits: 12 };
+    const config = join(out, 'digital.json');
+    writeFileSync(config, JSON.stringify(scenario));
+    execFileSync(els, ['run', '--config', config, '--out', out], { stdio: 'pipe' });
+    for (const scheme of schemes) {
+      const run = wasm.runScheme(scenario, scheme);
+      const ours = run.csv();
+      run.free();
+      const native = readFileSync(join(out, `${scheme}.csv`), 'utf8');
+      assert.ok(native.split('\n').length > 10, `digital ${scheme} has rows`);
+      assert.ok(ours === native, `digital ${scheme}: identical bytes`);
+    }
+  } finally {
+    rmSync(out, { recursive: true, force: true });
   }
 });
