@@ -15,7 +15,10 @@ test('fields carry label, unit, range and the paper default', () => {
   assert.ok(fields.find((f) => f.path === 'task.q0').per_joint);
   assert.deepEqual(fields.find((f) => f.path === 'nussbaum.function').kind, { choice: ['zeta2_cos', 'zeta2_sin', 'exp_cos'] });
   const groups = new Set(fields.map((f) => f.group));
-  assert.equal(groups.size, 8);
+  assert.equal(groups.size, 9);
+  assert.ok(groups.has('Digital implementation'));
+  assert.deepEqual(fields.find((f) => f.path === 'digital.dq').kind, { choice: ['exact', 'difference'] });
+  assert.equal(fields.find((f) => f.path === 'digital.ts').default, 0, 'continuous time by default');
 });
 
 test('plants, their fields and the metric rows of a run come from the module', () => {
