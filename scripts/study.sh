@@ -125,4 +125,15 @@ run vessel-at-rest-seeds ensemble --config scenarios/vessel-at-rest.json --seeds
 # 5. Other readings.
 run kappa-c-erf run --config docs/readings/kappa-c-erf.json --out "$out/kappa-c-erf"
 run tight-bound run --config docs/readings/tight-bound.json --out "$out/tight-bound"
+
+# 6. Digital implementation: rate sweeps and SMC's chattering against the plant step.
+run rates-kappa-c rates --config scenarios/kappa-c.json --from 100 --to 100000 --out "$out/rates-kappa-c"
+run rates-gentle-start rates --config scenarios/gentle-start.json --from 100 --to 100000 --out "$out/rates-gentle-start"
+cp "$out/rates-kappa-c/rates.svg" docs/figures/rates-kappa-c.svg
+for dt in 1e-3 2.5e-4 1e-4; do
+  run "smc-1khz-dt$dt" run --config docs/readings/kappa-c-1khz.json --dt "$dt" --scheme smc --out "$out/smc-1khz-dt$dt"
+done
+for dt in 5e-4 2.5e-4; do
+  run "smc-euler-dt$dt" run --config scenarios/kappa-c.json --dt "$dt" --scheme smc --out "$out/smc-euler-dt$dt"
+done
 echo "study outputs in $out, figures in docs/figures"
