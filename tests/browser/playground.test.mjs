@@ -155,6 +155,42 @@ describe('playground', () => {
     await parent.close();
   });
 
+  test('an embed reports a height that shrinks when its content does', async () => {
+    const parent = await env.context.newPage();
+    await parent.setViewportSize({ width: 1600, height: 1000 });
+    await parent.goto(`${env.base}docs/`).catch(() => {});
+    const url = `${env.base}?embed=1&plots=tracking1,tracking2,error1,error2&controls=direct.k`;
+    // A course page that sizes the iframe to every reported height.
+    await parent.evaluate((src) => {
+      window.heights = [];
+      const frame = document.createElement('iframe');
+      window.addEventListener('message', (e) => {
+        if (e.data?.type !== 'els-playground:height') return;
+        window.heights.push(e.data.height);
+        frame.height = String(e.data.height);
+      });
+      frame.src = src;
+      frame.width = '800';
+      document.body.append(frame);
+      window.frame = frame;
+    }, url);
+    const settle = () => parent.waitForFunction(() => {
+      const h = window.heights;
+      const doc = window.frame.contentDocument;
+      return doc?.body.dataset.state === 'done' && doc.querySelectorAll('figure.plot[data-ready="1"]').length === 4
+        && h.length > 0 && h.at(-1) === Math.ceil(doc.body.getBoundingClientRect().height);
+    }, null, { timeout: 120_000 });
+    await settle();
+    const narrow = await parent.evaluate(() => window.heights.at(-1));
+    // Wider, the charts pair up and the content is about half as tall.
+    await parent.evaluate(() => { window.frame.width = '1500'; });
+    await parent.waitForFunction((h) => window.heights.at(-1) < h * 0.8, narrow, { timeout: 30_000 });
+    await settle();
+    const wide = await parent.evaluate(() => window.heights.at(-1));
+    assert.ok(wide < narrow * 0.8, `height shrank from ${narrow} to ${wide}`);
+    await parent.close();
+  });
+
   test('CSV and JSON exports download with the right content, bit-identical to the native CLI', async () => {
     const page = await openPage(env.context, env.base);
     const csvDownload = page.waitForEvent('download');

@@ -124,9 +124,11 @@ export const toolbar = {
       $('statuses').hidden = !plots.includes('status');
       $('rate-section').hidden = !plots.includes('rates');
     }
-    // Tell an embedding page how tall we are, so its iframe can fit us.
+    // Tell an embedding page how tall we are, so its iframe can fit us: the content's
+    // height, which shrinks as well as grows (the document's scroll height never
+    // falls below the iframe's own).
     if (window.parent !== window) {
-      const post = () => window.parent.postMessage({ type: 'els-playground:height', height: document.documentElement.scrollHeight }, '*');
+      const post = () => window.parent.postMessage({ type: 'els-playground:height', height: Math.ceil(document.body.getBoundingClientRect().height) }, '*');
       new ResizeObserver(post).observe(document.body);
       post();
     }
