@@ -122,6 +122,15 @@ describe('playground', () => {
     assert.match(await note.innerText(), /break down within about 0\.2 s/);
     assert.equal(await note.locator('a').getAttribute('href'), 'docs/reproduction.md');
     assert.match(await page.locator('#statuses li[data-scheme=direct]').innerText(), /stopped at t = 0\.\d+ s: joint \d reached the error bound/);
+    // At the end of the run the stopped arms are marked, not drawn as if still moving.
+    const frame = () => page.locator('#arm-canvas').evaluate((c) => c.toDataURL());
+    await page.locator('#scrubber').fill('0');
+    const start = await frame();
+    await page.locator('#scrubber').fill('1000');
+    assert.notEqual(await frame(), start);
+    assert.match(await page.locator('#arm-legend [data-scheme=direct]').innerText(), /Direct \(30\) \(stopped at 0\.\d+ s, ×\)/);
+    assert.equal(await page.locator('#arm-legend [data-scheme=smc]').innerText(), 'SMC [20]');
+    await page.locator('#arm-section').screenshot({ path: join(artifacts, 'arm-stopped.png') });
     assert.deepEqual(page.errors, []);
     await page.close();
   });

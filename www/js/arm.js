@@ -1,5 +1,5 @@
 // The two-link arm drawn from L1 and L2 at the cursor time, one pose per scheme in
-// its colour, the desired pose dashed.
+// its colour (faded and crossed out once its run has stopped), the desired pose dashed.
 
 /** Index of the last sample at or before `t` in the sorted times `ts`. */
 export function sampleAt(ts, t) {
@@ -75,6 +75,16 @@ export class Arm {
         ctx.fill();
       }
     };
+    const cross = ([x, y], color) => {
+      ctx.strokeStyle = color;
+      ctx.lineWidth = 2.5;
+      ctx.beginPath();
+      ctx.moveTo(x - 7, y - 7);
+      ctx.lineTo(x + 7, y + 7);
+      ctx.moveTo(x + 7, y - 7);
+      ctx.lineTo(x - 7, y + 7);
+      ctx.stroke();
+    };
     // The desired pose from the run that lasted longest, so that it keeps moving
     // after a scheme stops early.
     const longest = runs.reduce((a, b) => (!a || b.columns.t.length > a.columns.t.length ? b : a), null);
@@ -82,7 +92,13 @@ export class Arm {
       const c = run.columns;
       const k = sampleAt(c.t, t);
       if (k < 0) continue;
-      line(pose(c.q1[k], c.q2[k]), run.color, 3, []);
+      const points = pose(c.q1[k], c.q2[k]);
+      // A run that stopped before `t` is drawn faded where it stopped, with a cross.
+      const stopped = k === c.t.length - 1 && t > c.t[k];
+      ctx.globalAlpha = stopped ? 0.4 : 1;
+      line(points, run.color, 3, []);
+      if (stopped) cross(points[2], run.color);
+      ctx.globalAlpha = 1;
     }
     if (longest) {
       const c = longest.columns;

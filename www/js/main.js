@@ -125,7 +125,9 @@ class App {
       const item = document.createElement('span');
       item.className = 'legend-item';
       item.style.setProperty('--scheme', s.color);
-      item.textContent = s.label;
+      const m = this.results.get(s.name).metrics;
+      item.dataset.scheme = s.name;
+      item.textContent = m.status === 'ok' ? s.label : `${s.label} (stopped at ${Number(m.t_end.toPrecision(4))} s, ×)`;
       legend.append(item);
     }
     const ref = document.createElement('span');
