@@ -651,7 +651,8 @@ impl Charts {
     /// Draws `signal` for the runs in `schemes` (all when undefined) as SVG of
     /// `width` × `height` pixels, over `t_range` ([low, high]) and `y_range`
     /// ([low, high] or `yRange`'s [low, high, symlog]), each fitted to the data when
-    /// undefined, under `scale` as for `yRange`.
+    /// undefined, under `scale` as for `yRange`, in the colours of `theme` ("light",
+    /// the default, or "dark").
     #[allow(clippy::too_many_arguments)]
     pub fn svg(
         &self,
@@ -662,7 +663,14 @@ impl Charts {
         t_range: JsValue,
         y_range: JsValue,
         scale: JsValue,
+        theme: Option<String>,
     ) -> Result<Chart, JsError> {
+        let theme = match theme.as_deref() {
+            None => plot::Theme::LIGHT,
+            Some(name) => plot::Theme::from_name(name).ok_or_else(|| {
+                JsError::new(&format!("theme: unknown theme {name:?}; choose light or dark"))
+            })?,
+        };
         if !(100..=4000).contains(&width) || !(80..=4000).contains(&height) {
             return Err(JsError::new(
                 "chart size: width must be 100-4000 and height 80-4000 pixels",
@@ -690,9 +698,10 @@ impl Charts {
         let area = {
             use plotters::prelude::*;
             let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-            root.fill(&WHITE).map_err(|e| JsError::new(&e.to_string()))?;
-            let area =
-                plot::draw_panel(&root, &panel, t_range, y_axis).map_err(|e| JsError::new(&e.to_string()))?;
+            root.fill(&theme.background)
+                .map_err(|e| JsError::new(&e.to_string()))?;
+            let area = plot::draw_panel(&root, &panel, t_range, y_axis, &theme)
+                .map_err(|e| JsError::new(&e.to_string()))?;
             root.present().map_err(|e| JsError::new(&e.to_string()))?;
             area
         };

@@ -5,7 +5,9 @@
 mod panel;
 mod rates;
 
-pub use panel::{decimate, draw_panel, draw_panels, Line, Mark, Panel, PlotArea, Rect, Scale, YAxis};
+pub use panel::{
+    decimate, draw_panel, draw_panels, Line, Mark, Panel, PlotArea, Rect, Scale, Theme, YAxis, REFERENCE,
+};
 pub use rates::{draw_rates, rates_svg};
 
 use plotters::coord::Shift;
@@ -28,8 +30,6 @@ pub fn color(scheme: Scheme) -> RGBColor {
         Scheme::Iamwooc => RGBColor(255, 127, 14),
     }
 }
-
-const REFERENCE: RGBColor = RGBColor(0, 0, 0);
 
 /// One scheme's trace, as the charts read it: the current run, or a pinned one
 /// (drawn dashed, under the pin's label).

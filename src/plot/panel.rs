@@ -22,6 +22,53 @@ const Y_LABEL_AREA: i32 = 74;
 const X_LABEL_AREA: i32 = 38;
 
 pub const BOUND: RGBColor = RGBColor(120, 120, 120);
+/// The colour a line is given to be drawn in the theme's text colour (the reference
+/// q_d, black on light charts and light on dark ones).
+pub const REFERENCE: RGBColor = RGBColor(0, 0, 0);
+
+/// The colours of a chart besides its curves: light (the CLI's figures, the page's
+/// default) or dark (the page under a dark colour scheme).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Theme {
+    pub background: RGBColor,
+    pub text: RGBColor,
+    /// The mesh's bold and light lines.
+    pub grid: RGBColor,
+    pub fine_grid: RGBColor,
+}
+
+impl Theme {
+    pub const LIGHT: Theme = Theme {
+        background: RGBColor(255, 255, 255),
+        text: RGBColor(0, 0, 0),
+        grid: RGBColor(205, 205, 205),
+        fine_grid: RGBColor(238, 238, 238),
+    };
+    pub const DARK: Theme = Theme {
+        background: RGBColor(32, 34, 38),
+        text: RGBColor(232, 232, 234),
+        grid: RGBColor(80, 82, 88),
+        fine_grid: RGBColor(48, 50, 55),
+    };
+
+    /// "light" or "dark".
+    pub fn from_name(name: &str) -> Option<Theme> {
+        match name {
+            "light" => Some(Theme::LIGHT),
+            "dark" => Some(Theme::DARK),
+            _ => None,
+        }
+    }
+
+    /// A line's colour as drawn: the reference takes the text colour.
+    fn ink(&self, color: RGBColor) -> RGBColor {
+        if color == REFERENCE {
+            self.text
+        } else {
+            color
+        }
+    }
+}
 /// The colour of a pinned run's legend entry (its curves keep their scheme's colour).
 const PIN_LEGEND: RGBColor = RGBColor(90, 90, 90);
 
@@ -350,6 +397,7 @@ pub fn draw_head<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     title: &str,
     legend: &[LegendEntry],
+    theme: &Theme,
 ) -> Result<(i32, Rect), DrawingAreaErrorKind<DB::ErrorType>> {
     let (width, _) = area.dim_in_pixel();
     let (base_x, base_y) = area.get_base_pixel();
@@ -361,12 +409,12 @@ pub fn draw_head<DB: DrawingBackend>(
     let legend_top = MARGIN + title_height;
     area.draw_text(
         title,
-        &text_style(TITLE_SIZE, BLACK).pos(Pos::new(HPos::Center, VPos::Top)),
+        &text_style(TITLE_SIZE, theme.text).pos(Pos::new(HPos::Center, VPos::Top)),
         (width as i32 / 2, MARGIN),
     )?;
     for (entry, &(x, row)) in legend.iter().zip(&places) {
         let y = legend_top + row * LEGEND_ROW + LEGEND_ROW / 2;
-        let style = entry.color.stroke_width(2);
+        let style = theme.ink(entry.color).stroke_width(2);
         match entry.mark {
             Mark::Solid => area.draw(&PathElement::new(vec![(x, y), (x + SWATCH, y)], style))?,
             Mark::Dashed => area.draw(&DashedPathElement::new(
@@ -389,7 +437,7 @@ pub fn draw_head<DB: DrawingBackend>(
         }
         area.draw_text(
             &entry.label,
-            &text_style(TEXT_SIZE, BLACK).pos(Pos::new(HPos::Left, VPos::Center)),
+            &text_style(TEXT_SIZE, theme.text).pos(Pos::new(HPos::Left, VPos::Center)),
             (x + SWATCH + 5, y),
         )?;
     }
@@ -409,6 +457,7 @@ pub fn draw_panel<DB: DrawingBackend>(
     panel: &Panel,
     t_range: (f64, f64),
     y_axis: Option<YAxis>,
+    theme: &Theme,
 ) -> Result<PlotArea, DrawingAreaErrorKind<DB::ErrorType>> {
     let axis = y_axis.unwrap_or_else(|| panel.y_axis());
     let (base_x, base_y) = area.get_base_pixel();
@@ -435,7 +484,7 @@ pub fn draw_panel<DB: DrawingBackend>(
             mark: Mark::Arrows,
         });
     }
-    let (head, legend_rect) = draw_head(area, &panel.title, &legend)?;
+    let (head, legend_rect) = draw_head(area, &panel.title, &legend, theme)?;
     let (_, body) = area.split_vertically(head);
     let y_label = if axis.symlog {
         format!("{}, as sgn·log10(1+|·|)", panel.y_label)
@@ -453,12 +502,14 @@ pub fn draw_panel<DB: DrawingBackend>(
         .configure_mesh()
         .x_desc("t [s]")
         .y_desc(y_label)
-        .label_style(("sans-serif", TEXT_SIZE))
+        .label_style(text_style(TEXT_SIZE, theme.text))
         .x_label_formatter(&|t| tick(*t, t_range.1 - t_range.0))
         .y_label_formatter(&|v| tick(*v, axis.hi - axis.lo))
-        .axis_desc_style(("sans-serif", TEXT_SIZE))
+        .axis_desc_style(text_style(TEXT_SIZE, theme.text))
+        .axis_style(theme.text)
+        .bold_line_style(theme.grid)
         .max_light_lines(2)
-        .light_line_style(RGBColor(238, 238, 238))
+        .light_line_style(theme.fine_grid)
         .draw()?;
     for &b in panel.bounds.iter().filter(|&&b| axis.contains(b)) {
         let b = axis.map(b);
@@ -474,7 +525,7 @@ pub fn draw_panel<DB: DrawingBackend>(
             .map(|(t, y)| (t, axis.map(y)))
             .collect();
         let points = if line.steps { staircase(&points) } else { points };
-        let style = line.color.stroke_width(1);
+        let style = theme.ink(line.color).stroke_width(1);
         if line.dashed {
             chart.draw_series(DashedLineSeries::new(points, 6, 4, style))?;
         } else {
@@ -512,9 +563,9 @@ pub fn draw_panels<DB: DrawingBackend>(
     panels: &[Panel],
     t_range: (f64, f64),
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    root.fill(&WHITE)?;
+    root.fill(&Theme::LIGHT.background)?;
     for (area, panel) in root.split_evenly((panels.len().max(1), 1)).iter().zip(panels) {
-        draw_panel(area, panel, t_range, None)?;
+        draw_panel(area, panel, t_range, None, &Theme::LIGHT)?;
     }
     Ok(())
 }

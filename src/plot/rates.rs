@@ -6,7 +6,7 @@ use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use super::panel::{draw_head, LegendEntry, Mark};
+use super::panel::{draw_head, LegendEntry, Mark, Theme};
 use super::{color, DrawResult};
 use crate::rates::RateLine;
 use crate::sim::Status;
@@ -71,7 +71,7 @@ pub fn draw_rates<DB: DrawingBackend>(
                 mark: Mark::Solid,
             })
             .collect();
-        let (head, _) = draw_head(area, &q.title, &legend)?;
+        let (head, _) = draw_head(area, &q.title, &legend, &Theme::LIGHT)?;
         let (_, body) = area.split_vertically(head);
         let mut chart = ChartBuilder::on(&body)
             .margin(8)

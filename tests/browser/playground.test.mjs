@@ -186,7 +186,7 @@ describe('playground', () => {
     const settle = () => parent.waitForFunction(() => {
       const h = window.heights;
       const doc = window.frame.contentDocument;
-      return doc?.body.dataset.state === 'done' && doc.querySelectorAll('figure.plot[data-ready="1"]').length === 4
+      return doc?.body?.dataset.state === 'done' && doc.querySelectorAll('figure.plot[data-ready="1"]').length === 4
         && h.length > 0 && h.at(-1) === Math.ceil(doc.body.getBoundingClientRect().height);
     }, null, { timeout: 120_000 });
     await settle();

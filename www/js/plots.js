@@ -6,6 +6,7 @@
 // the chart from the module, the same text the SVG shows.
 
 const HEIGHT = 270;
+const DARK = window.matchMedia('(prefers-color-scheme: dark)');
 /** A drag shorter than this (in CSS pixels) is a tap or a click, not a window. */
 const DRAG = 6;
 
@@ -57,11 +58,13 @@ export class Plots {
   /**
    * `on` holds the page's handlers: error(message), hover(t) while a chart is
    * hovered or touched, window(from, to) after a drag, reset() on a double click,
-   * and scale(signal, scale) when a chart's scale button is pressed.
+   * scale(signal, scale) when a chart's scale button is pressed, and theme() when
+   * the colour scheme changes.
    */
   constructor(container, on) {
     this.container = container;
     this.on = on;
+    DARK.addEventListener('change', () => this.on.theme());
     this.items = [];
     this.urls = [];
   }
@@ -80,6 +83,8 @@ export class Plots {
    */
   render(charts, { signals, schemes, view, window, scales, bounded }) {
     this.clear();
+    // Charts take the page's colour scheme.
+    const theme = DARK.matches ? 'dark' : 'light';
     this.charts = charts;
     this.container.classList.toggle('side', view === 'side');
     const columns = view === 'side' ? schemes : [null];
@@ -96,7 +101,7 @@ export class Plots {
         const only = scheme ? [scheme] : schemes;
         let chart;
         try {
-          chart = charts.svg(signal, width, HEIGHT, only, window ?? undefined, yRange, scale);
+          chart = charts.svg(signal, width, HEIGHT, only, window ?? undefined, yRange, scale, theme);
         } catch (err) {
           this.on.error(`drawing ${signal}: ${err.message}`);
           continue;
