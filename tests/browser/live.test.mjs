@@ -201,7 +201,7 @@ describe('live page', () => {
   test('a digital controller from the link runs, and the rate study draws every enabled scheme against the rate', async () => {
     const page = await openPage(env.context, `${env.base}#preset=kappa-c&schemes=direct,smc&sim.t_f=2&digital.ts=0.002`);
     assert.equal(await page.locator('.field[data-path="digital.ts"] input').inputValue(), '0.002');
-    assert.match(await page.locator('#statuses li[data-scheme=smc]').innerText(), /ran to t = 2 s/);
+    assert.match(await page.locator('#statuses li[data-scheme=smc]').innerText(), /ran the 2 s/);
     assert.match(await page.locator('#statuses li[data-scheme=direct]').innerText(), /stopped/, 'the direct law breaks down at 500 Hz');
     await page.locator('#rate-study').click();
     await page.waitForSelector('#rate-section[data-state=done]', { timeout: 120_000 });

@@ -30,7 +30,7 @@ describe('playground', () => {
     }
     const statuses = await page.locator('#statuses li').allInnerTexts();
     assert.deepEqual(statuses.length, 3);
-    for (const s of statuses) assert.match(s, /ran to t = 40 s/);
+    for (const s of statuses) assert.match(s, /ran the 40 s/);
     const table = await metricsText(page);
     assert.match(table, /IAE e1,1/);
     assert.match(table, /\[0\.782\]/, 'paper numbers beside ours');
@@ -76,7 +76,7 @@ describe('playground', () => {
     await setField(page, 'plant.m1', '-1');
     const error = page.locator('.field[data-path="plant.m1"] .error');
     await error.waitFor({ state: 'visible' });
-    assert.match(await error.innerText(), /plant\.m1 = -1: must be > 0 and ≤ 100 kg/);
+    assert.match(await error.innerText(), /^m1[^.]* = -1: must be > 0 and ≤ 100 kg/);
     await setField(page, 'direct.k', 'abc');
     assert.match(await page.locator('.field[data-path="direct.k"] .error').innerText(), /"abc" is not a number/);
     await page.waitForTimeout(800);
@@ -90,7 +90,7 @@ describe('playground', () => {
     await setField(page, 'direct.k', '16');
     const relation = page.locator('.field[data-path="task.kappa_c"] .error');
     await relation.waitFor({ state: 'visible' });
-    assert.match(await relation.innerText(), /task\.kappa_c\[1\] = 1\.22 is not allowed: must be > task\.kappa_d\[1\]/);
+    assert.match(await relation.innerText(), /“κ_c, output bound \|q\| < κ_c” \(joint 2\) = 1\.22 is not allowed: must be > “κ_d, bound on \|q_d\|” \(joint 2\)/);
     assert.equal(await runs(page), n);
     assert.deepEqual(page.errors, []);
     await page.close();
@@ -121,7 +121,7 @@ describe('playground', () => {
     const note = page.locator('#preset-note');
     assert.match(await note.innerText(), /break down within about 0\.2 s/);
     assert.equal(await note.locator('a').getAttribute('href'), 'docs/reproduction.md');
-    assert.match(await page.locator('#statuses li[data-scheme=direct]').innerText(), /stopped at t = 0\.\d+ s: joint \d reached the error bound/);
+    assert.match(await page.locator('#statuses li[data-scheme=direct]').innerText(), /stopped at 0\.\d+ s: joint \d reached its error bound/);
     // At the end of the run the stopped arms are marked, not drawn as if still moving.
     const frame = () => page.locator('#arm-canvas').evaluate((c) => c.toDataURL());
     await page.locator('#scrubber').fill('0');
@@ -321,7 +321,7 @@ describe('plants', () => {
     assert.match(await metricsText(page), /IAE e1,x \[m·s\]/);
     assert.doesNotMatch(await metricsText(page), /\[0\.782\]/, 'the paper\'s Table 1 is about the arm');
     for (const s of ['direct', 'indirect', 'smc']) {
-      assert.match(await page.locator(`#statuses li[data-scheme=${s}]`).innerText(), /ran to t = 60 s/);
+      assert.match(await page.locator(`#statuses li[data-scheme=${s}]`).innerText(), /ran the 60 s/);
     }
     // The top view moves with the cursor.
     const first = await page.locator('#arm-canvas').evaluate((c) => c.toDataURL());

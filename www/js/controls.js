@@ -38,27 +38,39 @@ function parseNumber(spec, text, name) {
   return { value: v };
 }
 
-/** Parses a field's text into its value, or says what is wrong with it; a per-DOF
- *  field takes `dofs` values. */
+/** Parses a field's text into its value, or says what is wrong with it, naming the
+ *  field by its label; a per-DOF field takes one value per degree of freedom of
+ *  `dofs` ([{ name }]). */
 export function parseField(spec, text, dofs) {
   const options = choices(spec);
-  if (options) return options.includes(text) ? { value: text } : { error: `${spec.path}: choose one of ${options.join(', ')}` };
+  if (options) return options.includes(text) ? { value: text } : { error: `${spec.label}: choose one of ${options.join(', ')}` };
   if (spec.kind === 'bool') {
     if (text === 'true' || text === 'false') return { value: text === 'true' };
-    return { error: `${spec.path}: must be true or false` };
+    return { error: `${spec.label}: must be true or false` };
   }
   if (spec.per_joint) {
     const parts = String(text).split(',');
-    if (parts.length !== dofs) return { error: `${spec.path}: needs ${dofs} values, one per degree of freedom` };
+    if (parts.length !== dofs.length) return { error: `${spec.label}: needs ${dofs.length} values, one per degree of freedom` };
     const values = [];
-    for (let i = 0; i < dofs; i++) {
-      const r = parseNumber(spec, parts[i], `${spec.path}[${i}]`);
+    for (let i = 0; i < dofs.length; i++) {
+      const r = parseNumber(spec, parts[i], `${spec.label} (${dofs[i].name})`);
       if (r.error) return r;
       values.push(r.value);
     }
     return { value: values };
   }
-  return parseNumber(spec, String(text), spec.path);
+  return parseNumber(spec, String(text), spec.label);
+}
+
+/** `message` with every dotted field path of `fields` in it (as the module names
+ *  them, `task.kappa_c[1]` for an element) replaced by the field's label. */
+export function withLabels(message, fields, dofs) {
+  const byPath = new Map(fields.map((f) => [f.path, f]));
+  return message.replace(/\b([a-z_]+\.[A-Za-z_0-9]+)(?:\[(\d+)\])?/g, (whole, path, i) => {
+    const f = byPath.get(path);
+    if (!f) return whole;
+    return i === undefined ? `“${f.label}”` : `“${f.label}” (${dofs[Number(i)]?.name ?? `element ${i}`})`;
+  });
 }
 
 function element(tag, props = {}, ...children) {
@@ -77,7 +89,8 @@ const idOf = (path, i = '') => `f-${path.replace(/[^a-z0-9]/gi, '-')}${i === '' 
 /**
  * Builds the grouped controls into `container` for a plant whose degrees of freedom
  * are `dofs` ([{ name }]); `source` names where the defaults come from ("paper").
- * `onEdit(path, text)` is called on every edit and reset. Returns
+ * `onEdit(path, text)` is called on every edit, with text null for a reset to the
+ * preset's value. Returns
  * { show(values, errors), only(paths) }.
  */
 export function buildControls(container, fields, dofs, onEdit, source) {
@@ -128,23 +141,27 @@ export function buildControls(container, fields, dofs, onEdit, source) {
       }
     }
     inputs.append(...controls);
-    const reset = element('button', { type: 'button', class: 'reset', title: `Reset to the ${source}'s value`, 'aria-label': `Reset ${spec.label} to the ${source}'s value` }, '↺');
-    reset.addEventListener('click', () => onEdit(spec.path, fieldText(spec, spec.default), true));
+    const reset = element('button', { type: 'button', class: 'reset' }, '↺');
+    reset.addEventListener('click', () => onEdit(spec.path, null));
     inputs.append(reset);
     const range = spec.min || spec.max ? ` · ${rangeText(spec)}` : '';
     const hint = element('small', { class: 'hint', text: `${source}: ${fieldText(spec, spec.default)}${range}` });
-    const error = element('p', { class: 'error', role: 'alert', id: idOf(spec.path) + '-error' });
+    const error = element('p', { class: 'error', id: idOf(spec.path) + '-error' });
     error.hidden = true;
     for (const c of controls) c.setAttribute('aria-describedby', error.id);
     row.append(label, inputs, hint, error);
     groups.get(spec.group).append(row);
-    rows.set(spec.path, { spec, row, controls, error });
+    rows.set(spec.path, { spec, row, controls, error, reset });
   }
 
   return {
-    /** Shows `texts` (path → text) in the inputs and `errors` (path → message). */
-    show(texts, errors) {
-      for (const [path, { spec, controls, error, row }] of rows) {
+    /** Shows `texts` (path → text) in the inputs and `errors` (path → message);
+     *  each ↺ says the preset's value (`presetTexts`) it returns to. */
+    show(texts, errors, presetTexts, presetName) {
+      for (const [path, { spec, controls, error, row, reset }] of rows) {
+        const back = `Reset ${spec.label} to the value of the preset ${presetName}: ${presetTexts[path]}`;
+        reset.title = back;
+        reset.setAttribute('aria-label', back);
         const text = texts[path];
         if (text !== undefined) {
           if (choices(spec)) controls[0].value = text;

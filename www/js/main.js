@@ -110,7 +110,17 @@ class App {
     // While runs stream in, the axis spans the horizon and the curves grow along it.
     const window = this.timeWindow() ?? (partial ? [0, this.scenarioUsed.sim.t_f] : null);
     const bounded = this.catalog.get(this.plant.name).bounded;
-    this.plots.render(this.charts, { signals, schemes: names, view: this.state.view, window, scales: this.state.scales, bounded });
+    if (names.length) {
+      this.plots.render(this.charts, { signals, schemes: names, view: this.state.view, window, scales: this.state.scales, bounded });
+    } else {
+      this.plots.clear();
+      const empty = document.createElement('p');
+      empty.className = 'empty';
+      empty.textContent = this.state.schemes.length
+        ? 'The runs are starting…'
+        : 'No scheme is selected: tick one under Schemes to see its runs here.';
+      $('plots').append(empty);
+    }
     this.plotWidth = $('plots').clientWidth;
     renderMetrics($('metrics'), this.enabledWithCurves(), this.results, this.shownPins().map((p) => ({ label: this.pinLabel(p), results: p.results })));
     this.renderPins();

@@ -2,7 +2,7 @@
 // changed (as text, validated like typed input), the scenario they make, and its
 // permalink.
 import { validateScenario } from '../pkg/els_playground.js';
-import { fieldText, parseField } from './controls.js';
+import { fieldText, parseField, withLabels } from './controls.js';
 import { $ } from './dom.js';
 import { getPath, setPath, writeHash } from './state.js';
 
@@ -50,10 +50,17 @@ export const model = {
     return out;
   },
 
+  /** The text each field has in the current preset. */
+  presetTexts() {
+    const scenario = this.preset().scenario;
+    return Object.fromEntries(this.fields.map((f) => [f.path, fieldText(f, getPath(scenario, f.path))]));
+  },
+
+  /** Takes a field's new text; null returns it to the preset's value. */
   edit(path, text) {
     const spec = this.fieldByPath.get(path);
     const presetText = fieldText(spec, getPath(this.preset().scenario, path));
-    if (text === presetText) delete this.state.overrides[path];
+    if (text === null || text === presetText) delete this.state.overrides[path];
     else this.state.overrides[path] = text;
     this.refresh();
   },
@@ -73,7 +80,7 @@ export const model = {
     for (const [path, text] of Object.entries(overrides)) {
       const spec = fields.find((f) => f.path === path);
       if (!spec) continue;
-      const r = parseField(spec, text, plant.dofs.length);
+      const r = parseField(spec, text, plant.dofs);
       if (r.error) errors[path] = r.error;
       else setPath(scenario, path, r.value);
     }
@@ -83,7 +90,7 @@ export const model = {
       } catch (err) {
         // The module names the field; an element of a per-DOF field is shown at the field.
         const path = String(err.field ?? '').replace(/\[\d+\]$/, '');
-        errors[fields.some((f) => f.path === path) ? path : 'sim.t_f'] = String(err.message ?? err);
+        errors[fields.some((f) => f.path === path) ? path : 'sim.t_f'] = withLabels(String(err.message ?? err), fields, plant.dofs);
       }
     }
     return { scenario: null, errors };

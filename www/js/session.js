@@ -8,6 +8,8 @@ import { $, fatal } from './dom.js';
 
 /** Least time between two draws of partial curves, in ms. */
 const PARTIAL_MS = 150;
+/** Quiet time after the last keystroke before input errors are announced, in ms. */
+const ANNOUNCE_MS = 900;
 
 /** Methods of the page's App. */
 export const session = {
@@ -26,7 +28,8 @@ export const session = {
     $('preset').value = p.name;
     const { scenario, errors } = this.scenario();
     this.errors = errors;
-    this.controls.show(this.texts(), errors);
+    this.controls.show(this.texts(), errors, this.presetTexts(), p.name);
+    this.announce(Object.values(errors));
     this.writeUrl();
     clearTimeout(this.timer);
     if (!scenario) {
@@ -34,7 +37,7 @@ export const session = {
       document.body.dataset.state = 'invalid';
       $('progress').hidden = true;
       this.renderPins();
-      this.note(`Not run: ${Object.values(errors).join('; ')}`);
+      this.note(`Charts out of date: ${Object.values(errors).join('; ')}`);
       return;
     }
     // At once: a keystroke's run starts now, and the next keystroke cancels it.
@@ -71,7 +74,7 @@ export const session = {
     const bar = $('progress');
     bar.hidden = fresh.length === 0;
     bar.value = 0;
-    this.note(`Simulating ${fresh.length} scheme(s)…`);
+    this.note(fresh.length ? `Simulating ${fresh.length === 1 ? 'one scheme' : `${fresh.length} schemes`}…` : 'Drawing…');
     const outcome = await this.runner.run(scenario, fresh.map((s) => s.name), {
       onProgress: (scheme, f) => {
         progress.set(scheme, f);
@@ -128,8 +131,9 @@ export const session = {
       schemeMs: Object.fromEntries(fresh.filter((s) => this.results.has(s.name)).map((s) => [s.name, this.results.get(s.name).ms])),
       reused: reused.map((s) => s.name),
     };
-    const unchanged = reused.length ? `, ${reused.length} unchanged one(s) reused` : '';
-    this.note(`${fresh.length} scheme(s) simulated${unchanged} and drawn in ${Math.round(drawn - started)} ms.`);
+    const unchanged = reused.length ? `, ${reused.length} unchanged run(s) reused` : '';
+    this.note(schemes.length ? 'Up to date.' : 'No scheme is selected: tick one under Schemes to see its runs.');
+    $('timing').textContent = `${fresh.length} scheme(s) simulated${unchanged}, drawn in ${Math.round(drawn - started)} ms.`;
     document.body.dataset.state = 'done';
     this.renderPins();
     await this.simulatePins();
@@ -142,12 +146,35 @@ export const session = {
     this.results.set(scheme, data);
     this.charts.setRun(scheme, data.columns);
     const m = data.metrics;
-    this.statusOf(scheme, m.status === 'ok' ? `ran to t = ${m.t_end} s` : m.message, m.status);
+    this.statusOf(scheme, this.plainStatus(m), m.status);
   },
 
   /** Draws the curves as far as the runs have got on the next frame: the first
    *  time at once, then at most every PARTIAL_MS, so that drawing leaves the cores
    *  to the runs. */
+  /** Says the input errors to a screen reader once typing pauses, not per keystroke. */
+  announce(messages) {
+    clearTimeout(this.announceTimer);
+    this.announceTimer = setTimeout(() => {
+      const text = messages.join(' ');
+      if (text !== this.announced) $('announce').textContent = text;
+      this.announced = text;
+    }, ANNOUNCE_MS);
+  },
+
+  /** A run's outcome in plain words: "ran the 40 s", or when and why it stopped. */
+  plainStatus(m) {
+    const seconds = (t) => `${Number(t.toPrecision(3))} s`;
+    if (m.status === 'ok') return `ran the ${seconds(m.t_end)}`;
+    const at = `stopped at ${seconds(m.stop_t ?? m.t_end)}`;
+    if (m.status === 'barrier') {
+      const dof = this.plant.dofs[(m.stop_joint ?? 1) - 1]?.name ?? 'a degree of freedom';
+      return `${at}: ${dof} reached its error bound`;
+    }
+    if (m.status === 'diverged') return `${at}: the simulation blew up (a value became infinite)`;
+    return `${at}: the integrator could not keep its accuracy`;
+  },
+
   scheduleDraw() {
     if (this.drawPending) return;
     this.drawPending = true;
