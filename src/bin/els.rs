@@ -7,7 +7,8 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use clap::{Args, Parser, Subcommand};
-use els_playground::ensemble::RunLine;
+use els_playground::ensemble::perturb::MAX_MEMBERS;
+use els_playground::ensemble::{BandGrid, BandTrace, Bands, Ensemble, Member, Perturbation, RunLine, Seeds};
 use els_playground::rates::RateLine;
 use els_playground::{plot, report, simulate, Run, Scenario, Scheme};
 
@@ -65,19 +66,37 @@ enum Command {
         #[arg(long = "scheme", value_name = "NAME")]
         schemes: Vec<String>,
     },
-    /// Run every scheme over many noise seeds; write runs.csv and summary.txt.
+    /// Run every scheme over an ensemble of members (noise seeds and perturbed
+    /// parameters); write runs.csv, bands-<scheme>.csv and summary.txt.
+    ///
+    /// bands-<scheme>.csv holds, per output point, the runs still going (n) and
+    /// the min, 5/25/50/75/95 % quantiles and max of q, e1 and τ per degree of
+    /// freedom: exact up to 200 members, P² estimates above.
     Ensemble {
         #[command(flatten)]
         setup: Setup,
         /// Scheme to run (repeatable) [default: all].
         #[arg(long = "scheme", value_name = "NAME")]
         schemes: Vec<String>,
-        /// Number of noise seeds.
+        /// Number of members; member k (from 0) gets the noise seed first + k.
         #[arg(long, value_name = "N")]
         seeds: u64,
         /// First seed; the ensemble takes seeds first..first+N [default: 1].
         #[arg(long, value_name = "N", default_value_t = 1)]
         first_seed: u64,
+        /// Keep the scenario's noise seed for every member (with --perturb).
+        #[arg(long, conflicts_with = "first_seed")]
+        fixed_seed: bool,
+        /// Perturb a group (repeatable): GROUP=P% multiplies each of its values by
+        /// 1 + p·u, u uniform on [-1, 1); GROUP=normal:P% takes u standard normal
+        /// (p the standard deviation). GROUP: plant (every plant parameter),
+        /// actuator (τ_m) or disturbance (the noise amplitudes v); P in (0, 100].
+        /// Example: --perturb plant=10% --perturb actuator=normal:5%.
+        #[arg(long = "perturb", value_name = "GROUP=SPEC")]
+        perturb: Vec<String>,
+        /// Seed of the perturbation draws.
+        #[arg(long, value_name = "N", default_value_t = 1)]
+        draw_seed: u64,
         /// Output folder.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
@@ -189,21 +208,49 @@ fn run_all(scenario: &Scenario, schemes: &[Scheme]) -> Result<Vec<Run>, String> 
     })
 }
 
-/// Every scheme over the seeds `first..first + n`, on every core; lines come back
-/// scheme by scheme, seeds in order.
-fn ensemble(scenario: &Scenario, schemes: &[Scheme], first: u64, n: u64) -> Result<Vec<RunLine>, String> {
+/// Members drawn and run at a time: the memory in flight is their band signals.
+const MEMBERS_PER_BATCH: u64 = 64;
+
+/// Every scheme over the members of `def`, on every core, a batch of members at a
+/// time; lines come back scheme by scheme, members in order, and each scheme's
+/// bands take its runs in member order.
+fn ensemble(def: &Ensemble, schemes: &[Scheme]) -> Result<(Vec<RunLine>, Vec<Bands>), String> {
     use rayon::prelude::*;
-    let members = els_playground::ensemble::seed_members(scenario, first, n);
-    let jobs: Vec<(Scheme, &Scenario)> = schemes
-        .iter()
-        .flat_map(|&k| members.iter().map(move |m| (k, m)))
-        .collect();
-    jobs.par_iter()
-        .map(|&(scheme, member)| {
-            let run = simulate(member, scheme).map_err(|e| e.to_string())?;
-            Ok(RunLine::of(&run, member.disturbance.seed))
-        })
-        .collect()
+    use std::io::IsTerminal;
+    let grid = BandGrid::of(def.base());
+    let mut lines: Vec<Vec<RunLine>> = vec![Vec::new(); schemes.len()];
+    let mut bands: Vec<Bands> = schemes.iter().map(|_| Bands::new(&grid, def.size())).collect();
+    let show = std::io::stderr().is_terminal();
+    for start in (0..def.size()).step_by(MEMBERS_PER_BATCH as usize) {
+        let end = (start + MEMBERS_PER_BATCH).min(def.size());
+        let members: Vec<Member> = (start..end)
+            .into_par_iter()
+            .map(|k| def.member(k))
+            .collect::<Result<_, _>>()
+            .map_err(|e| e.to_string())?;
+        let jobs: Vec<(usize, &Member)> = (0..schemes.len())
+            .flat_map(|s| members.iter().map(move |m| (s, m)))
+            .collect();
+        let done: Vec<(RunLine, BandTrace)> = jobs
+            .par_iter()
+            .map(|&(s, member)| {
+                let run = simulate(&member.scenario, schemes[s])
+                    .map_err(|e| format!("member {}, {}: {e}", member.k, schemes[s].name()))?;
+                Ok((RunLine::of(&run, member), grid.take(&run.trace)))
+            })
+            .collect::<Result<_, String>>()?;
+        for (&(s, _), (line, trace)) in jobs.iter().zip(done) {
+            lines[s].push(line);
+            bands[s].add(&trace);
+        }
+        if show {
+            eprint!("\r{end}/{} members", def.size());
+        }
+    }
+    if show {
+        eprintln!();
+    }
+    Ok((lines.concat(), bands))
 }
 
 /// Every scheme in continuous time (rate 0) and at each of `rates`, on every core;
@@ -483,18 +530,39 @@ fn execute(command: Command) -> Result<(), String> {
             schemes,
             seeds,
             first_seed,
+            fixed_seed,
+            perturb,
+            draw_seed,
             out,
         } => {
-            if !(1..=100_000).contains(&seeds) {
-                return Err(format!("--seeds {seeds}: must be between 1 and 100000"));
+            if !(1..=MAX_MEMBERS).contains(&seeds) {
+                return Err(format!("--seeds {seeds}: must be between 1 and {MAX_MEMBERS}"));
             }
+            let perturbations = perturb
+                .iter()
+                .map(|p| p.parse::<Perturbation>().map_err(|e| format!("--perturb {e}")))
+                .collect::<Result<Vec<_>, _>>()?;
             let scenario = setup.scenario()?;
             let schemes = parse_schemes(&schemes)?;
+            let seeding = if fixed_seed {
+                Seeds::Fixed
+            } else {
+                Seeds::From(first_seed)
+            };
+            let def = Ensemble::new(scenario, seeds, seeding, draw_seed, perturbations)
+                .map_err(|e| format!("--perturb: {e}"))?;
             std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
             let start = Instant::now();
-            let lines = ensemble(&scenario, &schemes, first_seed, seeds)?;
+            let (lines, bands) = ensemble(&def, &schemes)?;
             write(&out.join("runs.csv"), &els_playground::ensemble::runs_csv(&lines))?;
-            let summary = els_playground::ensemble::summary(&lines);
+            for (scheme, bands) in schemes.iter().zip(&bands) {
+                write(&out.join(format!("bands-{}.csv", scheme.name())), &bands.to_csv())?;
+            }
+            let mut summary = els_playground::ensemble::summary(&lines);
+            if !def.perturbations().is_empty() || fixed_seed {
+                summary.insert_str(0, &format!("{}\n", def.describe()));
+            }
+            let scenario = def.base();
             write(&out.join("summary.txt"), &summary)?;
             if !scenario.title.is_empty() {
                 println!("{}", scenario.title);

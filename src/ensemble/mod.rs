@@ -1,42 +1,45 @@
-//! Many runs of one scenario: the members of a seed ensemble, one result line per
-//! run, and per-scheme summaries (median and range of every metric). A run stays
-//! a pure function of its scenario; an ensemble is a list of scenarios plus this
-//! reducer, whose memory is one line per run. The native CLI maps the members over
+//! Many runs of one scenario: the members of an ensemble (noise seeds and, in
+//! [`perturb`], drawn plant, actuator and noise parameters), one result line per
+//! run, per-scheme summaries (median and range of every metric) and, in [`bands`],
+//! pointwise quantile bands of the traces. A run stays a pure function of its
+//! scenario; an ensemble is a list of scenarios plus these reducers, whose memory
+//! is one line per run and the bands' cells. The native CLI maps the members over
 //! every core.
 
 use std::fmt::Write;
 
 use crate::report::num;
-use crate::scenario::Scenario;
 use crate::scheme::Scheme;
 use crate::sim::{Metrics, Run, Status};
 
-/// The members of a seed ensemble: `base` with the noise seeds `first..first + n`.
-pub fn seed_members(base: &Scenario, first: u64, n: u64) -> Vec<Scenario> {
-    (first..first.saturating_add(n))
-        .map(|seed| {
-            let mut s = base.clone();
-            s.disturbance.seed = seed;
-            s
-        })
-        .collect()
-}
+pub mod bands;
+pub mod perturb;
+
+pub use bands::{BandGrid, BandTrace, Bands};
+pub use perturb::{Ensemble, EnsembleError, Member, Perturbation, Seeds};
 
 /// What an ensemble keeps of one run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunLine {
     pub scheme: Scheme,
+    /// The member's index k in its ensemble.
+    pub member: u64,
     pub seed: u64,
+    /// The member's drawn values, as [`Member::drawn`].
+    pub drawn: Vec<(String, f64)>,
     pub status: Status,
     pub t_end: f64,
     pub metrics: Metrics,
 }
 
 impl RunLine {
-    pub fn of(run: &Run, seed: u64) -> Self {
+    /// The line of `run`, the run of `member`.
+    pub fn of(run: &Run, member: &Member) -> Self {
         Self {
             scheme: run.scheme,
-            seed,
+            member: member.k,
+            seed: member.scenario.disturbance.seed,
+            drawn: member.drawn.clone(),
             status: run.status,
             t_end: run.t_end(),
             metrics: run.metrics.clone(),
@@ -97,17 +100,36 @@ fn dofs(lines: &[RunLine]) -> usize {
     lines.first().map_or(0, |l| l.metrics.iae.len())
 }
 
-/// runs.csv: one line per run, in the order given.
+/// runs.csv: one line per run of one ensemble, in the order given. With drawn
+/// values, the member index and one column per drawn value follow the seed.
 pub fn runs_csv(lines: &[RunLine]) -> String {
     let cols = columns(dofs(lines));
-    let mut out = String::from("scheme,seed,status");
+    let drawn: Vec<&str> = lines
+        .first()
+        .map_or(Vec::new(), |l| l.drawn.iter().map(|d| d.0.as_str()).collect());
+    let mut out = String::from("scheme,seed");
+    if !drawn.is_empty() {
+        out.push_str(",member");
+    }
+    for name in &drawn {
+        out.push(',');
+        out.push_str(name);
+    }
+    out.push_str(",status");
     for c in &cols {
         out.push(',');
         out.push_str(&c.name);
     }
     out.push_str(",constraint_held\n");
     for l in lines {
-        let _ = write!(out, "{},{},{}", l.scheme.name(), l.seed, l.status.name());
+        let _ = write!(out, "{},{}", l.scheme.name(), l.seed);
+        if !drawn.is_empty() {
+            let _ = write!(out, ",{}", l.member);
+        }
+        for (_, v) in &l.drawn {
+            let _ = write!(out, ",{v}");
+        }
+        let _ = write!(out, ",{}", l.status.name());
         for c in &cols {
             out.push(',');
             if let Some(v) = (c.get)(l) {
