@@ -386,3 +386,140 @@ fn rates_writes_one_line_per_rate_a_summary_and_a_chart() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("no rate of the 1-2-5 series"));
 }
+
+#[test]
+fn perturbed_ensemble_writes_drawn_values_and_bands_the_same_bytes_every_time() {
+    use els_playground::ensemble::{Ensemble, Seeds};
+    let ensemble = |name: &str, extra: &[&str]| {
+        let dir = temp_dir(name);
+        let mut args = vec![
+            "ensemble",
+            "--config",
+            "scenarios/kappa-c.json",
+            "--tf",
+            "0.5",
+            "--perturb",
+            "plant=10%",
+            "--perturb",
+            "actuator=normal:5%",
+            "--scheme",
+            "direct",
+            "--scheme",
+            "smc",
+            "--out",
+            dir.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        let out = els(&args);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let read = |file: &str| std::fs::read_to_string(dir.join(file)).unwrap();
+        (
+            read("runs.csv"),
+            read("bands-direct.csv"),
+            read("bands-smc.csv"),
+            read("summary.txt"),
+        )
+    };
+    let a = ensemble("perturbed-a", &["--seeds", "6"]);
+    let b = ensemble("perturbed-b", &["--seeds", "6"]);
+    assert_eq!(a, b, "the same definition gives the same bytes");
+    let (runs, bands, _, summary) = &a;
+    let lines: Vec<&str> = runs.lines().collect();
+    assert!(
+        lines[0].starts_with("scheme,seed,member,plant.m1,plant.m2,plant.L1,plant.L2,plant.l1,plant.l2,plant.mu1,plant.mu2,plant.g,actuator.tau_m[0],actuator.tau_m[1],status,stop_t,t_end,iae1"),
+        "{}",
+        lines[0]
+    );
+    assert_eq!(lines.len(), 1 + 12);
+    assert!(lines[5].starts_with("direct,5,4,"), "{}", lines[5]);
+    assert!(
+        summary.starts_with("6 members, noise seeds 1-6; perturbed: plant uniform ±10 %, actuator normal, standard deviation 5 % (draw seed 1)\n"),
+        "{summary}"
+    );
+    assert!(bands.starts_with("t,n,q1_min,q1_p5,q1_p25,q1_p50,q1_p75,q1_p95,q1_max,q2_min,"));
+    assert!(bands.lines().nth(1).unwrap().starts_with("0,6,0.2,0.2,"));
+    assert_eq!(bands.lines().count(), 1 + 51, "t = 0, 0.01, …, 0.5");
+    // A smaller ensemble holds the same first members.
+    let (small, ..) = ensemble("perturbed-small", &["--seeds", "3"]);
+    let small: Vec<&str> = small.lines().collect();
+    assert_eq!(small[..4], lines[..4]);
+    // Member 4 drawn on its own is the scenario the ensemble ran, to the bit.
+    let mut base =
+        els_playground::Scenario::from_json(&std::fs::read_to_string("scenarios/kappa-c.json").unwrap())
+            .unwrap();
+    base.sim.t_f = 0.5;
+    let specs = vec![
+        "plant=10%".parse().unwrap(),
+        "actuator=normal:5%".parse().unwrap(),
+    ];
+    let member = Ensemble::new(base, 6, Seeds::From(1), 1, specs)
+        .unwrap()
+        .member(4)
+        .unwrap();
+    let fields: Vec<&str> = lines[5].split(',').collect();
+    for (i, (_, v)) in member.drawn.iter().enumerate() {
+        assert_eq!(fields[3 + i].parse::<f64>().unwrap(), *v);
+    }
+    let dir = temp_dir("perturbed-member");
+    std::fs::create_dir_all(&dir).unwrap();
+    let config = dir.join("member.json");
+    std::fs::write(&config, member.scenario.to_json()).unwrap();
+    let one = els(&[
+        "run",
+        "--config",
+        config.to_str().unwrap(),
+        "--scheme",
+        "direct",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(one.status.success(), "{}", String::from_utf8_lossy(&one.stderr));
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("metrics.json")).unwrap()).unwrap();
+    let iae = fields[lines[0].split(',').position(|c| c == "iae1").unwrap()];
+    assert_eq!(
+        iae.parse::<f64>().unwrap(),
+        metrics["direct"]["iae"][0].as_f64().unwrap()
+    );
+    // A fixed seed: every member keeps the scenario's noise seed.
+    let (fixed, _, _, summary) = ensemble(
+        "perturbed-fixed",
+        &["--seeds", "3", "--fixed-seed", "--seed", "9"],
+    );
+    assert!(
+        fixed.lines().skip(1).all(|l| l.split(',').nth(1) == Some("9")),
+        "{fixed}"
+    );
+    assert!(
+        summary.starts_with("3 members, noise seed 9 for every member;"),
+        "{summary}"
+    );
+}
+
+#[test]
+fn ensemble_refuses_bad_perturbations_naming_the_flag() {
+    let dir = temp_dir("perturb-bad");
+    let out = dir.to_str().unwrap();
+    for (args, message) in [
+        (
+            vec!["--perturb", "plant=0%"],
+            "--perturb plant=0%: the level 0 % is outside (0, 100] % (write GROUP=P% or GROUP=normal:P%",
+        ),
+        (
+            vec!["--perturb", "mass=5%"],
+            "--perturb mass=5%: unknown group \"mass\"",
+        ),
+        (
+            vec!["--perturb", "plant=1%", "--perturb", "plant=normal:2%"],
+            "--perturb: the group plant is perturbed twice",
+        ),
+        (vec!["--fixed-seed", "--first-seed", "2"], "cannot be used with"),
+    ] {
+        let mut all = vec!["ensemble", "--seeds", "2", "--out", out];
+        all.extend(&args);
+        let bad = els(&all);
+        assert_eq!(bad.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8_lossy(&bad.stderr);
+        assert!(stderr.contains(message), "{args:?}: {stderr}");
+    }
+}

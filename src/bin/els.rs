@@ -8,7 +8,9 @@ use std::time::Instant;
 
 use clap::{Args, Parser, Subcommand};
 use els_playground::ensemble::perturb::MAX_MEMBERS;
-use els_playground::ensemble::{BandGrid, BandTrace, Bands, Ensemble, Member, Perturbation, RunLine, Seeds};
+use els_playground::ensemble::{
+    BandGrid, BandTrace, Bands, Ensemble, EnsembleError, Member, Perturbation, RunLine, Seeds,
+};
 use els_playground::rates::RateLine;
 use els_playground::{plot, report, simulate, Run, Scenario, Scheme};
 
@@ -549,8 +551,14 @@ fn execute(command: Command) -> Result<(), String> {
             } else {
                 Seeds::From(first_seed)
             };
-            let def = Ensemble::new(scenario, seeds, seeding, draw_seed, perturbations)
-                .map_err(|e| format!("--perturb: {e}"))?;
+            let def = Ensemble::new(scenario, seeds, seeding, draw_seed, perturbations).map_err(|e| {
+                let flag = match e {
+                    EnsembleError::SeedOverflow { .. } => "--first-seed",
+                    EnsembleError::Size(_) => "--seeds",
+                    _ => "--perturb",
+                };
+                format!("{flag}: {e}")
+            })?;
             std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
             let start = Instant::now();
             let (lines, bands) = ensemble(&def, &schemes)?;
