@@ -577,10 +577,15 @@ fn execute(command: Command) -> Result<(), String> {
             }
             print!("{summary}");
             println!(
-                "simulated {} runs in {:.1} s wall time on {} threads; wrote {}",
+                "simulated {} runs in {:.1} s wall time on {} threads; bands: {}; wrote {}",
                 lines.len(),
                 start.elapsed().as_secs_f64(),
                 rayon::current_num_threads(),
+                if bands.iter().all(Bands::is_exact) {
+                    "exact quantiles"
+                } else {
+                    "P² estimates"
+                },
                 out.display()
             );
         }

@@ -259,19 +259,14 @@ impl Ensemble {
         let mut last = None;
         for attempt in 0..MAX_ATTEMPTS {
             let (drawn_tree, drawn) = self.draw(&base, tree.clone(), k, attempt);
-            let scenario = match serde_json::from_value::<Scenario>(drawn_tree) {
-                Ok(s) => s,
-                // A drawn number serde cannot read back (not finite) is out of range.
-                Err(e) => {
-                    last = Some(ScenarioError::Parse {
-                        field: "scenario".into(),
-                        message: e.to_string(),
-                    });
-                    continue;
-                }
-            };
-            match scenario.validate() {
-                Ok(()) => return Ok(Member { k, scenario, drawn }),
+            let scenario = serde_json::from_value::<Scenario>(drawn_tree)
+                .map_err(|e| ScenarioError::Parse {
+                    field: "scenario".into(),
+                    message: e.to_string(),
+                })
+                .and_then(|s| s.validate().map(|()| s));
+            match scenario {
+                Ok(scenario) => return Ok(Member { k, scenario, drawn }),
                 Err(e) => last = Some(e),
             }
         }
