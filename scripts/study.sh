@@ -136,4 +136,6 @@ done
 for dt in 5e-4 2.5e-4; do
   run "smc-euler-dt$dt" run --config scenarios/kappa-c.json --dt "$dt" --scheme smc --out "$out/smc-euler-dt$dt"
 done
+# 7. Plant uncertainty.
+run kappa-c-plant20 ensemble --config scenarios/kappa-c.json --seeds 20 --perturb plant=20% --out "$out/kappa-c-plant20"
 echo "study outputs in $out, figures in docs/figures"
