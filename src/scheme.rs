@@ -55,6 +55,18 @@ impl Scheme {
         }
     }
 
+    /// What the scheme is, in two sentences for a student: the law, the paper's
+    /// equations, and what sets it apart.
+    pub fn description(self) -> &'static str {
+        match self {
+            Scheme::Direct => "The paper's direct neuroadaptive law, eqs. (30)-(33): one RBF network per joint and one learned virtual parameter Θ̂, with the torque τ_c = N(ζ) η χ scaled by a Nussbaum gain N(ζ). Its barrier term ψ(e1) keeps each tracking error |e1,i| below its bound κ_i (the output constraint).",
+            Scheme::Indirect => "The paper's indirect neuroadaptive law, eqs. (41)-(44): the same structure as the direct law with a single RBF network and its estimate θ̂, so fewer terms to compute, under the same output constraint.",
+            Scheme::Smc => "The comparison law after the paper's reference [20], eqs. (52)-(54): a terminal sliding surface S = e2 + λ sig(e1)^γ, an RBF compensator with weights Ŵ and a switching term b_δ S/‖S‖. It has no Nussbaum gain and no output constraint, and its torque switches rapidly (chattering).",
+            Scheme::Damwooc => "The direct law without output constraint (paper Fig. 6): χ = e2 + δ e1 replaces the barrier term, so nothing keeps |e1,i| below κ_i. It needs no bound on the initial error, and its output may leave |q_i| < κ_c,i.",
+            Scheme::Iamwooc => "The indirect law without output constraint (paper Fig. 6): χ = e2 + δ e1 replaces the barrier term, so nothing keeps |e1,i| below κ_i. It needs no bound on the initial error, and its output may leave |q_i| < κ_c,i.",
+        }
+    }
+
     /// A label for legends.
     pub fn label(self) -> &'static str {
         match self {

@@ -99,6 +99,7 @@ fn hex(scheme: Scheme) -> String {
 struct SchemeInfo {
     name: &'static str,
     label: &'static str,
+    description: &'static str,
     constrained: bool,
     has_nussbaum: bool,
     color: String,
@@ -106,8 +107,8 @@ struct SchemeInfo {
     inputs: Vec<&'static str>,
 }
 
-/// The five schemes: name, label, colour, the paper's Table 1 row if any, and the
-/// scenario groups each one's run reads.
+/// The five schemes: name, label, what each is (for students), colour, the paper's
+/// Table 1 row if any, and the scenario groups each one's run reads.
 #[wasm_bindgen]
 pub fn schemes() -> Result<JsValue, JsError> {
     let list: Vec<SchemeInfo> = Scheme::ALL
@@ -115,6 +116,7 @@ pub fn schemes() -> Result<JsValue, JsError> {
         .map(|&s| SchemeInfo {
             name: s.name(),
             label: s.label(),
+            description: s.description(),
             constrained: s.constrained(),
             has_nussbaum: s.has_nussbaum(),
             color: hex(s),

@@ -78,4 +78,22 @@ describe('course-ready page', () => {
     assert.deepEqual(page.errors, []);
     await page.close();
   });
+
+  test('each scheme toggle explains its law on focus and hover, and the screen reader reads it with the box', async () => {
+    const page = await openPage(env.context, env.base);
+    const box = page.locator('#scheme-toggles input[value=damwooc]');
+    const explain = page.locator('#explain-damwooc');
+    assert.equal(await explain.isVisible(), false);
+    // Keyboard focus shows it (a click's focus does not, so it never hides the toggles).
+    await page.locator('#scheme-toggles input[value=smc]').focus();
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.activeElement.value), 'damwooc');
+    assert.equal(await explain.isVisible(), true);
+    assert.match(await explain.innerText(), /without output constraint/);
+    assert.equal(await box.getAttribute('aria-describedby'), 'explain-damwooc');
+    await page.locator('#scheme-toggles label', { hasText: 'Direct (30)' }).hover();
+    assert.match(await page.locator('#explain-direct').innerText(), /eqs\. \(30\)-\(33\)/);
+    assert.equal(await page.locator('#explain-direct').isVisible(), true);
+    await page.close();
+  });
 });

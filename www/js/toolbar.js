@@ -100,7 +100,14 @@ export const toolbar = {
       const swatch = document.createElement('span');
       swatch.className = 'swatch';
       swatch.setAttribute('aria-hidden', 'true');
-      label.append(input, swatch, ` ${s.label}`);
+      // What the scheme is, shown on hover, focus and tap, and read with the box.
+      const explain = document.createElement('span');
+      explain.className = 'explain';
+      explain.id = `explain-${s.name}`;
+      explain.setAttribute('role', 'tooltip');
+      explain.textContent = s.description;
+      input.setAttribute('aria-describedby', explain.id);
+      label.append(input, swatch, ` ${s.label}`, explain);
       box.append(label);
     }
   },
