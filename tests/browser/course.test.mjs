@@ -3,7 +3,8 @@
 // errors announced once typing pauses, and an empty scheme selection said in words.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, openPage, finished, runs, setField } from './harness.mjs';
+import { join } from 'node:path';
+import { start, openPage, finished, runs, setField, artifacts } from './harness.mjs';
 
 describe('course-ready page', () => {
   let env;
@@ -95,5 +96,46 @@ describe('course-ready page', () => {
     assert.match(await page.locator('#explain-direct').innerText(), /eqs\. \(30\)-\(33\)/);
     assert.equal(await page.locator('#explain-direct').isVisible(), true);
     await page.close();
+  });
+
+  test('on a 390 × 844 phone the first chart and the toggles share the first screen, targets are 24 px, the fields open over the charts', async () => {
+    const phone = await env.context.newPage();
+    phone.errors = [];
+    phone.on('pageerror', (e) => phone.errors.push(e.message));
+    await phone.setViewportSize({ width: 390, height: 844 });
+    await phone.goto(env.base);
+    await finished(phone, 0);
+    const box = (sel) => phone.locator(sel).first().boundingBox();
+    const chart = await box('figure.plot');
+    const toggles = await box('#scheme-toggles');
+    assert.ok(toggles.y + toggles.height <= 844, `toggles end at ${toggles.y + toggles.height}`);
+    assert.ok(chart.y + 200 <= 844, `the first chart starts at ${chart.y}`);
+    // Every control a finger can reach is at least 24 px each way.
+    const small = await phone.evaluate(() => [...document.querySelectorAll('button, select, input, .scheme-toggle, summary')]
+      .filter((e) => e.offsetParent !== null && !e.closest('.scheme-toggle input') && e.type !== 'checkbox')
+      .map((e) => ({ e: e.id || e.textContent.trim().slice(0, 20) || e.tagName, r: e.getBoundingClientRect() }))
+      .filter(({ r }) => r.width < 24 || r.height < 24)
+      .map(({ e, r }) => `${e} ${Math.round(r.width)}×${Math.round(r.height)}`));
+    assert.deepEqual(small, []);
+    // The metrics table stacks instead of scrolling sideways.
+    const wrap = await phone.locator('.table-wrap').evaluate((w) => [w.scrollWidth, w.clientWidth]);
+    assert.ok(wrap[0] <= wrap[1], `metrics ${wrap[0]} px wide in ${wrap[1]}`);
+    // The preset note is one line until "more".
+    const note = phone.locator('#preset-note');
+    const closed = (await note.boundingBox()).height;
+    await note.locator('button.more').click();
+    assert.ok((await note.boundingBox()).height > 2 * closed, 'more opens the note');
+    // The fields open as a sheet over the lower half, the first chart above it.
+    await phone.locator('#open-controls').click();
+    const sheet = await box('#sheet');
+    const field = await box('#sheet details[open] .field input');
+    const chartNow = await box('figure.plot');
+    assert.ok(sheet.y >= 844 / 2 - 1 && field.y >= sheet.y && field.y + field.height <= 844, 'a field in the sheet');
+    assert.ok(chartNow.y >= -1 && chartNow.y + 150 <= sheet.y, `the first chart (at ${chartNow.y}) stays above the sheet (at ${sheet.y})`);
+    await phone.screenshot({ path: join(artifacts, 'phone-sheet.png') });
+    await phone.locator('#close-controls').click();
+    assert.equal(await phone.locator('#sheet').isVisible(), false);
+    assert.deepEqual(phone.errors, []);
+    await phone.close();
   });
 });

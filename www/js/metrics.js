@@ -35,18 +35,20 @@ export function renderMetrics(table, schemes, results, pins = []) {
   corner.scope = 'col';
   corner.textContent = 'metric';
   hr.append(corner);
-  // Each column: a run's rows, and the current run it is compared with (if a pin).
+  // Each column: its heading, a run's rows, and the current run it is compared with
+  // (if a pin). On a phone the table stacks, and each cell shows its column's name.
   const columns = [];
   for (const s of schemes) {
     hr.append(headCell(s.label, s.color, 'scheme-head'));
-    columns.push({ run: results.get(s.name), against: null });
+    columns.push({ label: s.label, run: results.get(s.name), against: null });
     for (const pin of pins) {
       const run = pin.results.get(s.name);
       if (!run) continue;
-      const th = headCell(`${s.label}, ${pin.label}`, s.color, 'scheme-head pinned');
+      const label = `${s.label}, ${pin.label}`;
+      const th = headCell(label, s.color, 'scheme-head pinned');
       th.dataset.pinColumn = s.name;
       hr.append(th);
-      columns.push({ run, against: results.get(s.name) ?? null });
+      columns.push({ label, run, against: results.get(s.name) ?? null });
     }
   }
   head.append(hr);
@@ -59,8 +61,9 @@ export function renderMetrics(table, schemes, results, pins = []) {
     th.scope = 'row';
     th.textContent = label;
     tr.append(th);
-    for (const { run, against } of columns) {
+    for (const { label: column, run, against } of columns) {
       const td = document.createElement('td');
+      td.dataset.label = column;
       const cell = run?.rows[k]?.cells[0];
       const value = document.createElement('span');
       value.className = 'value';

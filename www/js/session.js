@@ -24,7 +24,23 @@ export const session = {
     const link = document.createElement('a');
     link.href = 'docs/reproduction.md';
     link.textContent = 'Read the reproduction study.';
-    note.append(p.description + ' ', link);
+    // On a phone the note is one line until "more" opens it.
+    const more = document.createElement('button');
+    more.type = 'button';
+    more.className = 'more phone-only';
+    more.textContent = this.noteOpen ? 'less' : 'more';
+    more.setAttribute('aria-expanded', String(Boolean(this.noteOpen)));
+    more.addEventListener('click', () => {
+      this.noteOpen = !this.noteOpen;
+      note.classList.toggle('open', this.noteOpen);
+      more.textContent = this.noteOpen ? 'less' : 'more';
+      more.setAttribute('aria-expanded', String(this.noteOpen));
+    });
+    const text = document.createElement('span');
+    text.className = 'note-text';
+    text.append(p.description + ' ', link);
+    note.classList.toggle('open', Boolean(this.noteOpen));
+    note.append(text, more);
     $('preset').value = p.name;
     const { scenario, errors } = this.scenario();
     this.errors = errors;

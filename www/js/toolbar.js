@@ -51,6 +51,20 @@ export const toolbar = {
       to.value = '';
       applyWindow();
     });
+    // On a phone the fields open as a sheet over the lower half, the charts above it.
+    const sheet = (open) => {
+      document.body.classList.toggle('sheet-open', open);
+      $('open-controls').setAttribute('aria-expanded', String(open));
+      if (open) {
+        // The charts above the sheet, so that an edit's effect shows where it is made.
+        $('plots').scrollIntoView({ block: 'start' });
+        $('close-controls').focus({ preventScroll: true });
+      } else {
+        $('open-controls').focus();
+      }
+    };
+    $('open-controls').addEventListener('click', () => sheet(true));
+    $('close-controls').addEventListener('click', () => sheet(false));
     $('copy-link').addEventListener('click', async () => {
       this.writeUrl();
       try {
