@@ -138,4 +138,79 @@ describe('course-ready page', () => {
     assert.deepEqual(phone.errors, []);
     await phone.close();
   });
+
+  test('the embed API end to end from a parent on another origin: set, run, state, events, malformed messages, origins, locked fields', async () => {
+    const other = env.base.replace('127.0.0.1', 'localhost');
+    const parent = await env.context.newPage();
+    await parent.goto(`${other}docs/`).catch(() => {});
+    const frameUrl = (extra) => `${env.base}?embed=1&preset=kappa-c&schemes=direct&controls=direct.k&locked=task.kappa_c&sim.t_f=2${extra}`;
+    await parent.evaluate((src) => {
+      window.events = [];
+      window.addEventListener('message', (e) => { if (e.data?.type) window.events.push({ origin: e.origin, ...e.data }); });
+      const frame = document.createElement('iframe');
+      frame.src = src;
+      frame.width = '900';
+      frame.height = '600';
+      document.body.append(frame);
+      window.frame = frame;
+      window.send = (m) => frame.contentWindow.postMessage(m, new URL(src).origin);
+    }, frameUrl(''));
+    const waitFor = (type, after = 0) => parent.waitForFunction(([t, n]) => window.events.slice(n).find((e) => e.type === t), [type, after], { timeout: 120_000 }).then((h) => h.jsonValue());
+    const ready = await waitFor('els-playground:ready');
+    assert.equal(ready.origin, new URL(env.base).origin);
+    assert.ok(ready.fields.includes('direct.k'));
+    await waitFor('els-playground:run-finished');
+    const count = () => parent.evaluate(() => window.events.length);
+    let n = await count();
+    await parent.evaluate(() => window.send({ type: 'els-playground:set', fields: { 'direct.k': 5 } }));
+    assert.deepEqual((await waitFor('els-playground:run-started', n)).schemes, ['direct']);
+    const finished = await waitFor('els-playground:run-finished', n);
+    assert.equal(finished.statuses.direct, 'ran the 2 s');
+    assert.equal(finished.metrics.direct.iae.length, 2);
+    n = await count();
+    await parent.evaluate(() => window.send({ type: 'els-playground:get-state', id: 7 }));
+    const state = await waitFor('els-playground:state', n);
+    assert.equal(state.id, 7);
+    assert.deepEqual(state.changed, { 'direct.k': '5', 'sim.t_f': '2' });
+    assert.equal(state.scenario.direct.k, 5);
+    assert.deepEqual(state.metrics.direct.iae, finished.metrics.direct.iae);
+    // Malformed requests get error events; strings (LMS messages) are ignored.
+    n = await count();
+    await parent.evaluate(() => { window.send('hello'); window.send(42); window.send({ type: 'els-playground:explode' }); window.send({ type: 'els-playground:set', fields: { 'plant.bogus': 1 } }); });
+    await parent.waitForFunction((k) => window.events.slice(k).filter((e) => e.type === 'els-playground:error').length >= 3, n);
+    const errors = await parent.evaluate((k) => window.events.slice(k).filter((e) => e.type === 'els-playground:error').map((e) => e.message), n);
+    assert.match(errors[0], /a request is an object/);
+    assert.match(errors[1], /unknown request "els-playground:explode"/);
+    assert.match(errors[2], /unknown field "plant\.bogus"/);
+    // A locked field is shown read-only.
+    const frame = parent.frames().find((f) => f.url().startsWith(env.base));
+    assert.equal(await frame.locator('.field[data-path="task.kappa_c"] input').first().isDisabled(), true);
+    assert.equal(await frame.locator('.field[data-path="direct.k"] input').isDisabled(), false);
+    // With origin= naming another origin, this parent's requests are refused.
+    n = await count();
+    await parent.evaluate((src) => { window.frame.src = src; }, frameUrl('&origin=https://course.example.org'));
+    await parent.waitForFunction(() => window.frame.contentDocument === null);
+    await parent.waitForTimeout(1500);
+    await parent.evaluate(() => window.send({ type: 'els-playground:run' }));
+    const refused = await waitFor('els-playground:error', n);
+    assert.match(refused.message, /not accepted: origin= allows https:\/\/course\.example\.org/);
+    await parent.close();
+  });
+
+  test('the example course page drives the playground through the API', async () => {
+    const page = await openPage(env.context);
+    await page.goto(`${env.base}examples/course.html`);
+    await page.waitForFunction(() => /Ready/.test(document.getElementById('exercise-state').textContent), null, { timeout: 120_000 });
+    await page.locator('button[data-k="5"]').click();
+    await page.waitForFunction(() => document.querySelectorAll('#results tr').length === 1, null, { timeout: 120_000 });
+    await page.locator('button[data-k="50"]').click();
+    await page.waitForFunction(() => document.querySelectorAll('#results tr').length === 2, null, { timeout: 120_000 });
+    const rows = await page.locator('#results tr').allInnerTexts();
+    assert.match(rows[0], /^5\tran the 40 s\t/);
+    assert.match(rows[1], /^50\tran the 40 s\t/);
+    assert.notEqual(rows[0].split('\t')[2], rows[1].split('\t')[2], 'k changes the IAE');
+    await page.screenshot({ path: join(artifacts, 'course-page.png'), fullPage: true });
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
 });

@@ -180,6 +180,16 @@ export function buildControls(container, fields, dofs, onEdit, source) {
         for (const c of controls) c.setAttribute('aria-invalid', String(Boolean(message)));
       }
     },
+    /** Makes the fields at `paths` read-only: set by the page that embeds this one. */
+    lock(paths) {
+      for (const [path, { controls, reset, row }] of rows) {
+        const fixed = paths.includes(path);
+        for (const c of controls) c.disabled = fixed;
+        reset.hidden = fixed;
+        row.classList.toggle('locked', fixed);
+        row.title = fixed ? 'Set by the course page' : '';
+      }
+    },
     /** Limits the visible fields to `paths` (null: all). */
     only(paths) {
       for (const [path, { row }] of rows) row.hidden = paths !== null && !paths.includes(path);

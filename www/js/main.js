@@ -19,6 +19,7 @@ import { exports } from './exports.js';
 import { player } from './player.js';
 import { pins } from './pins.js';
 import { rates } from './rates.js';
+import { embed } from './embed.js';
 
 async function loadModule() {
   const url = new URL('../pkg/els_playground_bg.wasm', import.meta.url);
@@ -92,6 +93,7 @@ class App {
     this.buildPins();
     this.buildRateStudy();
     if (this.state.ignored.length) this.note(`Ignored unknown link parameters: ${this.state.ignored.join(', ')}`);
+    this.buildEmbedApi();
     this.refresh();
     new ResizeObserver(() => this.onResize()).observe($('plots'));
   }
@@ -180,7 +182,7 @@ class App {
   }
 }
 
-Object.assign(App.prototype, model, toolbar, session, exports, player, pins, rates);
+Object.assign(App.prototype, model, toolbar, session, exports, player, pins, rates, embed);
 
 async function boot() {
   let module;

@@ -85,6 +85,7 @@ export const session = {
     for (const s of reused) this.accept(s.name, this.reusable.get(s.name).data);
     const fresh = schemes.filter((s) => !reused.includes(s));
     document.body.dataset.state = 'running';
+    this.emit('run-started', { schemes: schemes.map((s) => s.name) });
     this.renderPins();
     const progress = new Map();
     const bar = $('progress');
@@ -151,6 +152,8 @@ export const session = {
     this.note(schemes.length ? 'Up to date.' : 'No scheme is selected: tick one under Schemes to see its runs.');
     $('timing').textContent = `${fresh.length} scheme(s) simulated${unchanged}, drawn in ${Math.round(drawn - started)} ms.`;
     document.body.dataset.state = 'done';
+    const { metrics, statuses } = this.snapshot();
+    this.emit('run-finished', { metrics, statuses });
     this.renderPins();
     await this.simulatePins();
     this.renderPins();

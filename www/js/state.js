@@ -83,6 +83,8 @@ export function readState(location, { fieldPaths, schemeNames, presetNames, sign
     controls: null,
     scales: {},
     pins: [],
+    origins: null,
+    locked: null,
     ignored,
   };
   for (const text of pins) {
@@ -109,6 +111,18 @@ export function readState(location, { fieldPaths, schemeNames, presetNames, sign
       state.plots = list(value, [...signalNames, ...SECTIONS]);
     } else if (key === 'controls') {
       state.controls = list(value, ['schemes', ...fieldPaths]);
+    } else if (key === 'locked') {
+      state.locked = list(value, fieldPaths);
+    } else if (key === 'origin') {
+      // Origins a course page may send requests from, each exactly an origin.
+      state.origins = value.split(',').map((o) => o.trim()).filter((o) => {
+        try {
+          return new URL(o).origin === o;
+        } catch {
+          return false;
+        }
+      });
+      if (!state.origins.length) ignored.push(`origin=${value.slice(0, 40)}`);
     } else if (key === 'scales') {
       for (const item of value.split(',')) {
         const [signal, scale] = item.split(':');
@@ -134,6 +148,8 @@ export function writeHash(state) {
   if (state.window) p.set('window', state.window);
   if (state.plots) p.set('plots', state.plots.join(','));
   if (state.controls) p.set('controls', state.controls.join(','));
+  if (state.locked) p.set('locked', state.locked.join(','));
+  if (state.origins?.length) p.set('origin', state.origins.join(','));
   const scales = Object.entries(state.scales).map(([signal, scale]) => `${signal}:${scale}`);
   if (scales.length) p.set('scales', scales.join(','));
   for (const [k, v] of Object.entries(state.overrides)) p.set(k, v);

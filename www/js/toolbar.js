@@ -126,17 +126,21 @@ export const toolbar = {
     }
   },
 
-  /** In an embed, shows only the fields `controls=` names. */
+  /** In an embed, shows only the fields `controls=` names (editable) and `locked=`
+   *  names (shown, read-only). */
   limitControls() {
-    const { embed, controls } = this.state;
-    if (embed) this.controls.only(controls ? controls.filter((c) => c !== 'schemes') : []);
+    const { embed, controls, locked } = this.state;
+    if (!embed) return;
+    const editable = controls ? controls.filter((c) => c !== 'schemes') : [];
+    this.controls.only([...editable, ...(locked ?? [])]);
+    this.controls.lock(locked ?? []);
   },
 
   applyEmbed() {
     const { embed, controls, plots } = this.state;
     document.body.classList.toggle('embed', embed);
     if (!embed) return;
-    $('controls').hidden = !controls;
+    $('controls').hidden = !controls && !this.state.locked;
     $('scheme-toggles').hidden = !(controls ?? []).includes('schemes');
     this.limitControls();
     if (plots) {
@@ -144,14 +148,6 @@ export const toolbar = {
       $('metrics-section').hidden = !plots.includes('metrics');
       $('statuses').hidden = !plots.includes('status');
       $('rate-section').hidden = !plots.includes('rates');
-    }
-    // Tell an embedding page how tall we are, so its iframe can fit us: the content's
-    // height, which shrinks as well as grows (the document's scroll height never
-    // falls below the iframe's own).
-    if (window.parent !== window) {
-      const post = () => window.parent.postMessage({ type: 'els-playground:height', height: Math.ceil(document.body.getBoundingClientRect().height) }, '*');
-      new ResizeObserver(post).observe(document.body);
-      post();
     }
   }
 };
