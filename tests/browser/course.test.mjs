@@ -213,4 +213,24 @@ describe('course-ready page', () => {
     assert.deepEqual(page.errors, []);
     await page.close();
   });
+
+  test('a preset switch that drops changed fields says so, and Back brings them back', async () => {
+    const page = await openPage(env.context, env.base);
+    let n = await runs(page);
+    await setField(page, 'direct.k', '30');
+    await finished(page, n);
+    n = await runs(page);
+    await page.locator('#preset').selectOption('gentle-start');
+    await finished(page, n);
+    assert.match(await page.locator('#run-state').innerText(), /1 changed field\(s\) were dropped with the switch to gentle-start; the browser's Back button brings them back/);
+    assert.doesNotMatch(page.url(), /direct\.k=/);
+    n = await runs(page);
+    await page.goBack();
+    await finished(page, n);
+    assert.equal(await page.locator('#preset').inputValue(), 'kappa-c');
+    assert.equal(await page.locator('.field[data-path="direct.k"] input').inputValue(), '30');
+    assert.match(page.url(), /direct\.k=30/);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
 });

@@ -50,13 +50,15 @@ class App {
       return [plant.name, { plant, fields: fieldList(plant.name), signals, bounded, scales, presets }];
     }));
     const everywhere = (pick) => [...new Set([...this.catalog.values()].flatMap(pick))];
-    this.state = readState(location, {
+    // The names a URL may use, to read it now and after Back or Forward.
+    this.stateNames = {
       fieldPaths: everywhere((c) => c.fields.map((f) => f.path)),
       schemeNames: this.schemes.map((s) => s.name),
       presetNames: this.presets.map((p) => p.name),
       signalNames: everywhere((c) => c.signals),
       plantNames: this.plants.map((p) => p.name),
-    });
+    };
+    this.state = readState(location, this.stateNames);
     this.resolvePreset();
     this.results = new Map();
     // The last good run of each scheme with the inputs it read: a change elsewhere

@@ -96,7 +96,12 @@ export const model = {
     return { scenario: null, errors };
   },
 
+  /** Puts the state in the URL: in place, or as a new history entry once after a
+   *  preset switch dropped changed fields. */
   writeUrl() {
-    history.replaceState(null, '', writeHash(this.state));
+    const hash = writeHash(this.state);
+    if (this.pushNextUrl) history.pushState(null, '', hash);
+    else history.replaceState(null, '', hash);
+    this.pushNextUrl = false;
   }
 };

@@ -149,7 +149,9 @@ export const session = {
       reused: reused.map((s) => s.name),
     };
     const unchanged = reused.length ? `, ${reused.length} unchanged run(s) reused` : '';
-    this.note(schemes.length ? 'Up to date.' : 'No scheme is selected: tick one under Schemes to see its runs.');
+    const done = schemes.length ? 'Up to date.' : 'No scheme is selected: tick one under Schemes to see its runs.';
+    this.note(this.droppedNote ? `${done} ${this.droppedNote}` : done);
+    this.droppedNote = null;
     $('timing').textContent = `${fresh.length} scheme(s) simulated${unchanged}, drawn in ${Math.round(drawn - started)} ms.`;
     document.body.dataset.state = 'done';
     const { metrics, statuses } = this.snapshot();

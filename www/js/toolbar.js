@@ -2,6 +2,7 @@
 // the scheme toggles and the field controls, and what an embed shows of them.
 import { buildControls } from './controls.js';
 import { $ } from './dom.js';
+import { readState } from './state.js';
 
 /** Methods of the page's App. */
 export const toolbar = {
@@ -15,8 +16,7 @@ export const toolbar = {
     }
     plant.addEventListener('change', () => {
       this.state.plant = plant.value;
-      this.state.preset = this.catalog.get(plant.value).presets[0].name;
-      this.state.overrides = {};
+      this.leavePreset(this.catalog.get(plant.value).presets[0].name);
       this.usePlant(plant.value);
       this.buildFieldControls();
       this.limitControls();
@@ -24,10 +24,12 @@ export const toolbar = {
     });
     const select = $('preset');
     select.addEventListener('change', () => {
-      this.state.preset = select.value;
-      this.state.overrides = {};
+      this.leavePreset(select.value);
       this.refresh();
     });
+    // Back (or Forward) returns to an earlier scenario: the changed fields a preset
+    // switch dropped come back.
+    window.addEventListener('popstate', () => this.restoreFromUrl());
     for (const radio of document.querySelectorAll('input[name=view]')) {
       radio.checked = radio.value === this.state.view;
       radio.addEventListener('change', () => {
@@ -74,6 +76,32 @@ export const toolbar = {
         this.note(`Permalink: ${location.href}`);
       }
     });
+  },
+
+  /** Switches to the preset `name`, dropping the changed fields; when there were
+   *  some, the switch is a new history entry, so that Back brings them back. */
+  leavePreset(name) {
+    const dropped = Object.keys(this.state.overrides).length;
+    this.state.preset = name;
+    this.state.overrides = {};
+    if (dropped) {
+      this.pushNextUrl = true;
+      this.droppedNote = `${dropped} changed field(s) were dropped with the switch to ${name}; the browser's Back button brings them back.`;
+    }
+  },
+
+  /** Takes the scenario from the URL again (after Back or Forward), keeping the pins. */
+  restoreFromUrl() {
+    const pins = this.state.pins;
+    const plantBefore = this.plant.name;
+    this.state = readState(location, this.stateNames);
+    this.state.pins = pins;
+    this.resolvePreset();
+    if (this.plant.name !== plantBefore) this.buildFieldControls();
+    else this.fillPresets();
+    this.limitControls();
+    for (const box of $('scheme-toggles').querySelectorAll('input')) box.checked = this.state.schemes.includes(box.value);
+    this.refresh();
   },
 
   buildFieldControls() {
