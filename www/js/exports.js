@@ -13,7 +13,7 @@ export const exports = {
       b.type = 'button';
       b.textContent = `${s.name}.csv`;
       b.dataset.export = `csv-${s.name}`;
-      b.setAttribute('aria-label', `Download the ${s.label} trace as CSV`);
+      b.setAttribute('aria-label', `${s.name}.csv: download the ${s.label} trace`);
       b.addEventListener('click', () => download(new Blob([this.charts.csv(s.name)], { type: 'text/csv' }), `${s.name}.csv`));
       box.append(b);
     }

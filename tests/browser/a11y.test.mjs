@@ -1,0 +1,40 @@
+// Accessibility in headless Debian chromium: axe-core (pinned in package.json) finds
+// no violation on the default page, an embed, the dark theme and the phone layout.
+import { describe, test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { start, finished, repo } from './harness.mjs';
+
+const AXE = readFileSync(join(repo, 'node_modules/axe-core/axe.min.js'), 'utf8');
+
+const CASES = [
+  { name: 'the default page', url: '' },
+  { name: 'an embed', url: '?embed=1&plots=tracking1,error1,metrics,status&controls=direct.k,schemes&locked=task.kappa_c' },
+  { name: 'the dark theme', url: '', dark: true },
+  { name: 'the phone layout', url: '', phone: true },
+  { name: 'the phone layout in the dark theme, fields open', url: '', phone: true, dark: true, sheet: true },
+];
+
+describe('accessibility (axe-core)', () => {
+  let env;
+  before(async () => { env = await start(); });
+  after(async () => { await env.close(); });
+
+  for (const c of CASES) {
+    test(`${c.name} has no axe-core violation`, async () => {
+      const page = await env.context.newPage();
+      if (c.phone) await page.setViewportSize({ width: 390, height: 844 });
+      if (c.dark) await page.emulateMedia({ colorScheme: 'dark' });
+      await page.goto(env.base + c.url);
+      await finished(page, 0);
+      if (c.sheet) await page.locator('#open-controls').click();
+      // Evaluated through the debugging protocol, so the page's script policy holds.
+      await page.evaluate(AXE);
+      const violations = await page.evaluate(async () => (await window.axe.run(document)).violations
+        .map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`));
+      assert.deepEqual(violations, []);
+      await page.close();
+    });
+  }
+});
