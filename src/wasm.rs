@@ -620,6 +620,59 @@ impl Charts {
         Ok(vec![axis.lo, axis.hi, f64::from(u8::from(axis.symlog))])
     }
 
+    /// A text alternative for the chart of `signal` for `schemes` (all when
+    /// undefined) over `t_range` (the whole run when undefined): per curve its start,
+    /// end, lowest and highest values with their times.
+    pub fn describe(&self, signal: &str, schemes: JsValue, t_range: JsValue) -> Result<String, JsError> {
+        let (panel, t_range) = self.panel_over(signal, &schemes, &t_range)?;
+        Ok(panel.describe(t_range))
+    }
+
+    /// The curves of the chart of `signal` as a table of `rows` rows evenly spread over
+    /// `t_range` (the whole run when undefined), each curve read at its sample nearest
+    /// the row's time: { columns: [t, curve names…], rows: [[t, value or null…]] }.
+    pub fn table(
+        &self,
+        signal: &str,
+        schemes: JsValue,
+        t_range: JsValue,
+        rows: u32,
+    ) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        struct Table {
+            columns: Vec<String>,
+            rows: Vec<Vec<Option<f64>>>,
+        }
+        if !(2..=2000).contains(&rows) {
+            return Err(JsError::new("rows: must be 2-2000"));
+        }
+        let (panel, t_range) = self.panel_over(signal, &schemes, &t_range)?;
+        let columns = std::iter::once("t [s]".to_string())
+            .chain(panel.lines.iter().map(|l| l.name.clone()))
+            .collect();
+        let rows = panel
+            .table(t_range, rows as usize)
+            .into_iter()
+            .map(|(t, values)| std::iter::once(Some(t)).chain(values).collect())
+            .collect();
+        to_js(&Table { columns, rows })
+    }
+
+    /// The panel of `signal` for `schemes` and the time window it is read over.
+    fn panel_over(
+        &self,
+        signal: &str,
+        schemes: &JsValue,
+        t_range: &JsValue,
+    ) -> Result<(plot::Panel<'_>, (f64, f64)), JsError> {
+        let curves = self.curves(schemes)?;
+        let panel = self.signal(signal)?.panel(&self.scenario, &curves);
+        let current: Vec<Curves> = curves.iter().copied().filter(|c| c.pin.is_none()).collect();
+        let t_range = read_range(t_range, "t_range")?
+            .map_or_else(|| plot::time_window(&self.scenario, &current), |v| (v[0], v[1]));
+        Ok((panel, t_range))
+    }
+
     /// Every curve of `signal` for `schemes` (all when undefined) read at time `t`:
     /// [{ label, color, dashed, value }] with value null where a curve has no
     /// sample there (a run that stopped earlier); a pinned curve's label names its

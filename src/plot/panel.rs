@@ -306,6 +306,54 @@ impl Panel<'_> {
         out
     }
 
+    /// A text alternative for the panel over `t_range`: per line, its value at the
+    /// start and the end of the window and its lowest and highest values, with times.
+    pub fn describe(&self, t_range: (f64, f64)) -> String {
+        let num = crate::report::num;
+        let mut out = format!("{}.", self.title);
+        for line in &self.lines {
+            let n = line.t.len().min(line.y.len());
+            let inside: Vec<usize> = (0..n)
+                .filter(|&k| line.t[k] >= t_range.0 && line.t[k] <= t_range.1 && line.y[k].is_finite())
+                .collect();
+            let (Some(&first), Some(&last)) = (inside.first(), inside.last()) else {
+                continue;
+            };
+            let lo = inside
+                .iter()
+                .copied()
+                .min_by(|&a, &b| line.y[a].total_cmp(&line.y[b]))
+                .unwrap_or(first);
+            let hi = inside
+                .iter()
+                .copied()
+                .max_by(|&a, &b| line.y[a].total_cmp(&line.y[b]))
+                .unwrap_or(first);
+            let at = |k: usize| format!("{} at {} s", num(line.y[k]), num(line.t[k]));
+            out.push_str(&format!(
+                " {}: from {} to {}, lowest {}, highest {}.",
+                line.name,
+                at(first),
+                at(last),
+                at(lo),
+                at(hi)
+            ));
+        }
+        out
+    }
+
+    /// The panel's lines read at `rows` times evenly spread over `t_range` (see
+    /// `Line::value_at`): a table a reader can take in.
+    pub fn table(&self, t_range: (f64, f64), rows: usize) -> Vec<(f64, Vec<Option<f64>>)> {
+        let rows = rows.max(2);
+        (0..rows)
+            .map(|k| {
+                let t = t_range.0 + (t_range.1 - t_range.0) * k as f64 / (rows - 1) as f64;
+                (t, self.lines.iter().map(|l| l.value_at(t)).collect())
+            })
+            .collect()
+    }
+
     /// Each line's label, colour, dash and value at time `t` (see `Line::value_at`).
     pub fn values_at(&self, t: f64) -> Vec<(&Line<'_>, Option<f64>)> {
         self.lines.iter().map(|l| (l, l.value_at(t))).collect()
@@ -636,6 +684,35 @@ mod tests {
         assert_eq!(line.value_at(0.21), None, "not finite");
         assert_eq!(line.value_at(0.34), Some(4.0), "within half a sample of the end");
         assert_eq!(line.value_at(0.36), None, "past the end");
+    }
+
+    #[test]
+    fn the_text_alternative_and_the_table_read_the_lines() {
+        let t = [0.0, 1.0, 2.0, 3.0];
+        let y = [0.5, -2.0, 4.0, 1.0];
+        let panel = Panel {
+            title: "Signal".into(),
+            y_label: "y".into(),
+            lines: vec![Line {
+                label: "A".into(),
+                name: "A".into(),
+                color: BLACK,
+                dashed: false,
+                steps: false,
+                t: &t,
+                y: &y,
+            }],
+            bounds: vec![],
+            scale: Scale::Fit,
+        };
+        assert_eq!(
+            panel.describe((0.0, 3.0)),
+            "Signal. A: from 0.5000 at 0 s to 1.0000 at 3.0000 s, lowest -2.0000 at 1.0000 s, highest 4.0000 at 2.0000 s."
+        );
+        assert!(panel.describe((1.5, 2.5)).contains("from 4.0000 at 2.0000 s to 4.0000 at 2.0000 s"));
+        let table = panel.table((0.0, 3.0), 4);
+        assert_eq!(table.len(), 4);
+        assert_eq!(table[2], (2.0, vec![Some(4.0)]));
     }
 
     #[test]

@@ -3,6 +3,7 @@
 // errors announced once typing pauses, and an empty scheme selection said in words.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { start, openPage, finished, runs, setField, artifacts } from './harness.mjs';
 
@@ -230,6 +231,42 @@ describe('course-ready page', () => {
     assert.equal(await page.locator('#preset').inputValue(), 'kappa-c');
     assert.equal(await page.locator('.field[data-path="direct.k"] input').inputValue(), '30');
     assert.match(page.url(), /direct\.k=30/);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('a chart\'s text alternative comes from its run, and its data table holds the trace at the table\'s times', async () => {
+    const page = await openPage(env.context, `${env.base}#preset=kappa-c&schemes=direct`);
+    const alt = () => page.locator('figure.plot[data-signal=error1] img').getAttribute('alt');
+    const before = await alt();
+    assert.match(before, /^Tracking error e1,1 of joint 1, bounds ±κ = ±1\.220\. Direct \(30\): from 0\.2000 at 0 s to -?\d\.\d{4} at 40\.0000 s, lowest -?\d\.\d{4} at [\d.]+ s, highest 0\.2000 at 0 s\.$/);
+    const n = await runs(page);
+    await setField(page, 'direct.k', '40');
+    await finished(page, n);
+    assert.notEqual(await alt(), before, 'the alternative follows the run');
+    // The data table: every row is the trace's sample nearest the row's time.
+    const download = page.waitForEvent('download');
+    await page.locator('[data-export="csv-direct"]').click();
+    const [head, ...lines] = readFileSync(await (await download).path(), 'utf8').trim().split('\n');
+    const names = head.split(',');
+    const trace = lines.map((l) => l.split(',').map(Number));
+    const [ti, ei] = [names.indexOf('t'), names.indexOf('e1_1')];
+    assert.equal(await page.locator('figure.plot[data-signal=error1] figcaption').innerText().then((t) => t.includes('Tracking error')), false, 'the caption does not repeat the title');
+    await page.locator('figure.plot[data-signal=error1] details.data summary').click();
+    await page.waitForSelector('figure.plot[data-signal=error1] details.data tbody tr');
+    const rows = await page.locator('figure.plot[data-signal=error1] details.data tbody tr').evaluateAll((trs) => trs.map((tr) => [...tr.children].map((c) => c.dataset.value)));
+    assert.equal(rows.length, 21);
+    for (const [t, v] of rows.map((r) => r.map(Number))) {
+      let k = 0;
+      for (let j = 1; j < trace.length; j++) if (Math.abs(trace[j][ti] - t) < Math.abs(trace[k][ti] - t)) k = j;
+      assert.equal(v, trace[k][ei], `e1,1 at t = ${t}`);
+    }
+    // A skip link, first in the tab order, leads past the controls to the charts.
+    await page.evaluate(() => { document.body.tabIndex = -1; document.body.focus(); document.body.removeAttribute('tabindex'); });
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.activeElement.textContent), 'Skip to the charts');
+    await page.keyboard.press('Enter');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'plots');
     assert.deepEqual(page.errors, []);
     await page.close();
   });

@@ -317,7 +317,7 @@ describe('plants', () => {
     assert.deepEqual(shown, listed);
     const signals = await page.locator('figure.plot').evaluateAll((fs) => fs.map((f) => f.dataset.signal));
     assert.deepEqual(signals, ['tracking1', 'tracking2', 'tracking3', 'error1', 'error2', 'error3', 'torque1', 'torque2', 'torque3', 'theta', 'zeta', 'nzeta']);
-    assert.match(await page.locator('figure.plot[data-signal=tracking3] figcaption').innerText(), /Heading: ψ and ψ_d/);
+    assert.match(await page.locator('figure.plot[data-signal=tracking3] img').getAttribute('alt'), /^Heading: ψ and ψ_d/);
     assert.match(await metricsText(page), /IAE e1,x \[m·s\]/);
     assert.doesNotMatch(await metricsText(page), /\[0\.782\]/, 'the paper\'s Table 1 is about the arm');
     for (const s of ['direct', 'indirect', 'smc']) {

@@ -7,6 +7,8 @@
 
 const HEIGHT = 270;
 const DARK = window.matchMedia('(prefers-color-scheme: dark)');
+/** Rows of a chart's data table. */
+const TABLE_ROWS = 21;
 /** A drag shorter than this (in CSS pixels) is a tap or a click, not a window. */
 const DRAG = 6;
 
@@ -106,13 +108,14 @@ export class Plots {
           this.on.error(`drawing ${signal}: ${err.message}`);
           continue;
         }
-        this.add({ signal, scheme, only, chart, width, bounded: bounded.has(signal) });
+        const alt = charts.describe(signal, only, window ?? undefined);
+        this.add({ signal, scheme, only, window, chart, width, alt, bounded: bounded.has(signal) });
         chart.free();
       }
     }
   }
 
-  add({ signal, scheme, only, chart, width, bounded }) {
+  add({ signal, scheme, only, window, chart, width, alt, bounded }) {
     const blob = new Blob([chart.svg], { type: 'image/svg+xml' });
     const url = URL.createObjectURL(blob);
     this.urls.push(url);
@@ -127,7 +130,9 @@ export class Plots {
     const frame = document.createElement('div');
     frame.className = 'frame';
     const img = document.createElement('img');
-    img.alt = chart.title + (scheme ? ` (${scheme})` : '');
+    // The text alternative says what the curves do, from the run's own numbers.
+    img.alt = alt;
+    const name = chart.title + (scheme ? ` (${scheme})` : '');
     img.width = width;
     img.height = HEIGHT;
     img.decoding = 'async';
@@ -145,9 +150,7 @@ export class Plots {
     readout.hidden = true;
     frame.append(img, cursor, selection, readout);
     const caption = document.createElement('figcaption');
-    const title = document.createElement('span');
-    title.textContent = img.alt;
-    caption.append(title);
+    caption.append(this.dataTable(signal, only, window, name));
     if (bounded) {
       const showing = chart.scale === 'bounds';
       const toggle = button('Show bounds', null, () => this.on.scale(signal, showing ? 'fit' : 'bounds'));
@@ -156,10 +159,10 @@ export class Plots {
       toggle.title = showing ? 'The axis includes the bounds; press to fit the curves' : 'The axis fits the curves; press to include the bounds';
       caption.append(toggle);
     }
-    const name = `${signal}${scheme ? '-' + scheme : ''}`;
+    const file = `${signal}${scheme ? '-' + scheme : ''}`;
     caption.append(
-      button('SVG', `Download ${img.alt} as SVG`, () => download(blob, `${name}.svg`)),
-      button('PNG', `Download ${img.alt} as PNG`, () => downloadPng(blob, width, HEIGHT, `${name}.png`).catch((e) => this.on.error(`PNG export: ${e.message}`))),
+      button('SVG', `SVG: download ${name} as SVG`, () => download(blob, `${file}.svg`)),
+      button('PNG', `PNG: download ${name} as PNG`, () => downloadPng(blob, width, HEIGHT, `${file}.png`).catch((e) => this.on.error(`PNG export: ${e.message}`))),
     );
     figure.append(frame, caption);
     this.container.append(figure);
@@ -167,6 +170,57 @@ export class Plots {
     const item = { signal, only, img, cursor, selection, readout, area, width };
     this.items.push(item);
     this.listen(frame, item);
+  }
+
+  /** A "Data" toggle that shows the chart's curves as a table of TABLE_ROWS rows
+   *  (each curve's sample nearest the row's time), built when first opened. */
+  dataTable(signal, only, window, name) {
+    const details = document.createElement('details');
+    details.className = 'data';
+    const summary = document.createElement('summary');
+    summary.textContent = 'Data';
+    summary.setAttribute('aria-label', `Data of ${name} as a table`);
+    details.append(summary);
+    details.addEventListener('toggle', () => {
+      if (!details.open || details.querySelector('table')) return;
+      let data;
+      try {
+        data = this.charts.table(signal, only, window ?? undefined, TABLE_ROWS);
+      } catch (err) {
+        this.on.error(`table of ${signal}: ${err.message}`);
+        return;
+      }
+      const table = document.createElement('table');
+      const caption = document.createElement('caption');
+      caption.textContent = `${name}: every curve at ${TABLE_ROWS} times (the full traces: the CSV buttons at the top)`;
+      const head = document.createElement('tr');
+      for (const c of data.columns) {
+        const th = document.createElement('th');
+        th.scope = 'col';
+        th.textContent = c;
+        head.append(th);
+      }
+      const body = document.createElement('tbody');
+      for (const row of data.rows) {
+        const tr = document.createElement('tr');
+        row.forEach((v, k) => {
+          const cell = document.createElement(k === 0 ? 'th' : 'td');
+          if (k === 0) cell.scope = 'row';
+          cell.textContent = v === null ? '–' : short(v);
+          cell.dataset.value = v === null ? '' : String(v);
+          tr.append(cell);
+        });
+        body.append(tr);
+      }
+      const thead = document.createElement('thead');
+      thead.append(head);
+      table.append(caption, thead, body);
+      const wrap = document.createElement('div');
+      wrap.className = 'data-wrap';
+      wrap.append(table);
+      details.append(wrap);
+    });
+    return details;
   }
 
   /** The time under the pointer of `event` on `item`'s chart, clamped to its window. */
