@@ -86,6 +86,48 @@ impl FieldSpec {
         }
     }
 
+    /// Whether `v` is an allowed value: finite, within the range, whole for an
+    /// integer field.
+    pub fn allows(&self, v: f64) -> bool {
+        let lo = match self.min {
+            Some(Limit::Inclusive(m)) => v >= m,
+            Some(Limit::Exclusive(m)) => v > m,
+            None => true,
+        };
+        let hi = match self.max {
+            Some(Limit::Inclusive(m)) => v <= m,
+            Some(Limit::Exclusive(m)) => v < m,
+            None => true,
+        };
+        let whole = self.kind != FieldKind::Integer || v.fract() == 0.0;
+        v.is_finite() && lo && hi && whole
+    }
+
+    /// The allowed range in words ("must be > 0 and ≤ 3.2 rad"), in `unit`.
+    pub fn describe_range(&self, unit: &str) -> String {
+        let lo = match self.min {
+            Some(Limit::Inclusive(v)) => format!("≥ {v}"),
+            Some(Limit::Exclusive(v)) => format!("> {v}"),
+            None => String::new(),
+        };
+        let hi = match self.max {
+            Some(Limit::Inclusive(v)) => format!("≤ {v}"),
+            Some(Limit::Exclusive(v)) => format!("< {v}"),
+            None => String::new(),
+        };
+        let unit = if unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {unit}")
+        };
+        let whole = if self.kind == FieldKind::Integer {
+            "a whole number "
+        } else {
+            ""
+        };
+        format!("must be {whole}{lo} and {hi}{unit}")
+    }
+
     /// The unit as a label shows it: one unit, or one per degree of freedom
     /// ("m, m, rad") when they differ.
     pub fn unit_label(&self, dofs: &[Dof]) -> String {

@@ -2,49 +2,9 @@
 //! fields together, and the constrained schemes' Assumption 3.
 
 use super::{PlantModel, Scenario, ScenarioError, MAX_OUTPUT_POINTS, MAX_STEPS, MAX_TEXT};
-use crate::catalog::{FieldKind, FieldSpec, Limit::Exclusive as Gt, Limit::Inclusive as Ge};
 use crate::model::{Plant, PlantVisitor};
 use crate::scenario::Integrator;
 use crate::sim::digital::RateMeasure;
-
-fn describe_range(spec: &FieldSpec, unit: &str) -> String {
-    let lo = match spec.min {
-        Some(Ge(v)) => format!("≥ {v}"),
-        Some(Gt(v)) => format!("> {v}"),
-        None => String::new(),
-    };
-    let hi = match spec.max {
-        Some(Ge(v)) => format!("≤ {v}"),
-        Some(Gt(v)) => format!("< {v}"),
-        None => String::new(),
-    };
-    let unit = if unit.is_empty() {
-        String::new()
-    } else {
-        format!(" {unit}")
-    };
-    let whole = if spec.kind == FieldKind::Integer {
-        "a whole number "
-    } else {
-        ""
-    };
-    format!("must be {whole}{lo} and {hi}{unit}")
-}
-
-fn in_range(spec: &FieldSpec, v: f64) -> bool {
-    let lo = match spec.min {
-        Some(Ge(m)) => v >= m,
-        Some(Gt(m)) => v > m,
-        None => true,
-    };
-    let hi = match spec.max {
-        Some(Ge(m)) => v <= m,
-        Some(Gt(m)) => v < m,
-        None => true,
-    };
-    let whole = spec.kind != FieldKind::Integer || v.fract() == 0.0;
-    v.is_finite() && lo && hi && whole
-}
 
 /// Whether `x` is a whole multiple of `step`, to rounding.
 fn is_multiple(x: f64, step: f64) -> bool {
@@ -84,14 +44,14 @@ impl Scenario {
                 });
             }
             for (i, &v) in values.iter().enumerate() {
-                if !in_range(spec, v) {
+                if !spec.allows(v) {
                     let field = if spec.per_joint {
                         format!("{}[{i}]", spec.path)
                     } else {
                         spec.path.to_string()
                     };
                     let unit = spec.unit_of(self.plant.dof_names(), i);
-                    return Err(ScenarioError::invalid(field, v, describe_range(spec, &unit)));
+                    return Err(ScenarioError::invalid(field, v, spec.describe_range(&unit)));
                 }
             }
         }
