@@ -21,6 +21,7 @@ pub mod report;
 pub mod scenario;
 pub mod scheme;
 pub mod sim;
+pub mod sweep;
 
 pub use scenario::{Scenario, ScenarioError};
 pub use scheme::Scheme;

@@ -1,10 +1,13 @@
 //! The paper's figures as charts over any plotters `DrawingBackend`: the signals a
 //! panel shows and one function per figure, so the CLI draws SVG files and the page
-//! draws the same charts (`panel` draws one; `rates` the rate-study chart).
+//! draws the same charts (`panel` draws one; `rates` the rate-study chart;
+//! `heatmap` a parameter map).
 
+mod heatmap;
 mod panel;
 mod rates;
 
+pub use heatmap::{draw_map, map_svg};
 pub use panel::{
     decimate, draw_panel, draw_panels, Line, Mark, Panel, PlotArea, Rect, Scale, Theme, YAxis, REFERENCE,
 };

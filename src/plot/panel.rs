@@ -237,6 +237,8 @@ pub enum Mark {
     Dashed,
     /// The note on bounds off the axis: an up and a down arrow.
     Arrows,
+    /// A filled block: the colour of a map's cells.
+    Block,
 }
 
 /// One entry of a panel's legend.
@@ -422,6 +424,10 @@ pub fn draw_head<DB: DrawingBackend>(
                 5,
                 3,
                 style,
+            ))?,
+            Mark::Block => area.draw(&Rectangle::new(
+                [(x, y - 6), (x + SWATCH, y + 6)],
+                entry.color.filled(),
             ))?,
             Mark::Arrows => {
                 let fill = entry.color.filled();

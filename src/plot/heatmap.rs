@@ -1,0 +1,282 @@
+//! The chart of a parameter map: over two fields a heat map (one rectangle per
+//! cell, a labelled colour bar for numbers, a legend in words for status), over
+//! one field a line chart. A log-spaced axis is drawn in log10 of its values.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::panel::{draw_head, LegendEntry, Mark, Theme};
+use super::DrawResult;
+use crate::scheme::Scheme;
+use crate::sweep::{Axis, Cell, Metric, Sweep};
+
+const TEXT: f64 = 16.0;
+/// A cell that ran to the end, and one that stopped (status maps).
+pub const RAN: RGBColor = RGBColor(31, 119, 180);
+pub const STOPPED: RGBColor = RGBColor(255, 127, 14);
+/// A cell without a finite value.
+pub const NO_VALUE: RGBColor = RGBColor(190, 190, 190);
+/// Viridis at nine even steps, low to high.
+const SCALE: [(u8, u8, u8); 9] = [
+    (68, 1, 84),
+    (71, 44, 122),
+    (59, 81, 139),
+    (44, 113, 142),
+    (33, 144, 141),
+    (39, 173, 129),
+    (92, 200, 99),
+    (170, 220, 50),
+    (253, 231, 37),
+];
+
+/// The colour of `u` in [0, 1] on the scale.
+pub fn scale_color(u: f64) -> RGBColor {
+    let x = u.clamp(0.0, 1.0) * (SCALE.len() - 1) as f64;
+    let i = (x.floor() as usize).min(SCALE.len() - 2);
+    let f = x - i as f64;
+    let mix = |a: u8, b: u8| (f64::from(a) + f * (f64::from(b) - f64::from(a))).round() as u8;
+    let (a, b) = (SCALE[i], SCALE[i + 1]);
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// A number for a tick: three significant digits, no trailing zeros.
+fn short(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    if v.abs() >= 1e5 || v.abs() < 1e-3 {
+        return format!("{v:.2e}");
+    }
+    let decimals = (2.0 - v.abs().log10().floor()).max(0.0) as usize;
+    let text = format!("{v:.decimals$}");
+    if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').into()
+    } else {
+        text
+    }
+}
+
+/// An axis as drawn: log10 of the values of a log-spaced axis.
+fn drawn(axis: &Axis, v: f64) -> f64 {
+    if axis.log {
+        v.log10()
+    } else {
+        v
+    }
+}
+
+fn label(axis: &Axis, p: f64) -> String {
+    short(if axis.log { 10f64.powf(p) } else { p })
+}
+
+/// The cell edges of an axis as drawn: midway between neighbours, half a step
+/// beyond the ends.
+fn edges(axis: &Axis) -> Vec<f64> {
+    let p: Vec<f64> = axis.values.iter().map(|&v| drawn(axis, v)).collect();
+    let n = p.len();
+    let mut out = vec![p[0] - 0.5 * (p[1] - p[0])];
+    out.extend(p.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+    out.push(p[n - 1] + 0.5 * (p[n - 1] - p[n - 2]));
+    out
+}
+
+/// The range of the finite values, widened when they are all equal.
+fn value_range(values: &[f64]) -> (f64, f64) {
+    let (lo, hi) = values
+        .iter()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    if !lo.is_finite() {
+        (0.0, 1.0)
+    } else if lo == hi {
+        let pad = (0.05 * lo.abs()).max(0.5);
+        (lo - pad, hi + pad)
+    } else {
+        (lo, hi)
+    }
+}
+
+/// Draws the map of `cells` (in the sweep's cell order) for `scheme` into `root`.
+pub fn draw_map<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    sweep: &Sweep,
+    cells: &[Cell],
+    scheme: Scheme,
+) -> DrawResult<DB> {
+    let theme = Theme::LIGHT;
+    root.fill(&theme.background)?;
+    let words = sweep.metric == Metric::Status && sweep.seeds == 1;
+    let values: Vec<f64> = cells.iter().map(|c| c.metric).collect();
+    let mut legend = Vec::new();
+    if words {
+        legend.push(LegendEntry {
+            label: "ran to the end".into(),
+            color: RAN,
+            mark: Mark::Block,
+        });
+        legend.push(LegendEntry {
+            label: "stopped".into(),
+            color: STOPPED,
+            mark: Mark::Block,
+        });
+    }
+    if values.iter().any(|v| !v.is_finite()) {
+        legend.push(LegendEntry {
+            label: "no finite value".into(),
+            color: NO_VALUE,
+            mark: Mark::Block,
+        });
+    }
+    let paths: Vec<&str> = sweep.axes.iter().map(|a| a.path.as_str()).collect();
+    let title = format!(
+        "{}: {} over {}",
+        scheme.label(),
+        sweep.metric.describe(sweep.seeds),
+        paths.join(" × ")
+    );
+    let (head, _) = draw_head(root, &title, &legend, &theme)?;
+    let (_, body) = root.split_vertically(head);
+    let (lo, hi) = value_range(&values);
+    let color = |v: f64| {
+        if !v.is_finite() {
+            NO_VALUE
+        } else if words {
+            if v == 1.0 {
+                RAN
+            } else {
+                STOPPED
+            }
+        } else {
+            scale_color((v - lo) / (hi - lo))
+        }
+    };
+    let x = &sweep.axes[0];
+    let xe = edges(x);
+    let style = |size| ("sans-serif", size).into_font().color(&theme.text);
+    let Some(y) = sweep.axes.get(1) else {
+        // One field: the value against it.
+        let pad = 0.05 * (hi - lo);
+        let mut chart = ChartBuilder::on(&body)
+            .margin(8)
+            .margin_top(0)
+            .margin_right(20)
+            .x_label_area_size(38)
+            .y_label_area_size(74)
+            .build_cartesian_2d(xe[0]..xe[xe.len() - 1], (lo - pad)..(hi + pad))?;
+        chart
+            .configure_mesh()
+            .x_desc(x.path.as_str())
+            .y_desc(sweep.metric.describe(sweep.seeds))
+            .label_style(style(TEXT))
+            .axis_desc_style(style(TEXT))
+            .x_label_formatter(&|p| label(x, *p))
+            .y_label_formatter(&|v| short(*v))
+            .bold_line_style(theme.grid)
+            .light_line_style(theme.fine_grid)
+            .draw()?;
+        let points: Vec<(f64, f64)> = x
+            .values
+            .iter()
+            .zip(&values)
+            .filter(|(_, v)| v.is_finite())
+            .map(|(&p, &v)| (drawn(x, p), v))
+            .collect();
+        chart.draw_series(LineSeries::new(points, RAN.stroke_width(1)))?;
+        chart.draw_series(
+            x.values
+                .iter()
+                .zip(&values)
+                .filter(|(_, v)| v.is_finite())
+                .map(|(&p, &v)| Circle::new((drawn(x, p), v), 3, color(v).filled())),
+        )?;
+        return Ok(());
+    };
+    let ye = edges(y);
+    let (plot, bar) = if words {
+        (body.clone(), None)
+    } else {
+        let (w, _) = body.dim_in_pixel();
+        let (plot, bar) = body.split_horizontally(w.saturating_sub(150));
+        (plot, Some(bar))
+    };
+    let mut chart = ChartBuilder::on(&plot)
+        .margin(8)
+        .margin_top(0)
+        .margin_right(20)
+        .x_label_area_size(38)
+        .y_label_area_size(74)
+        .build_cartesian_2d(xe[0]..xe[xe.len() - 1], ye[0]..ye[ye.len() - 1])?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(x.path.as_str())
+        .y_desc(y.path.as_str())
+        .label_style(style(TEXT))
+        .axis_desc_style(style(TEXT))
+        .x_label_formatter(&|p| label(x, *p))
+        .y_label_formatter(&|p| label(y, *p))
+        .draw()?;
+    let ny = y.values.len();
+    chart.draw_series(values.iter().enumerate().map(|(c, &v)| {
+        let (i, j) = (c / ny, c % ny);
+        Rectangle::new([(xe[i], ye[j]), (xe[i + 1], ye[j + 1])], color(v).filled())
+    }))?;
+    if let Some(bar) = bar {
+        let steps = 128;
+        let mut scale = ChartBuilder::on(&bar)
+            .margin(8)
+            .margin_top(0)
+            .margin_right(16)
+            .x_label_area_size(38)
+            .y_label_area_size(96)
+            .build_cartesian_2d(0.0..1.0, lo..hi)?;
+        scale
+            .configure_mesh()
+            .disable_mesh()
+            .disable_x_axis()
+            .y_desc(sweep.metric.describe(sweep.seeds))
+            .label_style(style(TEXT))
+            .axis_desc_style(style(TEXT))
+            .y_label_formatter(&|v| short(*v))
+            .draw()?;
+        scale.draw_series((0..steps).map(|k| {
+            let (a, b) = (k as f64 / steps as f64, (k + 1) as f64 / steps as f64);
+            Rectangle::new(
+                [(0.0, lo + a * (hi - lo)), (1.0, lo + b * (hi - lo))],
+                scale_color(0.5 * (a + b)).filled(),
+            )
+        }))?;
+    }
+    Ok(())
+}
+
+/// The map as an SVG document.
+pub fn map_svg(sweep: &Sweep, cells: &[Cell], scheme: Scheme) -> Result<String, String> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 720)).into_drawing_area();
+        draw_map(&root, sweep, cells, scheme).map_err(|e| format!("drawing the map: {e}"))?;
+        root.present().map_err(|e| format!("drawing the map: {e}"))?;
+    }
+    Ok(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_scale_runs_from_its_first_to_its_last_colour_and_ticks_are_short() {
+        assert_eq!(scale_color(0.0), RGBColor(68, 1, 84));
+        assert_eq!(scale_color(1.0), RGBColor(253, 231, 37));
+        assert_eq!(scale_color(2.0), scale_color(1.0));
+        assert_eq!(scale_color(0.0625), RGBColor(70, 23, 103));
+        assert_eq!(short(0.25), "0.25");
+        assert_eq!(short(1234.6), "1235");
+        assert_eq!(short(0.123456), "0.123");
+        assert_eq!(short(2e-5), "2.00e-5");
+        assert_eq!(value_range(&[2.0, f64::NAN, 2.0]), (1.5, 2.5));
+    }
+}

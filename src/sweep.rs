@@ -1,0 +1,471 @@
+//! Parameter maps: one scheme over a grid of one or two scenario fields, one
+//! outcome per cell. A cell's scenario is the base with the field set to the
+//! cell's value, exactly as a config file setting it reads; with K seeds, seed k
+//! (from 0) of a cell takes the noise seed of the cell's scenario + k. The cells
+//! are plain scenarios, so any caller can map them over cores.
+
+use std::fmt::Write;
+
+use crate::catalog::{FieldKind, FieldSpec};
+use crate::ensemble::Spread;
+use crate::scenario::{Scenario, ScenarioError};
+use crate::sim::{Run, Status};
+
+/// Fewest and most points of one axis.
+pub const POINTS: std::ops::RangeInclusive<u64> = 2..=256;
+/// Most seeds per cell.
+pub const MAX_SEEDS: u64 = 1000;
+/// The form of an axis, for error messages and help.
+pub const SYNTAX: &str = "PATH=FROM:TO:N or PATH=FROM:TO:N:log, N from 2 to 256";
+
+/// One varied field: its path as written (`task.q0[0]`), its catalog entry, the
+/// element (None: every element of a per-DOF field) and the grid values.
+#[derive(Clone, Debug)]
+pub struct Axis {
+    pub path: String,
+    pub field: &'static FieldSpec,
+    pub index: Option<usize>,
+    pub log: bool,
+    pub values: Vec<f64>,
+}
+
+impl Axis {
+    /// Reads `PATH=FROM:TO:N[:log]` against the fields of `base`: a numeric field,
+    /// FROM < TO both inside its range, N points, log spacing only above 0. The
+    /// error says why, without the spec.
+    pub fn parse(spec: &str, base: &Scenario) -> Result<Axis, String> {
+        let (path, range) = spec
+            .split_once('=')
+            .ok_or_else(|| format!("no '=' (write {SYNTAX})"))?;
+        let path = path.trim();
+        let (name, index) = match path.split_once('[') {
+            Some((name, rest)) => {
+                let i = rest
+                    .strip_suffix(']')
+                    .and_then(|i| i.parse::<usize>().ok())
+                    .ok_or_else(|| format!("{path}: write an element as PATH[i], i from 0"))?;
+                (name, Some(i))
+            }
+            None => (path, None),
+        };
+        let field = base
+            .fields()
+            .find(|f| f.path == name)
+            .ok_or_else(|| format!("unknown field {name:?} (els scenario prints the fields)"))?;
+        if !matches!(field.kind, FieldKind::Number | FieldKind::Integer) {
+            return Err(format!("{name} is not a numeric field"));
+        }
+        match index {
+            Some(_) if !field.per_joint => return Err(format!("{name} has no elements")),
+            Some(i) if i >= base.dofs() => {
+                return Err(format!(
+                    "{path}: the plant has {} degrees of freedom, elements 0 to {}",
+                    base.dofs(),
+                    base.dofs() - 1
+                ))
+            }
+            _ => {}
+        }
+        let parts: Vec<&str> = range.split(':').map(str::trim).collect();
+        let log = match parts[..] {
+            [_, _, _] => false,
+            [_, _, _, "log"] => true,
+            _ => return Err(format!("the range {range:?} is not FROM:TO:N or FROM:TO:N:log")),
+        };
+        let number = |text: &str| {
+            text.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| format!("{text:?} is not a finite number"))
+        };
+        let (from, to) = (number(parts[0])?, number(parts[1])?);
+        let n: u64 = parts[2]
+            .parse()
+            .ok()
+            .filter(|n| POINTS.contains(n))
+            .ok_or_else(|| format!("N = {} must be a whole number from 2 to 256", parts[2]))?;
+        if from >= to {
+            return Err(format!("FROM = {from} must be below TO = {to}"));
+        }
+        if log && from <= 0.0 {
+            return Err(format!("log spacing needs FROM > 0, not {from}"));
+        }
+        let unit = field.unit_of(base.plant.dof_names(), index.unwrap_or(0));
+        for v in [from, to] {
+            if !field.allows(v) {
+                return Err(format!(
+                    "{name} = {v} is outside its range: {}",
+                    field.describe_range(&unit)
+                ));
+            }
+        }
+        let last = (n - 1) as f64;
+        let values: Vec<f64> = (0..n)
+            .map(|i| match i {
+                0 => from,
+                i if i == n - 1 => to,
+                i if log => from * (to / from).powf(i as f64 / last),
+                i => from + (to - from) * (i as f64 / last),
+            })
+            .collect();
+        if let Some(v) = values.iter().find(|&&v| !field.allows(v)) {
+            return Err(format!(
+                "{name} = {v}, a point of the grid, is not allowed: {}",
+                field.describe_range(&unit)
+            ));
+        }
+        Ok(Axis {
+            path: path.to_string(),
+            field,
+            index,
+            log,
+            values,
+        })
+    }
+
+    /// Whether the two axes set a common element.
+    fn overlaps(&self, other: &Axis) -> bool {
+        self.field.path == other.field.path
+            && (self.index.is_none() || other.index.is_none() || self.index == other.index)
+    }
+}
+
+/// The outcome a map shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Metric {
+    /// 1 when the run reached the horizon, else 0 (a cell: the share of its seeds).
+    Status,
+    /// The time the run ended, t_f when it ran to the end.
+    StopTime,
+    /// A per-DOF metric: one element, or all of them reduced as [`PerDof::reduce`].
+    PerDof(PerDof, Option<usize>),
+}
+
+/// The per-DOF metrics a map can show.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PerDof {
+    Iae,
+    Miac,
+    MaxE1,
+    Margin,
+    Chattering,
+}
+
+impl PerDof {
+    const ALL: [PerDof; 5] = [
+        PerDof::Iae,
+        PerDof::Miac,
+        PerDof::MaxE1,
+        PerDof::Margin,
+        PerDof::Chattering,
+    ];
+
+    fn name(self) -> &'static str {
+        match self {
+            PerDof::Iae => "iae",
+            PerDof::Miac => "miac",
+            PerDof::MaxE1 => "max_e1",
+            PerDof::Margin => "margin",
+            PerDof::Chattering => "chattering",
+        }
+    }
+
+    fn values(self, run: &Run) -> &[f64] {
+        let m = &run.metrics;
+        match self {
+            PerDof::Iae => &m.iae,
+            PerDof::Miac => &m.miac,
+            PerDof::MaxE1 => &m.max_abs_e,
+            PerDof::Margin => &m.margin,
+            PerDof::Chattering => &m.chattering,
+        }
+    }
+
+    /// All degrees of freedom in one number: the sum of the integrals (IAE, MIAC,
+    /// chattering), the largest |e1|, the smallest margin.
+    fn reduce(self, v: &[f64]) -> f64 {
+        match self {
+            PerDof::MaxE1 => v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            PerDof::Margin => v.iter().copied().fold(f64::INFINITY, f64::min),
+            _ => v.iter().sum(),
+        }
+    }
+}
+
+/// The metric names, for error messages and help.
+pub const METRICS: &str = "status, stop_time, iae, miac, max_e1, margin, chattering (all DOFs: the sums of iae, miac and chattering, the largest max_e1, the smallest margin), or one DOF as iae1, miac2, max_e1_1, margin1, chattering2";
+
+impl Metric {
+    /// Reads a metric name for a plant with `dofs` degrees of freedom.
+    pub fn parse(name: &str, dofs: usize) -> Result<Metric, String> {
+        match name {
+            "status" => return Ok(Metric::Status),
+            "stop_time" => return Ok(Metric::StopTime),
+            _ => {}
+        }
+        for m in PerDof::ALL {
+            let Some(rest) = name.strip_prefix(m.name()) else {
+                continue;
+            };
+            if rest.is_empty() {
+                return Ok(Metric::PerDof(m, None));
+            }
+            let digits = if m == PerDof::MaxE1 {
+                rest.strip_prefix('_')
+            } else {
+                Some(rest)
+            };
+            if let Some(i) = digits.and_then(|d| d.parse::<usize>().ok()) {
+                if (1..=dofs).contains(&i) {
+                    return Ok(Metric::PerDof(m, Some(i - 1)));
+                }
+                return Err(format!("{name}: the plant has degrees of freedom 1 to {dofs}"));
+            }
+        }
+        Err(format!("unknown metric {name:?}; choose {METRICS}"))
+    }
+
+    /// The name as given to `--metric` and as the column of grid.csv.
+    pub fn name(self) -> String {
+        match self {
+            Metric::Status => "status".into(),
+            Metric::StopTime => "stop_time".into(),
+            Metric::PerDof(PerDof::MaxE1, Some(i)) => format!("max_e1_{}", i + 1),
+            Metric::PerDof(m, Some(i)) => format!("{}{}", m.name(), i + 1),
+            Metric::PerDof(m, None) => m.name().into(),
+        }
+    }
+
+    /// What a cell of a map over `seeds` seeds shows, in words.
+    pub fn describe(self, seeds: u64) -> String {
+        let what = match self {
+            Metric::Status if seeds == 1 => return "ran to the end".into(),
+            Metric::Status => return format!("share of {seeds} seeds that ran to the end"),
+            Metric::StopTime => "t_end [s]".into(),
+            Metric::PerDof(m, None) => format!(
+                "{}, {} over the DOFs",
+                m.name(),
+                match m {
+                    PerDof::MaxE1 => "largest",
+                    PerDof::Margin => "smallest",
+                    _ => "sum",
+                }
+            ),
+            m => m.name(),
+        };
+        if seeds == 1 {
+            what
+        } else {
+            format!("{what}, median of {seeds} seeds")
+        }
+    }
+
+    /// The metric of one run.
+    pub fn of(self, run: &Run) -> f64 {
+        match self {
+            Metric::Status => f64::from(u8::from(run.status == Status::Ok)),
+            Metric::StopTime => run.t_end(),
+            Metric::PerDof(m, Some(i)) => m.values(run)[i],
+            Metric::PerDof(m, None) => m.reduce(m.values(run)),
+        }
+    }
+
+    /// Whether grid.csv has a column of its own for it (status and stop_time are
+    /// the `ran` and `t_end` columns).
+    fn has_column(self) -> bool {
+        matches!(self, Metric::PerDof(..))
+    }
+}
+
+/// Why a map's definition was refused: its axes, or its seeds.
+#[derive(Clone, Debug, thiserror::Error, PartialEq)]
+pub enum SweepError {
+    #[error("{0}")]
+    Axes(String),
+    #[error("{0}")]
+    Seeds(String),
+}
+
+/// A map's definition: the base scenario, one or two axes, the metric and the
+/// seeds per cell.
+#[derive(Clone, Debug)]
+pub struct Sweep {
+    pub base: Scenario,
+    pub axes: Vec<Axis>,
+    pub metric: Metric,
+    pub seeds: u64,
+}
+
+/// What a map keeps of one run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outcome {
+    pub ran: bool,
+    pub t_end: f64,
+    pub metric: f64,
+}
+
+/// What a map keeps of one cell: its values on the axes, the share of its seeds
+/// that ran to the end, and the medians over its seeds of t_end and the metric
+/// (for status the share, for stop_time the median t_end).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cell {
+    pub values: Vec<f64>,
+    pub ran: f64,
+    pub t_end: f64,
+    pub metric: f64,
+}
+
+impl Sweep {
+    /// Checks the definition: one or two axes on different elements, 1 to
+    /// [`MAX_SEEDS`] seeds whose noise seeds stay below `u64::MAX`.
+    pub fn new(base: Scenario, axes: Vec<Axis>, metric: Metric, seeds: u64) -> Result<Sweep, SweepError> {
+        if !(1..=2).contains(&axes.len()) {
+            return Err(SweepError::Axes(format!(
+                "a map takes one or two fields, not {}",
+                axes.len()
+            )));
+        }
+        if axes.len() == 2 && axes[0].overlaps(&axes[1]) {
+            return Err(SweepError::Axes(format!(
+                "{} and {} set the same value",
+                axes[0].path, axes[1].path
+            )));
+        }
+        if !(1..=MAX_SEEDS).contains(&seeds) || base.disturbance.seed.checked_add(seeds - 1).is_none() {
+            return Err(SweepError::Seeds(format!(
+                "{seeds} seeds: must be between 1 and {MAX_SEEDS}, the noise seeds {} + k within {}",
+                base.disturbance.seed,
+                u64::MAX
+            )));
+        }
+        Ok(Sweep {
+            base,
+            axes,
+            metric,
+            seeds,
+        })
+    }
+
+    /// Number of cells.
+    pub fn len(&self) -> usize {
+        self.axes.iter().map(|a| a.values.len()).product()
+    }
+
+    /// Always false: every axis has at least two points.
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// The axis values of cell `c`; the first axis varies slowest.
+    pub fn point(&self, c: usize) -> Vec<f64> {
+        match &self.axes[..] {
+            [x] => vec![x.values[c]],
+            [x, y] => vec![x.values[c / y.values.len()], y.values[c % y.values.len()]],
+            _ => Vec::new(),
+        }
+    }
+
+    /// The scenario of cell `c` with seed 0 (the base's noise seed): the base with
+    /// each axis's field (every element of a per-DOF field without an index) set,
+    /// validated.
+    pub fn scenario(&self, c: usize) -> Result<Scenario, ScenarioError> {
+        let mut tree = serde_json::to_value(&self.base).expect("a scenario always serialises");
+        for (axis, v) in self.axes.iter().zip(self.point(c)) {
+            let pointer = format!("/{}", axis.field.path.replace('.', "/"));
+            match (tree.pointer_mut(&pointer), axis.index) {
+                (Some(serde_json::Value::Array(items)), Some(i)) => items[i] = v.into(),
+                (Some(serde_json::Value::Array(items)), None) => items.iter_mut().for_each(|x| *x = v.into()),
+                (Some(slot), _) => *slot = v.into(),
+                (None, _) => {}
+            }
+        }
+        let s: Scenario = serde_json::from_value(tree).map_err(|e| ScenarioError::Parse {
+            field: "scenario".into(),
+            message: e.to_string(),
+        })?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Seed `k` of a cell's scenario.
+    pub fn seeded(&self, cell: &Scenario, k: u64) -> Scenario {
+        let mut s = cell.clone();
+        s.disturbance.seed += k;
+        s
+    }
+
+    /// What a cell keeps of one of its runs.
+    pub fn outcome(&self, run: &Run) -> Outcome {
+        Outcome {
+            ran: run.status == Status::Ok,
+            t_end: run.t_end(),
+            metric: self.metric.of(run),
+        }
+    }
+
+    /// Cell `c` of the outcomes of its seeds, in seed order.
+    pub fn cell(&self, c: usize, runs: &[Outcome]) -> Cell {
+        let median = |get: &dyn Fn(&Outcome) -> f64| {
+            let v: Vec<f64> = runs.iter().map(get).collect();
+            Spread::of(&v).map_or(f64::NAN, |s| s.median)
+        };
+        let ran = runs.iter().filter(|r| r.ran).count() as f64 / runs.len().max(1) as f64;
+        let t_end = median(&|r| r.t_end);
+        let metric = match self.metric {
+            Metric::Status => ran,
+            Metric::StopTime => t_end,
+            Metric::PerDof(..) => median(&|r| r.metric),
+        };
+        Cell {
+            values: self.point(c),
+            ran,
+            t_end,
+            metric,
+        }
+    }
+
+    /// The header of grid.csv: the axis paths, `ran`, `t_end` and the metric's
+    /// column (none for status and stop_time).
+    pub fn header(&self) -> String {
+        let mut out: Vec<String> = self.axes.iter().map(|a| a.path.clone()).collect();
+        out.extend(["ran".into(), "t_end".into()]);
+        if self.metric.has_column() {
+            out.push(self.metric.name());
+        }
+        out.join(",") + "\n"
+    }
+
+    /// The line of `cell` in grid.csv.
+    pub fn line(&self, cell: &Cell) -> String {
+        let mut out = String::new();
+        for v in &cell.values {
+            let _ = write!(out, "{v},");
+        }
+        let _ = write!(out, "{},{}", cell.ran, cell.t_end);
+        if self.metric.has_column() {
+            let _ = write!(out, ",{}", cell.metric);
+        }
+        out.push('\n');
+        out
+    }
+
+    /// Reads back a line [`Sweep::line`] wrote: the same cell, to the bit.
+    pub fn parse_line(&self, line: &str) -> Option<Cell> {
+        let fields: Vec<f64> = line.split(',').map(|f| f.parse().ok()).collect::<Option<_>>()?;
+        let n = self.axes.len();
+        let want = n + 2 + usize::from(self.metric.has_column());
+        if fields.len() != want {
+            return None;
+        }
+        Some(Cell {
+            values: fields[..n].to_vec(),
+            ran: fields[n],
+            t_end: fields[n + 1],
+            metric: match self.metric {
+                Metric::Status => fields[n],
+                Metric::StopTime => fields[n + 1],
+                Metric::PerDof(..) => fields[n + 2],
+            },
+        })
+    }
+}

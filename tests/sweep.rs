@@ -1,0 +1,170 @@
+//! Parameter maps: axis specs, metrics, cells that are single runs, grid lines.
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use els_playground::sweep::{Axis, Metric, PerDof, Sweep, SweepError};
+use els_playground::{simulate, Scenario, Scheme};
+
+fn base() -> Scenario {
+    let mut s = Scenario::from_json(r#"{"task": {"kappa_d": [0, 0]}, "sim": {"dt": 0.001}}"#).unwrap();
+    s.sim.t_f = 0.3;
+    s
+}
+
+fn axis(spec: &str) -> Axis {
+    Axis::parse(spec, &base()).unwrap_or_else(|e| panic!("{spec}: {e}"))
+}
+
+#[test]
+fn axes_space_their_points_evenly_or_geometrically_with_exact_ends() {
+    let a = axis("actuator.tau_m[0]=5:40:8");
+    assert_eq!((a.field.path, a.index, a.log), ("actuator.tau_m", Some(0), false));
+    assert_eq!(a.values, [5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0]);
+    let b = axis("task.delta=0.01:1:3:log");
+    assert_eq!((b.index, b.log), (None, true));
+    assert_eq!(b.values[0], 0.01);
+    assert!((b.values[1] - 0.1).abs() < 1e-15);
+    assert_eq!(b.values[2], 1.0);
+    assert_eq!(axis("plant.m1=0.1:2:256").values.len(), 256);
+}
+
+#[test]
+fn bad_axes_say_why() {
+    for (spec, why) in [
+        ("task.q0", "no '='"),
+        ("task.q9=0:1:3", "unknown field \"task.q9\""),
+        ("sim.integrator=0:1:3", "is not a numeric field"),
+        ("sim.dt[0]=0.001:0.01:3", "sim.dt has no elements"),
+        ("task.q0[2]=0:1:3", "elements 0 to 1"),
+        ("task.q0[x]=0:1:3", "write an element as PATH[i]"),
+        ("task.q0=0:1", "is not FROM:TO:N"),
+        ("task.q0=0:1:3:lin", "is not FROM:TO:N"),
+        ("task.q0=0:1:1", "N = 1 must be a whole number from 2 to 256"),
+        ("task.q0=0:1:257", "N = 257"),
+        ("task.q0=1:0:3", "FROM = 1 must be below TO = 0"),
+        ("task.q0=a:1:3", "\"a\" is not a finite number"),
+        ("task.q0=-1:1:3:log", "log spacing needs FROM > 0"),
+        (
+            "task.q0=0:4:3",
+            "task.q0 = 4 is outside its range: must be ≥ -3.2 and ≤ 3.2 rad",
+        ),
+        (
+            "task.delta=0:1:3",
+            "task.delta = 0 is outside its range: must be > 0",
+        ),
+    ] {
+        let e = Axis::parse(spec, &base()).unwrap_err();
+        assert!(e.contains(why), "{spec}: {e}");
+    }
+    let twice = Sweep::new(
+        base(),
+        vec![axis("task.q0=0:1:3"), axis("task.q0[1]=0:1:3")],
+        Metric::Status,
+        1,
+    );
+    assert!(
+        matches!(twice, Err(SweepError::Axes(e)) if e.contains("task.q0 and task.q0[1] set the same value"))
+    );
+    let apart = Sweep::new(
+        base(),
+        vec![axis("task.q0[0]=0:1:3"), axis("task.q0[1]=0:1:3")],
+        Metric::Status,
+        1,
+    );
+    assert!(apart.is_ok());
+    let seeds = Sweep::new(base(), vec![axis("task.q0=0:1:3")], Metric::Status, 0);
+    assert!(matches!(seeds, Err(SweepError::Seeds(_))));
+}
+
+#[test]
+fn metrics_name_all_dofs_or_one() {
+    let cases = [
+        ("status", Metric::Status),
+        ("stop_time", Metric::StopTime),
+        ("iae", Metric::PerDof(PerDof::Iae, None)),
+        ("iae2", Metric::PerDof(PerDof::Iae, Some(1))),
+        ("max_e1", Metric::PerDof(PerDof::MaxE1, None)),
+        ("max_e1_1", Metric::PerDof(PerDof::MaxE1, Some(0))),
+        ("margin1", Metric::PerDof(PerDof::Margin, Some(0))),
+        ("chattering", Metric::PerDof(PerDof::Chattering, None)),
+    ];
+    for (name, metric) in cases {
+        assert_eq!(Metric::parse(name, 2), Ok(metric), "{name}");
+        assert_eq!(metric.name(), name);
+    }
+    assert!(Metric::parse("iae3", 2)
+        .unwrap_err()
+        .contains("degrees of freedom 1 to 2"));
+    assert!(Metric::parse("settling", 2)
+        .unwrap_err()
+        .contains("unknown metric"));
+    let run = simulate(&base(), Scheme::Damwooc).unwrap();
+    let m = &run.metrics;
+    assert_eq!(Metric::parse("iae", 2).unwrap().of(&run), m.iae[0] + m.iae[1]);
+    assert_eq!(
+        Metric::parse("max_e1", 2).unwrap().of(&run),
+        m.max_abs_e[0].max(m.max_abs_e[1])
+    );
+    assert_eq!(
+        Metric::parse("margin", 2).unwrap().of(&run),
+        m.margin[0].min(m.margin[1])
+    );
+    assert_eq!(Metric::Status.of(&run), 1.0);
+}
+
+#[test]
+fn a_cell_is_the_single_run_of_the_scenario_with_those_values_to_the_bit() {
+    let sweep = Sweep::new(
+        base(),
+        vec![axis("actuator.tau_m[1]=2:20:4:log"), axis("task.delta=0.1:0.7:3")],
+        Metric::PerDof(PerDof::Iae, None),
+        1,
+    )
+    .unwrap();
+    assert_eq!(sweep.len(), 12);
+    let c = 7; // the first axis varies slowest: point (2, 1)
+    let point = sweep.point(c);
+    assert_eq!(point, [sweep.axes[0].values[2], sweep.axes[1].values[1]]);
+    // As a user writes it in a config file.
+    let json = format!(
+        r#"{{"task": {{"kappa_d": [0, 0], "delta": [{d}, {d}]}}, "actuator": {{"tau_m": [{t0}, {t1}]}}, "sim": {{"dt": 0.001, "t_f": 0.3}}}}"#,
+        d = point[1],
+        t0 = base().actuator.tau_m[0],
+        t1 = point[0],
+    );
+    let by_hand = Scenario::from_json(&json).unwrap();
+    let cell = sweep.scenario(c).unwrap();
+    assert_eq!(cell, by_hand);
+    let (a, b) = (
+        simulate(&cell, Scheme::Damwooc).unwrap(),
+        simulate(&by_hand, Scheme::Damwooc).unwrap(),
+    );
+    assert_eq!(a.metrics, b.metrics);
+    assert_eq!(a.trace.to_csv(), b.trace.to_csv());
+    let line = sweep.line(&sweep.cell(c, &[sweep.outcome(&a)]));
+    let iae = a.metrics.iae[0] + a.metrics.iae[1];
+    assert_eq!(line, format!("{},{},1,0.3,{iae}\n", point[0], point[1]));
+    assert_eq!(
+        sweep.parse_line(line.trim_end()),
+        Some(sweep.cell(c, &[sweep.outcome(&a)]))
+    );
+    assert_eq!(sweep.header(), "actuator.tau_m[1],task.delta,ran,t_end,iae\n");
+}
+
+#[test]
+fn seeds_of_a_cell_follow_its_noise_seed_and_reduce_to_a_share_and_medians() {
+    let sweep = Sweep::new(base(), vec![axis("task.q0[1]=0.9:1.1:2")], Metric::Status, 3).unwrap();
+    let cell = sweep.scenario(1).unwrap();
+    let seeds: Vec<u64> = (0..3).map(|k| sweep.seeded(&cell, k).disturbance.seed).collect();
+    let s0 = base().disturbance.seed;
+    assert_eq!(seeds, [s0, s0 + 1, s0 + 2]);
+    let outcome = |ran, t_end| els_playground::sweep::Outcome {
+        ran,
+        t_end,
+        metric: 0.0,
+    };
+    let c = sweep.cell(1, &[outcome(true, 0.3), outcome(false, 0.1), outcome(false, 0.2)]);
+    assert_eq!((c.ran, c.t_end, c.metric), (1.0 / 3.0, 0.2, 1.0 / 3.0));
+    assert_eq!(sweep.header(), "task.q0[1],ran,t_end\n");
+}
