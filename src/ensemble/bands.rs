@@ -90,6 +90,42 @@ impl BandGrid {
     }
 }
 
+impl BandTrace {
+    /// Appends the trace to `out` as bytes: the number of signals and of points
+    /// (u32 each), then the values signal by signal (f64), all little-endian. A
+    /// sharded ensemble carries its runs' band signals so in this form.
+    pub fn encode(&self, out: &mut Vec<u8>) {
+        let points = self.values.first().map_or(0, Vec::len);
+        out.extend((self.values.len() as u32).to_le_bytes());
+        out.extend((points as u32).to_le_bytes());
+        for v in self.values.iter().flatten() {
+            out.extend(v.to_le_bytes());
+        }
+    }
+
+    /// Reads one trace [`BandTrace::encode`] wrote from the front of `bytes`,
+    /// leaving the rest; None when they hold no whole trace.
+    pub fn decode(bytes: &mut &[u8]) -> Option<BandTrace> {
+        let mut take = |n: usize| {
+            let (head, rest) = bytes.split_at_checked(n)?;
+            *bytes = rest;
+            Some(head)
+        };
+        let mut count = || take(4).map(|b| u32::from_le_bytes(b.try_into().expect("four bytes")) as usize);
+        let (signals, points) = (count()?, count()?);
+        let mut values = Vec::with_capacity(signals);
+        for _ in 0..signals {
+            let raw = take(points.checked_mul(8)?)?;
+            values.push(
+                raw.chunks_exact(8)
+                    .map(|b| f64::from_le_bytes(b.try_into().expect("eight bytes")))
+                    .collect(),
+            );
+        }
+        Some(BandTrace { values })
+    }
+}
+
 /// The bands of one scheme's runs, filled one run at a time.
 #[derive(Clone, Debug)]
 pub struct Bands {

@@ -174,17 +174,55 @@ impl Spread {
     }
 }
 
-/// The summary of an ensemble: per scheme, how many runs reached the horizon, and
-/// each metric's median with its range over the runs.
-pub fn summary(lines: &[RunLine]) -> String {
-    let cols = columns(dofs(lines));
+/// The summary of an ensemble from its runs.csv (as [`runs_csv`] writes it): per
+/// scheme, how many runs reached the horizon, and each metric's median with its
+/// range over the runs. Reading the file rather than the runs makes the summary of
+/// merged shards the summary of the whole ensemble, to the byte. None when `csv`
+/// is not such a file.
+pub fn summary(csv: &str) -> Option<String> {
+    struct Row<'a> {
+        scheme: Scheme,
+        seed: u64,
+        status: &'a str,
+        values: Vec<Option<f64>>,
+    }
+    let mut text = csv.lines();
+    let header: Vec<&str> = text.next()?.split(',').collect();
+    let at = |name: &str| header.iter().position(|h| *h == name);
+    let dofs = header
+        .iter()
+        .filter(|h| h.strip_prefix("iae").is_some_and(|i| i.parse::<usize>().is_ok()))
+        .count();
+    let names: Vec<String> = columns(dofs).into_iter().map(|c| c.name).collect();
+    let places: Vec<usize> = names.iter().map(|n| at(n)).collect::<Option<_>>()?;
+    let (scheme, seed, status) = (at("scheme")?, at("seed")?, at("status")?);
+    let mut rows = Vec::new();
+    for line in text {
+        let fields: Vec<&str> = line.split(',').collect();
+        if fields.len() != header.len() {
+            return None;
+        }
+        let values = places
+            .iter()
+            .map(|&i| match fields[i] {
+                "" => Some(None),
+                v => v.parse::<f64>().ok().map(Some),
+            })
+            .collect::<Option<_>>()?;
+        rows.push(Row {
+            scheme: Scheme::from_name(fields[scheme])?,
+            seed: fields[seed].parse().ok()?,
+            status: fields[status],
+            values,
+        });
+    }
     let mut out = String::new();
     for scheme in Scheme::ALL {
-        let of: Vec<&RunLine> = lines.iter().filter(|l| l.scheme == scheme).collect();
+        let of: Vec<&Row> = rows.iter().filter(|l| l.scheme == scheme).collect();
         if of.is_empty() {
             continue;
         }
-        let ok = of.iter().filter(|l| l.status == Status::Ok).count();
+        let ok = of.iter().filter(|l| l.status == Status::Ok.name()).count();
         let seeds: Vec<u64> = of.iter().map(|l| l.seed).collect();
         let _ = writeln!(
             out,
@@ -195,20 +233,20 @@ pub fn summary(lines: &[RunLine]) -> String {
             seeds.iter().max().unwrap_or(&0),
             ok
         );
-        let mut statuses: Vec<&str> = of.iter().map(|l| l.status.name()).collect();
+        let mut statuses: Vec<&str> = of.iter().map(|l| l.status).collect();
         statuses.sort_unstable();
         statuses.dedup();
         for name in statuses {
-            let n = of.iter().filter(|l| l.status.name() == name).count();
+            let n = of.iter().filter(|l| l.status == name).count();
             let _ = writeln!(out, "  status {name}: {n}");
         }
-        for c in &cols {
-            let values: Vec<f64> = of.iter().filter_map(|l| (c.get)(l)).collect();
+        for (c, name) in names.iter().enumerate() {
+            let values: Vec<f64> = of.iter().filter_map(|l| l.values[c]).collect();
             if let Some(s) = Spread::of(&values) {
                 let _ = writeln!(
                     out,
                     "  {:<16} median {:>11}  range [{}, {}]  (n = {})",
-                    c.name,
+                    name,
                     num(s.median),
                     num(s.min),
                     num(s.max),
@@ -217,7 +255,7 @@ pub fn summary(lines: &[RunLine]) -> String {
             }
         }
     }
-    out
+    Some(out)
 }
 
 #[cfg(test)]
