@@ -523,3 +523,205 @@ fn ensemble_refuses_bad_perturbations_naming_the_flag() {
         assert!(stderr.contains(message), "{args:?}: {stderr}");
     }
 }
+
+/// Every file of an output folder, by name.
+fn files(dir: &std::path::Path) -> Vec<(String, Vec<u8>)> {
+    let mut out: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| {
+            let e = e.unwrap();
+            (
+                e.file_name().into_string().unwrap(),
+                std::fs::read(e.path()).unwrap(),
+            )
+        })
+        .collect();
+    out.sort();
+    out
+}
+
+/// Runs `args` plus `--out DIR` unsharded and as three shards merged (given out
+/// of order); both folders hold the same files, byte for byte.
+fn sharded_equals_unsharded(name: &str, args: &[&str], expected: &[&str]) -> Vec<(String, Vec<u8>)> {
+    let whole = temp_dir(&format!("{name}-whole"));
+    let mut all = args.to_vec();
+    all.extend(["--out", whole.to_str().unwrap()]);
+    let out = els(&all);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let shards: Vec<_> = (1..=3).map(|i| temp_dir(&format!("{name}-shard{i}"))).collect();
+    for (i, dir) in shards.iter().enumerate() {
+        let shard = format!("{}/3", i + 1);
+        let mut all = args.to_vec();
+        all.extend(["--shard", &shard, "--out", dir.to_str().unwrap()]);
+        let out = els(&all);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    }
+    let merged = temp_dir(&format!("{name}-merged"));
+    let order = [&shards[2], &shards[0], &shards[1]];
+    let mut all = vec!["merge", "--out", merged.to_str().unwrap()];
+    all.extend(order.iter().map(|d| d.to_str().unwrap()));
+    let out = els(&all);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let (a, b) = (files(&whole), files(&merged));
+    let names: Vec<&str> = a.iter().map(|f| f.0.as_str()).collect();
+    assert_eq!(names, expected);
+    for (x, y) in a.iter().zip(&b) {
+        assert!(
+            x == y,
+            "{} differs between the sharded and the unsharded run",
+            x.0
+        );
+    }
+    assert_eq!(a.len(), b.len());
+    // A missing shard is an error naming what is there.
+    let out = els(&[
+        "merge",
+        "--out",
+        merged.to_str().unwrap(),
+        shards[0].to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("need each of shards 1 to 3 once, got 1"));
+    a
+}
+
+#[test]
+fn sweep_writes_a_grid_and_a_map_and_three_shards_merge_to_the_same_bytes() {
+    let args = [
+        "sweep",
+        "--config",
+        "scenarios/kappa-c.json",
+        "--tf",
+        "0.3",
+        "--vary",
+        "actuator.tau_m[0]=2:40:4:log",
+        "--vary",
+        "task.delta=0.1:1:3",
+        "--scheme",
+        "damwooc",
+        "--metric",
+        "iae1",
+        "--seeds",
+        "2",
+    ];
+    let out = sharded_equals_unsharded("sweep", &args, &["grid.csv", "heatmap.svg"]);
+    let grid = String::from_utf8(out[0].1.clone()).unwrap();
+    let lines: Vec<&str> = grid.lines().collect();
+    assert_eq!(lines[0], "actuator.tau_m[0],task.delta,ran,t_end,iae1");
+    assert_eq!(lines.len(), 1 + 12);
+    assert!(lines[1].starts_with("2,0.1,"), "{}", lines[1]);
+    assert!(lines[12].starts_with("40,1,"), "{}", lines[12]);
+    let svg = String::from_utf8(out[1].1.clone()).unwrap();
+    for text in ["actuator.tau_m[0]", "task.delta", "iae1, median of 2 seeds"] {
+        assert!(svg.contains(text), "the map lacks {text}");
+    }
+    // One field: a line chart; status: the legend in words.
+    let dir = temp_dir("sweep-status");
+    let out = els(&[
+        "sweep",
+        "--tf",
+        "0.2",
+        "--vary",
+        "task.delta=0.1:1:2",
+        "--vary",
+        "plant.m1=0.5:2:2",
+        "--scheme",
+        "damwooc",
+        "--metric",
+        "status",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let svg = std::fs::read_to_string(dir.join("heatmap.svg")).unwrap();
+    assert!(svg.contains("ran to the end") && svg.contains("stopped"));
+    assert_eq!(
+        std::fs::read_to_string(dir.join("grid.csv"))
+            .unwrap()
+            .lines()
+            .next(),
+        Some("task.delta,plant.m1,ran,t_end")
+    );
+}
+
+#[test]
+fn sweep_refuses_bad_flags_naming_them() {
+    let dir = temp_dir("sweep-bad");
+    let out = dir.to_str().unwrap();
+    for (args, message) in [
+        (
+            vec!["--vary", "task.q9=0:1:3"],
+            "--vary task.q9=0:1:3: unknown field",
+        ),
+        (
+            vec!["--vary", "task.q0=0:9:3"],
+            "--vary task.q0=0:9:3: task.q0 = 9 is outside its range: must be ≥ -3.2 and ≤ 3.2 rad",
+        ),
+        (
+            vec![
+                "--vary",
+                "plant.m1=1:2:2",
+                "--vary",
+                "plant.m2=1:2:2",
+                "--vary",
+                "plant.g=1:2:2",
+            ],
+            "--vary: a map takes one or two fields, not 3",
+        ),
+        (
+            vec!["--vary", "plant.m1=1:2:2", "--metric", "iae9"],
+            "--metric iae9: the plant has degrees of freedom 1 to 2",
+        ),
+        (
+            vec!["--vary", "plant.m1=1:2:2", "--seeds", "0"],
+            "--seeds 0 seeds: must be between 1 and 1000",
+        ),
+        (
+            vec!["--vary", "plant.m1=1:2:2", "--shard", "0/2"],
+            "--shard 0/2: write I/N with 1 ≤ I ≤ N",
+        ),
+        (
+            vec!["--vary", "plant.m1=1:2:2", "--shard", "1/3"],
+            "--shard 1/3: N = 3 is more than the 2 cells",
+        ),
+        (
+            vec!["--vary", "task.q0[0]=0.5:1:2"],
+            "--vary: at task.q0[0] = 0.5: task.q0[0] = 0.5 is not allowed",
+        ),
+    ] {
+        let mut all = vec!["sweep", "--tf", "0.1", "--scheme", "direct", "--out", out];
+        all.extend(&args);
+        if !args.contains(&"--metric") {
+            all.extend(["--metric", "iae"]);
+        }
+        let bad = els(&all);
+        assert_eq!(bad.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8_lossy(&bad.stderr);
+        assert!(stderr.contains(message), "{args:?}: {stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    }
+}
+
+#[test]
+fn a_perturbed_ensemble_in_three_shards_merges_to_the_same_bytes() {
+    let args = [
+        "ensemble",
+        "--config",
+        "scenarios/kappa-c.json",
+        "--tf",
+        "0.3",
+        "--seeds",
+        "7",
+        "--perturb",
+        "plant=10%",
+        "--scheme",
+        "direct",
+        "--scheme",
+        "smc",
+    ];
+    sharded_equals_unsharded(
+        "ensemble-shards",
+        &args,
+        &["bands-direct.csv", "bands-smc.csv", "runs.csv", "summary.txt"],
+    );
+}

@@ -12,7 +12,9 @@ use els_playground::ensemble::{
     BandGrid, BandTrace, Bands, Ensemble, EnsembleError, Member, Perturbation, RunLine, Seeds,
 };
 use els_playground::rates::RateLine;
+use els_playground::sweep::{Axis, Cell, Metric, Outcome, Sweep, SweepError};
 use els_playground::{plot, report, simulate, Run, Scenario, Scheme};
+use serde::{Deserialize, Serialize};
 
 #[derive(Parser)]
 #[command(
@@ -99,9 +101,58 @@ enum Command {
         /// Seed of the perturbation draws.
         #[arg(long, value_name = "N", default_value_t = 1)]
         draw_seed: u64,
+        /// Run only the I-th of N contiguous slices of the members and write a
+        /// partial output for `els merge`.
+        #[arg(long, value_name = "I/N")]
+        shard: Option<String>,
         /// Output folder.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
+    },
+    /// Run one scheme over a grid of one or two scenario fields; write grid.csv
+    /// (one line per cell, written as cells finish) and heatmap.svg.
+    ///
+    /// grid.csv: the varied values, `ran` (the share of the cell's seeds that ran
+    /// to the end), the median t_end and the median metric (no column of its own
+    /// for status and stop_time). Seed k of a cell takes the scenario's noise seed
+    /// + k.
+    Sweep {
+        #[command(flatten)]
+        setup: Setup,
+        /// A field to vary (once or twice): PATH=FROM:TO:N, or PATH=FROM:TO:N:log for
+        /// log spacing; PATH as `els scenario` prints it, one element of a per-DOF
+        /// field as task.q0[0] (without an index every element); N from 2 to 256.
+        /// Example: --vary actuator.tau_m[0]=5:40:32 --vary task.delta=0.05:2:32:log.
+        #[arg(long = "vary", value_name = "PATH=FROM:TO:N[:log]", required = true)]
+        vary: Vec<String>,
+        /// The scheme to run: direct, indirect, smc, damwooc or iamwooc.
+        #[arg(long, value_name = "NAME")]
+        scheme: String,
+        /// The outcome: status, stop_time, iae, miac, max_e1, margin or chattering
+        /// (over all DOFs: the sums of iae, miac and chattering, the largest max_e1,
+        /// the smallest margin), or one DOF as iae1, miac2, max_e1_1, margin1.
+        #[arg(long, value_name = "NAME")]
+        metric: String,
+        /// Noise seeds per cell (medians over them).
+        #[arg(long, value_name = "K", default_value_t = 1)]
+        seeds: u64,
+        /// Run only the I-th of N contiguous slices of the cells and write a
+        /// partial output for `els merge`.
+        #[arg(long, value_name = "I/N")]
+        shard: Option<String>,
+        /// Output folder.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
+    /// Join the outputs of `--shard I/N` runs of one ensemble or sweep into the files
+    /// the run without --shard writes.
+    Merge {
+        /// Output folder.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// The shards' output folders, in any order.
+        #[arg(value_name = "SHARD_DIR", required = true)]
+        shards: Vec<PathBuf>,
     },
     /// Run schemes as sampled-data controllers over a range of sampling rates beside
     /// continuous time; write rates.csv, summary.txt and rates.svg.
@@ -213,18 +264,22 @@ fn run_all(scenario: &Scenario, schemes: &[Scheme]) -> Result<Vec<Run>, String> 
 /// Members drawn and run at a time: the memory in flight is their band signals.
 const MEMBERS_PER_BATCH: u64 = 64;
 
-/// Every scheme over the members of `def`, on every core, a batch of members at a
-/// time; lines come back scheme by scheme, members in order, and each scheme's
-/// bands take its runs in member order.
-fn ensemble(def: &Ensemble, schemes: &[Scheme]) -> Result<(Vec<RunLine>, Vec<Bands>), String> {
+/// Every scheme over the members `range` of `def`, on every core, a batch of
+/// members at a time; lines come back scheme by scheme, members in order, and
+/// `keep` takes each run's band signals scheme by scheme, members in order.
+fn ensemble(
+    def: &Ensemble,
+    schemes: &[Scheme],
+    range: std::ops::Range<u64>,
+    mut keep: impl FnMut(usize, &BandTrace) -> Result<(), String>,
+) -> Result<Vec<RunLine>, String> {
     use rayon::prelude::*;
     use std::io::IsTerminal;
     let grid = BandGrid::of(def.base());
     let mut lines: Vec<Vec<RunLine>> = vec![Vec::new(); schemes.len()];
-    let mut bands: Vec<Bands> = schemes.iter().map(|_| Bands::new(&grid, def.size())).collect();
     let show = std::io::stderr().is_terminal();
-    for start in (0..def.size()).step_by(MEMBERS_PER_BATCH as usize) {
-        let end = (start + MEMBERS_PER_BATCH).min(def.size());
+    for start in range.clone().step_by(MEMBERS_PER_BATCH as usize) {
+        let end = (start + MEMBERS_PER_BATCH).min(range.end);
         let members: Vec<Member> = (start..end)
             .into_par_iter()
             .map(|k| def.member(k))
@@ -243,16 +298,85 @@ fn ensemble(def: &Ensemble, schemes: &[Scheme]) -> Result<(Vec<RunLine>, Vec<Ban
             .collect::<Result<_, String>>()?;
         for (&(s, _), (line, trace)) in jobs.iter().zip(done) {
             lines[s].push(line);
-            bands[s].add(&trace);
+            keep(s, &trace)?;
         }
         if show {
-            eprint!("\r{end}/{} members", def.size());
+            eprint!("\r{end}/{} members", range.end);
         }
     }
     if show {
         eprintln!();
     }
-    Ok((lines.concat(), bands))
+    Ok(lines.concat())
+}
+
+/// Cells run at a time, as runs: each batch's lines are written when it is done,
+/// so an interrupted sweep keeps the cells it finished.
+const RUNS_PER_BATCH: usize = 256;
+
+/// The cells `range` of `sweep` under `scheme`, every scenario checked first (with
+/// the scheme's own precondition), on
+/// every core; `done` takes each batch of cells in cell order.
+fn sweep_cells(
+    sweep: &Sweep,
+    scheme: Scheme,
+    range: std::ops::Range<usize>,
+    mut done: impl FnMut(&[Cell]) -> Result<(), String>,
+) -> Result<Vec<Cell>, String> {
+    use rayon::prelude::*;
+    use std::io::IsTerminal;
+    let at = |c: usize| {
+        let point: Vec<String> = sweep
+            .axes
+            .iter()
+            .zip(sweep.point(c))
+            .map(|(a, v)| format!("{} = {v}", a.path))
+            .collect();
+        point.join(", ")
+    };
+    let scenarios: Vec<Scenario> = range
+        .clone()
+        .into_par_iter()
+        .map(|c| {
+            let checked = sweep.scenario(c).and_then(|s| {
+                if scheme.constrained() {
+                    s.validate_initial_error(scheme.name())?;
+                }
+                Ok(s)
+            });
+            checked.map_err(|e| format!("--vary: at {}: {e}", at(c)))
+        })
+        .collect::<Result<_, String>>()?;
+    let seeds = sweep.seeds as usize;
+    let per_batch = (RUNS_PER_BATCH / seeds).max(1);
+    let show = std::io::stderr().is_terminal();
+    let mut cells = Vec::with_capacity(range.len());
+    for start in range.clone().step_by(per_batch) {
+        let end = (start + per_batch).min(range.end);
+        let outcomes: Vec<Outcome> = (start * seeds..end * seeds)
+            .into_par_iter()
+            .map(|job| {
+                let (c, k) = (job / seeds, job % seeds);
+                let s = sweep.seeded(&scenarios[c - range.start], k as u64);
+                let run = simulate(&s, scheme)
+                    .map_err(|e| format!("at {}, seed {}: {e}", at(c), s.disturbance.seed))?;
+                Ok(sweep.outcome(&run))
+            })
+            .collect::<Result<_, String>>()?;
+        let batch: Vec<Cell> = (start..end)
+            .zip(outcomes.chunks(seeds))
+            .map(|(c, runs)| sweep.cell(c, runs))
+            .collect();
+        done(&batch)?;
+        cells.extend(batch);
+        if show {
+            eprint!("\r{}/{} cells", end - range.start, range.len());
+        }
+    }
+    if show {
+        eprintln!();
+    }
+    Ok(cells)
 }
 
 /// Every scheme in continuous time (rate 0) and at each of `rates`, on every core;
@@ -474,6 +598,313 @@ fn initial_table(scenario: &Scenario, schemes: &[Scheme]) -> Result<String, Stri
     Ok(out)
 }
 
+/// A scenario as a definition keeps it, checked again when read.
+fn read_scenario(tree: &serde_json::Value) -> Result<Scenario, String> {
+    let s: Scenario = serde_json::from_value(tree.clone()).map_err(|e| format!("scenario: {e}"))?;
+    s.validate().map_err(|e| e.to_string())?;
+    Ok(s)
+}
+
+/// Everything an ensemble's files depend on: what a shard's manifest keeps.
+#[derive(Clone, PartialEq, Serialize, Deserialize)]
+struct EnsembleSpec {
+    scenario: serde_json::Value,
+    seeds: u64,
+    first_seed: u64,
+    fixed_seed: bool,
+    perturb: Vec<String>,
+    draw_seed: u64,
+    schemes: Vec<String>,
+}
+
+impl EnsembleSpec {
+    fn build(&self) -> Result<(Ensemble, Vec<Scheme>), String> {
+        let seeds = self.seeds;
+        if !(1..=MAX_MEMBERS).contains(&seeds) {
+            return Err(format!("--seeds {seeds}: must be between 1 and {MAX_MEMBERS}"));
+        }
+        let perturbations = self
+            .perturb
+            .iter()
+            .map(|p| p.parse::<Perturbation>().map_err(|e| format!("--perturb {e}")))
+            .collect::<Result<Vec<_>, _>>()?;
+        let scenario = read_scenario(&self.scenario)?;
+        let schemes = parse_schemes(&self.schemes)?;
+        let seeding = if self.fixed_seed {
+            Seeds::Fixed
+        } else {
+            Seeds::From(self.first_seed)
+        };
+        let def = Ensemble::new(scenario, seeds, seeding, self.draw_seed, perturbations).map_err(|e| {
+            let flag = match e {
+                EnsembleError::SeedOverflow { .. } => "--first-seed",
+                EnsembleError::Size(_) => "--seeds",
+                _ => "--perturb",
+            };
+            format!("{flag}: {e}")
+        })?;
+        Ok((def, schemes))
+    }
+}
+
+/// Everything a sweep's files depend on: what a shard's manifest keeps.
+#[derive(Clone, PartialEq, Serialize, Deserialize)]
+struct SweepSpec {
+    scenario: serde_json::Value,
+    vary: Vec<String>,
+    scheme: String,
+    metric: String,
+    seeds: u64,
+}
+
+impl SweepSpec {
+    fn build(&self) -> Result<(Sweep, Scheme), String> {
+        let base = read_scenario(&self.scenario)?;
+        let scheme = parse_schemes(std::slice::from_ref(&self.scheme))?[0];
+        let axes = self
+            .vary
+            .iter()
+            .map(|v| Axis::parse(v, &base).map_err(|e| format!("--vary {v}: {e}")))
+            .collect::<Result<Vec<_>, _>>()?;
+        let metric = Metric::parse(&self.metric, base.dofs()).map_err(|e| format!("--metric {e}"))?;
+        let sweep = Sweep::new(base, axes, metric, self.seeds).map_err(|e| match e {
+            SweepError::Axes(e) => format!("--vary: {e}"),
+            SweepError::Seeds(e) => format!("--seeds {e}"),
+        })?;
+        Ok((sweep, scheme))
+    }
+}
+
+/// shard.json, beside a shard's partial files: which shard of how many, of which
+/// definition. `els merge` checks that its shards share the definition and that
+/// each of 1..N is there once.
+#[derive(Serialize, Deserialize)]
+struct Manifest {
+    command: String,
+    shard: u64,
+    of: u64,
+    definition: serde_json::Value,
+}
+
+/// `--shard I/N` against `work` items (`what`): I and N.
+fn parse_shard(text: &str, work: u64, what: &str) -> Result<(u64, u64), String> {
+    let parsed = text
+        .split_once('/')
+        .and_then(|(i, n)| Some((i.trim().parse::<u64>().ok()?, n.trim().parse::<u64>().ok()?)));
+    match parsed {
+        Some((i, n)) if 1 <= i && i <= n && n <= work => Ok((i, n)),
+        Some((_, n)) if n > work => Err(format!("--shard {text}: N = {n} is more than the {work} {what}")),
+        _ => Err(format!("--shard {text}: write I/N with 1 ≤ I ≤ N")),
+    }
+}
+
+/// The I-th of N contiguous slices of `len` items.
+fn slice(i: u64, n: u64, len: u64) -> std::ops::Range<u64> {
+    (i - 1) * len / n..i * len / n
+}
+
+fn create(dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))
+}
+
+fn read(path: &Path) -> Result<String, String> {
+    std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
+}
+
+fn write_manifest(
+    out: &Path,
+    command: &str,
+    (i, n): (u64, u64),
+    definition: &impl Serialize,
+) -> Result<(), String> {
+    let manifest = Manifest {
+        command: command.into(),
+        shard: i,
+        of: n,
+        definition: serde_json::to_value(definition).expect("a definition serialises"),
+    };
+    let text = serde_json::to_string_pretty(&manifest).expect("a manifest serialises");
+    write(&out.join("shard.json"), &text)
+}
+
+/// An ensemble's files from its runs.csv and bands: runs.csv, bands-<scheme>.csv
+/// and summary.txt; returns the summary.
+fn write_ensemble(
+    out: &Path,
+    spec: &EnsembleSpec,
+    def: &Ensemble,
+    schemes: &[Scheme],
+    runs: &str,
+    bands: &[Bands],
+) -> Result<String, String> {
+    write(&out.join("runs.csv"), runs)?;
+    for (scheme, bands) in schemes.iter().zip(bands) {
+        write(&out.join(format!("bands-{}.csv", scheme.name())), &bands.to_csv())?;
+    }
+    let mut summary = els_playground::ensemble::summary(runs).ok_or("runs.csv is not an ensemble's")?;
+    if !def.perturbations().is_empty() || spec.fixed_seed {
+        summary.insert_str(0, &format!("{}\n", def.describe()));
+    }
+    write(&out.join("summary.txt"), &summary)?;
+    Ok(summary)
+}
+
+/// The file of one scheme's band signals in an ensemble shard.
+fn signals_file(scheme: Scheme) -> String {
+    format!("band-signals-{}.bin", scheme.name())
+}
+
+/// A file written a piece at a time (a batch of grid lines, a run's band
+/// signals), each piece flushed.
+struct Appender(std::io::BufWriter<std::fs::File>, PathBuf);
+
+impl Appender {
+    fn create(path: PathBuf, header: &[u8]) -> Result<Self, String> {
+        let file =
+            std::fs::File::create(&path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        let mut w = Appender(std::io::BufWriter::new(file), path);
+        w.put(header)?;
+        Ok(w)
+    }
+
+    fn put(&mut self, bytes: &[u8]) -> Result<(), String> {
+        use std::io::Write;
+        self.0
+            .write_all(bytes)
+            .and_then(|()| self.0.flush())
+            .map_err(|e| format!("cannot write {}: {e}", self.1.display()))
+    }
+}
+
+/// Joins shard folders into the files of the run without --shard.
+fn merge(out: &Path, dirs: &[PathBuf]) -> Result<(), String> {
+    let mut shards = Vec::new();
+    for dir in dirs {
+        let path = dir.join("shard.json");
+        let manifest: Manifest = serde_json::from_str(&read(&path)?)
+            .map_err(|e| format!("{}: not a shard manifest: {e}", path.display()))?;
+        shards.push((manifest, dir));
+    }
+    let (first, first_dir) = &shards[0];
+    for (m, dir) in &shards {
+        if m.command != first.command || m.of != first.of || m.definition != first.definition {
+            return Err(format!(
+                "{} and {} are shards of different runs",
+                first_dir.display(),
+                dir.display()
+            ));
+        }
+    }
+    let (command, of, definition) = (first.command.clone(), first.of, first.definition.clone());
+    shards.sort_by_key(|(m, _)| m.shard);
+    let found: Vec<u64> = shards.iter().map(|(m, _)| m.shard).collect();
+    if found != (1..=of).collect::<Vec<_>>() {
+        return Err(format!(
+            "need each of shards 1 to {of} once, got {}",
+            found.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(", ")
+        ));
+    }
+    let bad = |dir: &Path, why: String| format!("{}: {why}", dir.display());
+    create(out)?;
+    match command.as_str() {
+        "ensemble" => {
+            let spec: EnsembleSpec = serde_json::from_value(definition).map_err(|e| e.to_string())?;
+            let (def, schemes) = spec.build()?;
+            let grid = BandGrid::of(def.base());
+            let mut bands: Vec<Bands> = schemes.iter().map(|_| Bands::new(&grid, def.size())).collect();
+            let mut lines: Vec<String> = vec![String::new(); schemes.len()];
+            let mut header = None;
+            for (m, dir) in &shards {
+                let members = slice(m.shard, of, def.size());
+                let runs = read(&dir.join("runs.csv"))?;
+                let mut text = runs.lines();
+                let head = text.next().unwrap_or_default().to_string();
+                if *header.get_or_insert_with(|| head.clone()) != head {
+                    return Err(bad(dir, "runs.csv has another header".into()));
+                }
+                let mut count = vec![0; schemes.len()];
+                for line in text {
+                    let name = line.split(',').next().unwrap_or_default();
+                    let s = schemes
+                        .iter()
+                        .position(|s| s.name() == name)
+                        .ok_or_else(|| bad(dir, format!("runs.csv has a line of scheme {name:?}")))?;
+                    lines[s].push_str(line);
+                    lines[s].push('\n');
+                    count[s] += 1;
+                }
+                for (s, &scheme) in schemes.iter().enumerate() {
+                    let path = dir.join(signals_file(scheme));
+                    let bytes =
+                        std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+                    let mut rest = &bytes[..];
+                    let mut traces = 0;
+                    while !rest.is_empty() {
+                        let trace = BandTrace::decode(&mut rest)
+                            .ok_or_else(|| bad(&path, "ends inside a run".into()))?;
+                        bands[s].add(&trace);
+                        traces += 1;
+                    }
+                    if count[s] != members.end - members.start || traces != count[s] {
+                        return Err(bad(
+                            dir,
+                            format!(
+                                "{}: {} lines and {traces} band signals for {} members (an interrupted shard?)",
+                                scheme.name(),
+                                count[s],
+                                members.end - members.start
+                            ),
+                        ));
+                    }
+                }
+            }
+            let runs = header.unwrap_or_default() + "\n" + &lines.concat();
+            print!("{}", write_ensemble(out, &spec, &def, &schemes, &runs, &bands)?);
+        }
+        "sweep" => {
+            let spec: SweepSpec = serde_json::from_value(definition).map_err(|e| e.to_string())?;
+            let (sweep, scheme) = spec.build()?;
+            let mut cells = Vec::with_capacity(sweep.len());
+            for (m, dir) in &shards {
+                let range = slice(m.shard, of, sweep.len() as u64);
+                let grid = read(&dir.join("grid.csv"))?;
+                let mut text = grid.lines();
+                if text.next().map(|h| format!("{h}\n")) != Some(sweep.header()) {
+                    return Err(bad(dir, "grid.csv has another header".into()));
+                }
+                let mut count = 0;
+                for (c, line) in (range.start as usize..).zip(text) {
+                    let cell = sweep
+                        .parse_line(line)
+                        .filter(|cell| c < range.end as usize && cell.values == sweep.point(c))
+                        .ok_or_else(|| {
+                            bad(dir, format!("grid.csv: {line:?} is not cell {c} of the sweep"))
+                        })?;
+                    cells.push(cell);
+                    count += 1;
+                }
+                if count != range.end - range.start {
+                    return Err(bad(
+                        dir,
+                        format!(
+                            "grid.csv has {count} of its {} cells (an interrupted shard?)",
+                            range.end - range.start
+                        ),
+                    ));
+                }
+            }
+            let grid: String = std::iter::once(sweep.header())
+                .chain(cells.iter().map(|c| sweep.line(c)))
+                .collect();
+            write(&out.join("grid.csv"), &grid)?;
+            write(&out.join("heatmap.svg"), &plot::map_svg(&sweep, &cells, scheme)?)?;
+        }
+        other => return Err(format!("shard.json: unknown command {other:?}")),
+    }
+    println!("merged {of} shards; wrote {}", out.display());
+    Ok(())
+}
+
 fn write(path: &Path, contents: &str) -> Result<(), String> {
     std::fs::write(path, contents).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
@@ -535,60 +966,120 @@ fn execute(command: Command) -> Result<(), String> {
             fixed_seed,
             perturb,
             draw_seed,
+            shard,
             out,
         } => {
             if !(1..=MAX_MEMBERS).contains(&seeds) {
                 return Err(format!("--seeds {seeds}: must be between 1 and {MAX_MEMBERS}"));
             }
-            let perturbations = perturb
-                .iter()
-                .map(|p| p.parse::<Perturbation>().map_err(|e| format!("--perturb {e}")))
-                .collect::<Result<Vec<_>, _>>()?;
-            let scenario = setup.scenario()?;
-            let schemes = parse_schemes(&schemes)?;
-            let seeding = if fixed_seed {
-                Seeds::Fixed
-            } else {
-                Seeds::From(first_seed)
+            let spec = EnsembleSpec {
+                scenario: serde_json::to_value(setup.scenario()?).expect("a scenario serialises"),
+                seeds,
+                first_seed,
+                fixed_seed,
+                perturb,
+                draw_seed,
+                schemes,
             };
-            let def = Ensemble::new(scenario, seeds, seeding, draw_seed, perturbations).map_err(|e| {
-                let flag = match e {
-                    EnsembleError::SeedOverflow { .. } => "--first-seed",
-                    EnsembleError::Size(_) => "--seeds",
-                    _ => "--perturb",
-                };
-                format!("{flag}: {e}")
-            })?;
-            std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+            let (def, schemes) = spec.build()?;
+            let shard = shard
+                .map(|s| parse_shard(&s, def.size(), "members"))
+                .transpose()?;
+            create(&out)?;
             let start = Instant::now();
-            let (lines, bands) = ensemble(&def, &schemes)?;
-            write(&out.join("runs.csv"), &els_playground::ensemble::runs_csv(&lines))?;
-            for (scheme, bands) in schemes.iter().zip(&bands) {
-                write(&out.join(format!("bands-{}.csv", scheme.name())), &bands.to_csv())?;
-            }
-            let mut summary = els_playground::ensemble::summary(&lines);
-            if !def.perturbations().is_empty() || fixed_seed {
-                summary.insert_str(0, &format!("{}\n", def.describe()));
-            }
-            let scenario = def.base();
-            write(&out.join("summary.txt"), &summary)?;
-            if !scenario.title.is_empty() {
-                println!("{}", scenario.title);
-            }
-            print!("{summary}");
+            let grid = BandGrid::of(def.base());
+            let (lines, exact) = match shard {
+                Some((i, n)) => {
+                    write_manifest(&out, "ensemble", (i, n), &spec)?;
+                    let mut files = schemes
+                        .iter()
+                        .map(|&s| Appender::create(out.join(signals_file(s)), b""))
+                        .collect::<Result<Vec<_>, _>>()?;
+                    let mut bytes = Vec::new();
+                    let lines = ensemble(&def, &schemes, slice(i, n, def.size()), |s, trace| {
+                        bytes.clear();
+                        trace.encode(&mut bytes);
+                        files[s].put(&bytes)
+                    })?;
+                    write(&out.join("runs.csv"), &els_playground::ensemble::runs_csv(&lines))?;
+                    println!("shard {i}/{n}: members {:?}", slice(i, n, def.size()));
+                    (lines, Bands::new(&grid, def.size()).is_exact())
+                }
+                None => {
+                    let mut bands: Vec<Bands> =
+                        schemes.iter().map(|_| Bands::new(&grid, def.size())).collect();
+                    let lines = ensemble(&def, &schemes, 0..def.size(), |s, trace| {
+                        bands[s].add(trace);
+                        Ok(())
+                    })?;
+                    let runs = els_playground::ensemble::runs_csv(&lines);
+                    let summary = write_ensemble(&out, &spec, &def, &schemes, &runs, &bands)?;
+                    if !def.base().title.is_empty() {
+                        println!("{}", def.base().title);
+                    }
+                    print!("{summary}");
+                    (lines, bands.iter().all(Bands::is_exact))
+                }
+            };
             println!(
                 "simulated {} runs in {:.1} s wall time on {} threads; bands: {}; wrote {}",
                 lines.len(),
                 start.elapsed().as_secs_f64(),
                 rayon::current_num_threads(),
-                if bands.iter().all(Bands::is_exact) {
-                    "exact quantiles"
-                } else {
-                    "P² estimates"
-                },
+                if exact { "exact quantiles" } else { "P² estimates" },
                 out.display()
             );
         }
+        Command::Sweep {
+            setup,
+            vary,
+            scheme,
+            metric,
+            seeds,
+            shard,
+            out,
+        } => {
+            let spec = SweepSpec {
+                scenario: serde_json::to_value(setup.scenario()?).expect("a scenario serialises"),
+                vary,
+                scheme,
+                metric,
+                seeds,
+            };
+            let (sweep, scheme) = spec.build()?;
+            let shard = shard
+                .map(|s| parse_shard(&s, sweep.len() as u64, "cells"))
+                .transpose()?;
+            create(&out)?;
+            let start = Instant::now();
+            let range = match shard {
+                Some((i, n)) => {
+                    write_manifest(&out, "sweep", (i, n), &spec)?;
+                    let r = slice(i, n, sweep.len() as u64);
+                    r.start as usize..r.end as usize
+                }
+                None => 0..sweep.len(),
+            };
+            let mut grid = Appender::create(out.join("grid.csv"), sweep.header().as_bytes())?;
+            let cells = sweep_cells(&sweep, scheme, range.clone(), |batch| {
+                grid.put(batch.iter().map(|c| sweep.line(c)).collect::<String>().as_bytes())
+            })?;
+            if shard.is_none() {
+                write(&out.join("heatmap.svg"), &plot::map_svg(&sweep, &cells, scheme)?)?;
+            }
+            let ran = cells.iter().filter(|c| c.ran == 1.0).count();
+            println!(
+                "{}: {ran} of {} cells ran to the end{}; simulated {} runs in {:.1} s wall time on {} threads; wrote {}",
+                scheme.name(),
+                cells.len(),
+                if sweep.seeds > 1 { " on every seed" } else { "" },
+                cells.len() * sweep.seeds as usize,
+                start.elapsed().as_secs_f64(),
+                rayon::current_num_threads(),
+                out.display()
+            );
+        }
+        Command::Merge { out, shards } => merge(&out, &shards)?,
         Command::Rates {
             setup,
             schemes,
