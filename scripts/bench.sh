@@ -8,3 +8,4 @@ bash scripts/build-wasm.sh
 cargo bench --bench simulate
 node scripts/bench-wasm.mjs
 node scripts/bench-page.mjs
+bash scripts/bench-ensemble.sh
