@@ -715,7 +715,9 @@ mod tests {
             panel.describe((0.0, 3.0)),
             "Signal. A: from 0.5000 at 0 s to 1.0000 at 3.0000 s, lowest -2.0000 at 1.0000 s, highest 4.0000 at 2.0000 s."
         );
-        assert!(panel.describe((1.5, 2.5)).contains("from 4.0000 at 2.0000 s to 4.0000 at 2.0000 s"));
+        assert!(panel
+            .describe((1.5, 2.5))
+            .contains("from 4.0000 at 2.0000 s to 4.0000 at 2.0000 s"));
         let table = panel.table((0.0, 3.0), 4);
         assert_eq!(table.len(), 4);
         assert_eq!(table[2], (2.0, vec![Some(4.0)]));
