@@ -23,14 +23,16 @@ use crate::sim::{Run, Trace};
 /// A drawing error of backend `DB`.
 pub type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
 
-/// The colour of a scheme in every chart and legend (the page uses the same).
+/// The colour of a scheme in every chart and legend (the page uses the same): the
+/// Okabe-Ito palette, whose five colours stay apart under protanopia, deuteranopia
+/// and tritanopia (`scripts/colour-check.py` prints the distances).
 pub fn color(scheme: Scheme) -> RGBColor {
     match scheme {
-        Scheme::Direct => RGBColor(31, 119, 180),
-        Scheme::Indirect => RGBColor(214, 39, 40),
-        Scheme::Smc => RGBColor(44, 160, 44),
-        Scheme::Damwooc => RGBColor(148, 103, 189),
-        Scheme::Iamwooc => RGBColor(255, 127, 14),
+        Scheme::Direct => RGBColor(0, 114, 178),
+        Scheme::Indirect => RGBColor(213, 94, 0),
+        Scheme::Smc => RGBColor(0, 158, 115),
+        Scheme::Damwooc => RGBColor(204, 121, 167),
+        Scheme::Iamwooc => RGBColor(230, 159, 0),
     }
 }
 

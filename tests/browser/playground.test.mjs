@@ -7,7 +7,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { start, openPage, finished, runs, metricsText, setField, colourCounts, artifacts, repo } from './harness.mjs';
 
-const COLOURS = { direct: '#1f77b4', indirect: '#d62728', smc: '#2ca02c', damwooc: '#9467bd', iamwooc: '#ff7f0e' };
+const COLOURS = { direct: '#0072b2', indirect: '#d55e00', smc: '#009e73', damwooc: '#cc79a7', iamwooc: '#e69f00' };
 const NUSSBAUM_ONLY = ['theta', 'zeta', 'nzeta'];
 
 describe('playground', () => {
