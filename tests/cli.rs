@@ -221,7 +221,7 @@ fn figures_writes_six_svgs() {
     }
     // Each scheme's colour is drawn in the tracking figure.
     let svg = std::fs::read_to_string(dir.join("fig1-tracking.svg")).unwrap();
-    for c in ["#1F77B4", "#D62728", "#2CA02C", "#9467BD", "#FF7F0E"] {
+    for c in ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00"] {
         assert!(svg.to_uppercase().contains(c), "colour {c}");
     }
     let _ = std::fs::remove_dir_all(&dir);
