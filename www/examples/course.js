@@ -14,10 +14,14 @@ window.addEventListener('message', (e) => {
   if (e.source !== frame.contentWindow || e.origin !== origin) return;
   const data = e.data;
   if (data?.type === 'els-playground:height') frame.height = String(data.height);
-  else if (data?.type === 'els-playground:ready') state.textContent = 'Ready: choose a value of k.';
+  else if (data?.type === 'els-playground:ready') state.textContent = 'Loading the first run…';
   else if (data?.type === 'els-playground:run-started') state.textContent = 'Running…';
   else if (data?.type === 'els-playground:error') state.textContent = `The playground says: ${data.message}`;
-  else if (data?.type === 'els-playground:run-finished' && asked !== null) {
+  else if (data?.type === 'els-playground:run-finished' && asked === null) {
+    // The playground's own first run: the exercise can start.
+    state.textContent = 'Ready: choose a value of k.';
+    for (const b of buttons) b.disabled = false;
+  } else if (data?.type === 'els-playground:run-finished') {
     const m = data.metrics.direct;
     if (!m) return;
     const tr = document.createElement('tr');
@@ -32,7 +36,8 @@ window.addEventListener('message', (e) => {
   }
 });
 
-for (const button of document.querySelectorAll('button[data-k]')) {
+const buttons = [...document.querySelectorAll('button[data-k]')];
+for (const button of buttons) {
   button.addEventListener('click', () => {
     asked = Number(button.dataset.k);
     send({ type: 'els-playground:set', fields: { 'direct.k': asked } });
