@@ -469,3 +469,86 @@ impl Sweep {
         })
     }
 }
+
+/// The cells of an `nx` × `ny` grid (cell i·ny + j, as [`Sweep::point`] counts) in
+/// the order a map fills in best: every s-th point of each axis first, s the largest
+/// power of two that leaves at least four points on the longer axis, then the new
+/// cells of every s/2-th point, and so on down to every cell.
+pub fn coarse_to_fine(nx: usize, ny: usize) -> Vec<usize> {
+    let longest = nx.max(ny);
+    let mut step = 1;
+    while step * 2 * 4 <= longest {
+        step *= 2;
+    }
+    let mut taken = vec![false; nx * ny];
+    let mut order = Vec::with_capacity(nx * ny);
+    loop {
+        for i in (0..nx).step_by(step) {
+            for j in (0..ny).step_by(step) {
+                let c = i * ny + j;
+                if !taken[c] {
+                    taken[c] = true;
+                    order.push(c);
+                }
+            }
+        }
+        if step == 1 {
+            return order;
+        }
+        step /= 2;
+    }
+}
+
+/// The finished cell that stands for cell `c` of an `nx` × `ny` grid while the map
+/// fills in: `c` itself when `done`, else the cell at the lower corner of the
+/// smallest coarser block of [`coarse_to_fine`] that holds `c` and is done.
+pub fn stand_in(c: usize, ny: usize, done: &[bool]) -> Option<usize> {
+    let (i, j) = (c / ny, c % ny);
+    let mut step = 1;
+    while step <= done.len() {
+        let corner = (i - i % step) * ny + (j - j % step);
+        if done.get(corner).copied().unwrap_or(false) {
+            return Some(corner);
+        }
+        step *= 2;
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_map_fills_coarse_cells_first_and_every_cell_once() {
+        let order = coarse_to_fine(32, 32);
+        // A 4 × 4 lattice first, then 8 × 8, 16 × 16, 32 × 32.
+        assert_eq!(&order[..4], &[0, 8, 16, 24]);
+        assert_eq!(order[4], 8 * 32);
+        let mut sorted = order.clone();
+        sorted.sort_unstable();
+        assert_eq!(sorted, (0..1024).collect::<Vec<_>>());
+        assert!(order[..16]
+            .iter()
+            .all(|&c| (c / 32) % 8 == 0 && (c % 32) % 8 == 0));
+        assert!(order[16..64]
+            .iter()
+            .all(|&c| (c / 32) % 4 == 0 && (c % 32) % 4 == 0));
+        // One axis, and grids too small to coarsen.
+        assert_eq!(coarse_to_fine(9, 1)[..3], [0, 2, 4]);
+        assert_eq!(coarse_to_fine(3, 2), vec![0, 1, 2, 3, 4, 5]);
+    }
+
+    #[test]
+    fn an_unfinished_cell_stands_in_for_by_its_coarse_block_corner() {
+        let mut done = vec![false; 64];
+        assert_eq!(stand_in(9, 8, &done), None);
+        done[0] = true;
+        assert_eq!(stand_in(9, 8, &done), Some(0));
+        done[2 * 8 + 2] = true;
+        // Cell (3, 3): its 2-block corner (2, 2) is done.
+        assert_eq!(stand_in(3 * 8 + 3, 8, &done), Some(2 * 8 + 2));
+        done[3 * 8 + 3] = true;
+        assert_eq!(stand_in(3 * 8 + 3, 8, &done), Some(3 * 8 + 3));
+    }
+}

@@ -10,6 +10,10 @@ use js_sys::{Float64Array, Function, Object, Reflect, JSON};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use crate::ensemble::{BandGrid, BandSeries, BandTrace, Bands};
 use crate::plot::{self, Curves, Scale, Signal};
 use crate::report::Summary;
 use crate::scenario::{PlantModel, Scenario, ScenarioError};
@@ -440,6 +444,53 @@ pub struct Charts {
     scenario: Scenario,
     traces: Vec<(Scheme, Trace)>,
     pins: Vec<Pin>,
+    /// The bands of an ensemble of the current scenario, per scheme.
+    bands: Vec<(Scheme, Bands)>,
+    /// The band series drawn so far since the bands last changed.
+    band_series: RefCell<Vec<(Scheme, String, Rc<BandSeries>)>>,
+}
+
+/// One scheme's band series of a chart, with the runs they are over.
+struct BandCurves {
+    scheme: Scheme,
+    runs: u64,
+    series: Rc<BandSeries>,
+}
+
+/// What one chart shows: its signal, the runs' curves and the ensembles' bands.
+struct View<'a> {
+    signal: Signal,
+    curves: Vec<Curves<'a>>,
+    bands: Vec<BandCurves>,
+}
+
+impl View<'_> {
+    /// The current runs' curves, without the pins.
+    fn current(&self) -> Vec<Curves<'_>> {
+        self.curves.iter().copied().filter(|c| c.pin.is_none()).collect()
+    }
+
+    fn panel(&self, scenario: &Scenario) -> plot::Panel<'_> {
+        let mut panel = self.signal.panel(scenario, &self.curves);
+        panel.bands = self
+            .bands
+            .iter()
+            .map(|b| {
+                let [_, p5, p25, p50, p75, p95, _] = &b.series.values;
+                let label = b.scheme.label();
+                plot::Band {
+                    label: format!("{label}: median, 50 and 90 % of {} runs", b.runs),
+                    name: format!("{label}, median of {} runs", b.runs),
+                    color: plot::color(b.scheme),
+                    t: &b.series.t,
+                    outer: (p5, p95),
+                    inner: (p25, p75),
+                    median: p50,
+                }
+            })
+            .collect();
+        panel
+    }
 }
 
 fn read_range(value: &JsValue, name: &str) -> Result<Option<Vec<f64>>, JsError> {
@@ -489,20 +540,105 @@ impl Charts {
             scenario: read_scenario(scenario)?,
             traces: Vec::new(),
             pins: Vec::new(),
+            bands: Vec::new(),
+            band_series: RefCell::new(Vec::new()),
         })
     }
 
-    /// Starts over with the runs of `scenario`: drops the current runs and keeps
-    /// the pins. The scenario must be of the same plant as the pins'.
+    /// Starts over with the runs of `scenario`: drops the current runs, keeps the
+    /// pins, and keeps the bands only if the scenario is the same. The scenario must be of the same plant as the pins'.
     #[wasm_bindgen(js_name = setScenario)]
     pub fn set_scenario(&mut self, scenario: JsValue) -> Result<(), JsValue> {
         let scenario = read_scenario(scenario)?;
         if scenario.dofs() != self.scenario.dofs() && !self.pins.is_empty() {
             return Err(JsError::new("a scenario of another plant needs new charts").into());
         }
+        // The bands belong to an ensemble of one scenario; they stay while it does.
+        if scenario != self.scenario {
+            self.clear_bands();
+        }
         self.scenario = scenario;
         self.traces.clear();
         Ok(())
+    }
+
+    /// Starts the bands of `scheme` for an ensemble of `runs` runs of the current
+    /// scenario (exact up to 200 runs, P² estimates above), replacing any it had.
+    #[wasm_bindgen(js_name = startBands)]
+    pub fn start_bands(&mut self, scheme: &str, runs: u32) -> Result<(), JsError> {
+        let scheme = read_scheme(scheme)?;
+        if runs == 0 {
+            return Err(JsError::new("bands: an ensemble has at least one run"));
+        }
+        self.bands.retain(|(s, _)| *s != scheme);
+        self.bands
+            .push((scheme, Bands::new(&BandGrid::of(&self.scenario), u64::from(runs))));
+        self.band_series.borrow_mut().clear();
+        Ok(())
+    }
+
+    /// Adds one run's band signals (as `ensembleMember` gives them) to the bands of
+    /// `scheme`. Feed the runs in member order: P² estimates depend on it.
+    #[wasm_bindgen(js_name = addBands)]
+    pub fn add_bands(&mut self, scheme: &str, signals: &[u8]) -> Result<(), JsError> {
+        let scheme = read_scheme(scheme)?;
+        let trace = BandTrace::decode(&mut &signals[..])
+            .ok_or_else(|| JsError::new("bands: the band signals are not readable"))?;
+        let (_, bands) = self
+            .bands
+            .iter_mut()
+            .find(|(s, _)| *s == scheme)
+            .ok_or_else(|| JsError::new(&format!("bands: no bands started for {scheme}")))?;
+        bands.add(&trace);
+        self.band_series.borrow_mut().clear();
+        Ok(())
+    }
+
+    /// Drops every band.
+    #[wasm_bindgen(js_name = clearBands)]
+    pub fn clear_bands(&mut self) {
+        self.bands.clear();
+        self.band_series.borrow_mut().clear();
+    }
+
+    /// `bands-<scheme>.csv` of the bands of `scheme`, as `els ensemble` writes it.
+    #[wasm_bindgen(js_name = bandsCsv)]
+    pub fn bands_csv(&self, scheme: &str) -> Result<String, JsError> {
+        let scheme = read_scheme(scheme)?;
+        self.bands
+            .iter()
+            .find(|(s, _)| *s == scheme)
+            .map(|(_, b)| b.to_csv())
+            .ok_or_else(|| JsError::new(&format!("no bands of {scheme}")))
+    }
+
+    /// The band series of `signal` for the schemes `chosen` picks, computed once
+    /// per change of the bands.
+    fn bands_of(&self, signal: Signal, chosen: &dyn Fn(&Scheme) -> bool) -> Vec<BandCurves> {
+        let Some(name) = signal.band_name() else {
+            return Vec::new();
+        };
+        let mut cache = self.band_series.borrow_mut();
+        self.bands
+            .iter()
+            .filter(|(s, b)| chosen(s) && b.runs() > 0)
+            .filter_map(|(scheme, bands)| {
+                let cached = cache.iter().find(|(s, n, _)| s == scheme && *n == name);
+                let series = match cached {
+                    Some((_, _, series)) => Rc::clone(series),
+                    None => {
+                        let series = Rc::new(bands.series(&name)?);
+                        cache.push((*scheme, name.clone(), Rc::clone(&series)));
+                        series
+                    }
+                };
+                Some(BandCurves {
+                    scheme: *scheme,
+                    runs: bands.runs(),
+                    series,
+                })
+            })
+            .collect()
     }
 
     /// Adds or replaces the run of `scheme` from an object of trace columns (as
@@ -572,9 +708,8 @@ impl Charts {
         to_js(&list)
     }
 
-    /// The current and pinned curves of the schemes named in `only` (all when
-    /// undefined).
-    fn curves(&self, only: &JsValue) -> Result<Vec<Curves<'_>>, JsError> {
+    /// Which schemes `only` names (all when undefined).
+    fn chosen(only: &JsValue) -> Result<impl Fn(&Scheme) -> bool, JsError> {
         let names: Option<Vec<String>> = if only.is_undefined() || only.is_null() {
             None
         } else {
@@ -583,7 +718,13 @@ impl Charts {
                     .map_err(|e| JsError::new(&format!("schemes: {e}")))?,
             )
         };
-        let chosen = |s: &Scheme| names.as_ref().is_none_or(|n| n.iter().any(|x| x == s.name()));
+        Ok(move |s: &Scheme| names.as_ref().is_none_or(|n| n.iter().any(|x| x == s.name())))
+    }
+
+    /// The current and pinned curves of the schemes named in `only` (all when
+    /// undefined).
+    fn curves(&self, only: &JsValue) -> Result<Vec<Curves<'_>>, JsError> {
+        let chosen = Self::chosen(only)?;
         let current = self.traces.iter().map(|(scheme, trace)| (scheme, trace, None));
         let pinned = self.pins.iter().flat_map(|p| {
             p.traces
@@ -601,6 +742,16 @@ impl Charts {
             .collect())
     }
 
+    /// What the chart of `signal` shows for the schemes in `only`.
+    fn view(&self, signal: &str, only: &JsValue) -> Result<View<'_>, JsError> {
+        let signal = self.signal(signal)?;
+        Ok(View {
+            signal,
+            curves: self.curves(only)?,
+            bands: self.bands_of(signal, &Self::chosen(only)?),
+        })
+    }
+
     fn signal(&self, name: &str) -> Result<Signal, JsError> {
         Signal::from_name(name, self.scenario.dofs())
             .ok_or_else(|| JsError::new(&format!("unknown signal {name:?}")))
@@ -612,10 +763,9 @@ impl Charts {
     /// with symlog 1 when values are drawn as sgn·log10(1+|y|).
     #[wasm_bindgen(js_name = yRange)]
     pub fn y_range(&self, signal: &str, schemes: JsValue, scale: JsValue) -> Result<Vec<f64>, JsError> {
-        let curves = self.curves(&schemes)?;
-        let signal = self.signal(signal)?;
-        let mut panel = signal.panel(&self.scenario, &curves);
-        panel.scale = read_scale(&scale, signal)?;
+        let view = self.view(signal, &schemes)?;
+        let mut panel = view.panel(&self.scenario);
+        panel.scale = read_scale(&scale, view.signal)?;
         let axis = panel.y_axis();
         Ok(vec![axis.lo, axis.hi, f64::from(u8::from(axis.symlog))])
     }
@@ -624,8 +774,8 @@ impl Charts {
     /// undefined) over `t_range` (the whole run when undefined): per curve its start,
     /// end, lowest and highest values with their times.
     pub fn describe(&self, signal: &str, schemes: JsValue, t_range: JsValue) -> Result<String, JsError> {
-        let (panel, t_range) = self.panel_over(signal, &schemes, &t_range)?;
-        Ok(panel.describe(t_range))
+        let (view, t_range) = self.view_over(signal, &schemes, &t_range)?;
+        Ok(view.panel(&self.scenario).describe(t_range))
     }
 
     /// The curves of the chart of `signal` as a table of `rows` rows evenly spread over
@@ -646,7 +796,8 @@ impl Charts {
         if !(2..=2000).contains(&rows) {
             return Err(JsError::new("rows: must be 2-2000"));
         }
-        let (panel, t_range) = self.panel_over(signal, &schemes, &t_range)?;
+        let (view, t_range) = self.view_over(signal, &schemes, &t_range)?;
+        let panel = view.panel(&self.scenario);
         let columns = std::iter::once("t [s]".to_string())
             .chain(panel.lines.iter().map(|l| l.name.clone()))
             .collect();
@@ -658,19 +809,20 @@ impl Charts {
         to_js(&Table { columns, rows })
     }
 
-    /// The panel of `signal` for `schemes` and the time window it is read over.
-    fn panel_over(
+    /// What the chart of `signal` shows for `schemes`, and the time window it is
+    /// read over.
+    fn view_over(
         &self,
         signal: &str,
         schemes: &JsValue,
         t_range: &JsValue,
-    ) -> Result<(plot::Panel<'_>, (f64, f64)), JsError> {
-        let curves = self.curves(schemes)?;
-        let panel = self.signal(signal)?.panel(&self.scenario, &curves);
-        let current: Vec<Curves> = curves.iter().copied().filter(|c| c.pin.is_none()).collect();
-        let t_range = read_range(t_range, "t_range")?
-            .map_or_else(|| plot::time_window(&self.scenario, &current), |v| (v[0], v[1]));
-        Ok((panel, t_range))
+    ) -> Result<(View<'_>, (f64, f64)), JsError> {
+        let view = self.view(signal, schemes)?;
+        let t_range = read_range(t_range, "t_range")?.map_or_else(
+            || plot::time_window(&self.scenario, &view.current()),
+            |v| (v[0], v[1]),
+        );
+        Ok((view, t_range))
     }
 
     /// Every curve of `signal` for `schemes` (all when undefined) read at time `t`:
@@ -685,8 +837,8 @@ impl Charts {
             dashed: bool,
             value: Option<f64>,
         }
-        let curves = self.curves(&schemes)?;
-        let panel = self.signal(signal)?.panel(&self.scenario, &curves);
+        let view = self.view(signal, &schemes)?;
+        let panel = view.panel(&self.scenario);
         let list: Vec<Reading> = panel
             .values_at(t)
             .into_iter()
@@ -737,13 +889,9 @@ impl Charts {
                 "charts are drawn on a page with a document, not in a worker or node",
             ));
         }
-        let curves = self.curves(&schemes)?;
-        let signal = self.signal(signal)?;
-        let mut panel = signal.panel(&self.scenario, &curves);
-        panel.scale = read_scale(&scale, signal)?;
-        let current: Vec<Curves> = curves.iter().copied().filter(|c| c.pin.is_none()).collect();
-        let t_range = read_range(&t_range, "t_range")?
-            .map_or_else(|| plot::time_window(&self.scenario, &current), |v| (v[0], v[1]));
+        let (view, t_range) = self.view_over(signal, &schemes, &t_range)?;
+        let mut panel = view.panel(&self.scenario);
+        panel.scale = read_scale(&scale, view.signal)?;
         let y_axis = read_range(&y_range, "y_range")?.map(|v| plot::YAxis {
             lo: v[0],
             hi: v[1],
@@ -784,4 +932,325 @@ impl Charts {
             .map(|(_, t)| t.to_csv())
             .ok_or_else(|| JsError::new(&format!("no run of {scheme} yet")))
     }
+}
+
+// The robustness explorer: ensembles run member by member in the workers and
+// reduced here on the page, and maps run cell by cell.
+
+/// The most members of an ensemble on the page (`els ensemble` takes more).
+pub const PAGE_MEMBERS: u64 = 1000;
+
+/// A JS `Error` about part `part` of an ensemble or a map definition.
+fn part_error(part: &str, message: &str) -> JsValue {
+    field_error(part, &format!("{part}: {message}"))
+}
+
+fn read_definition(scenario: &Scenario, definition: JsValue) -> Result<crate::ensemble::Ensemble, JsValue> {
+    let def: crate::ensemble::Definition = serde_wasm_bindgen::from_value(definition)
+        .map_err(|e| part_error("ensemble", &format!("not an ensemble definition: {e}")))?;
+    def.build(scenario.clone(), PAGE_MEMBERS)
+        .map_err(|e| part_error(e.part, &e.message))
+}
+
+/// Checks an ensemble `definition` ({ seeds, first_seed, fixed_seed, perturb:
+/// ["plant=20%", …], draw_seed }) of `scenario`: its one-line description, or an
+/// `Error` whose `field` names the part refused (`seeds`, `first_seed`, `perturb`).
+/// Every member is drawn, so a perturbation that leaves no valid scenario is
+/// refused here rather than in the middle of the run.
+#[wasm_bindgen(js_name = checkEnsemble)]
+pub fn check_ensemble(scenario: JsValue, definition: JsValue) -> Result<String, JsValue> {
+    let scenario = read_scenario(scenario)?;
+    let ensemble = read_definition(&scenario, definition)?;
+    for k in 0..ensemble.size() {
+        ensemble
+            .member(k)
+            .map_err(|e| part_error("perturb", &e.to_string()))?;
+    }
+    Ok(ensemble.describe())
+}
+
+/// One run of an ensemble: member `k` of `definition` of `scenario` under
+/// `scheme`, as { header, line } (runs.csv's header and the run's line, as `els
+/// ensemble` writes them), its status and end time, and its band signals as bytes
+/// for `Charts.addBands`.
+#[wasm_bindgen(js_name = ensembleMember)]
+pub fn ensemble_member(
+    scenario: JsValue,
+    definition: JsValue,
+    scheme: &str,
+    k: u32,
+) -> Result<JsValue, JsValue> {
+    #[derive(Serialize)]
+    struct MemberRun {
+        header: String,
+        line: String,
+        status: &'static str,
+        t_end: f64,
+    }
+    let scenario = read_scenario(scenario)?;
+    let scheme = read_scheme(scheme)?;
+    let ensemble = read_definition(&scenario, definition)?;
+    if u64::from(k) >= ensemble.size() {
+        return Err(part_error(
+            "seeds",
+            &format!("member {k} of an ensemble of {}", ensemble.size()),
+        ));
+    }
+    let member = ensemble
+        .member(u64::from(k))
+        .map_err(|e| part_error("perturb", &e.to_string()))?;
+    let run = crate::simulate(&member.scenario, scheme).map_err(scenario_error)?;
+    let line = crate::ensemble::RunLine::of(&run, &member);
+    let csv = crate::ensemble::runs_csv(std::slice::from_ref(&line));
+    let (header, line_text) = csv.split_once('\n').unwrap_or((&csv, ""));
+    let mut bytes = Vec::new();
+    BandGrid::of(ensemble.base()).take(&run.trace).encode(&mut bytes);
+    let out = to_js(&MemberRun {
+        header: header.into(),
+        line: line_text.trim_end().into(),
+        status: run.status.name(),
+        t_end: run.t_end(),
+    })?;
+    Reflect::set(&out, &"signals".into(), &js_sys::Uint8Array::from(&bytes[..]))?;
+    Ok(out)
+}
+
+/// The table of an ensemble from its runs.csv: per scheme { scheme, label, runs,
+/// ran, rows: [{ name, label, median, p5, p95, min, max, count }] }, labelled for
+/// the plant of `scenario`.
+#[wasm_bindgen(js_name = ensembleTable)]
+pub fn ensemble_table(runs_csv: &str, scenario: JsValue) -> Result<JsValue, JsValue> {
+    #[derive(Serialize)]
+    struct Row {
+        name: String,
+        label: String,
+        #[serde(flatten)]
+        spread: crate::ensemble::Spread,
+    }
+    #[derive(Serialize)]
+    struct SchemeTable {
+        scheme: &'static str,
+        label: &'static str,
+        runs: usize,
+        ran: usize,
+        rows: Vec<Row>,
+    }
+    let scenario = read_scenario(scenario)?;
+    let dofs = scenario.plant.dof_names();
+    let spreads = crate::ensemble::spreads(runs_csv)
+        .ok_or_else(|| JsError::new("runs.csv: not a file `els ensemble` writes"))?;
+    let table: Vec<SchemeTable> = spreads
+        .into_iter()
+        .map(|s| SchemeTable {
+            scheme: s.scheme.name(),
+            label: s.scheme.label(),
+            runs: s.runs,
+            ran: s.ran,
+            rows: s
+                .spreads
+                .into_iter()
+                .map(|(name, spread)| Row {
+                    label: crate::ensemble::column_label(&name, dofs),
+                    name,
+                    spread,
+                })
+                .collect(),
+        })
+        .collect();
+    Ok(to_js(&table)?)
+}
+
+/// A map as the page defines it, in the CLI's words: `vary` as `--vary` takes it
+/// (one or two), the scheme, the metric and the seeds per cell.
+#[derive(serde::Deserialize)]
+struct MapDefinition {
+    vary: Vec<String>,
+    scheme: String,
+    metric: String,
+    seeds: u64,
+}
+
+fn read_map(scenario: &Scenario, definition: JsValue) -> Result<(crate::sweep::Sweep, Scheme), JsValue> {
+    use crate::sweep::{Axis, Metric, Sweep, SweepError};
+    let def: MapDefinition = serde_wasm_bindgen::from_value(definition)
+        .map_err(|e| part_error("map", &format!("not a map definition: {e}")))?;
+    let scheme = read_scheme(&def.scheme).map_err(|_| {
+        part_error(
+            "map.scheme",
+            &format!(
+                "unknown scheme {:?}; choose from direct, indirect, smc, damwooc, iamwooc",
+                def.scheme
+            ),
+        )
+    })?;
+    let axes = def
+        .vary
+        .iter()
+        .enumerate()
+        .map(|(i, v)| Axis::parse(v, scenario).map_err(|e| part_error(&format!("map.vary{}", i + 1), &e)))
+        .collect::<Result<Vec<_>, _>>()?;
+    let metric = Metric::parse(&def.metric, scenario.dofs()).map_err(|e| part_error("map.metric", &e))?;
+    let sweep = Sweep::new(scenario.clone(), axes, metric, def.seeds).map_err(|e| match e {
+        SweepError::Axes(m) => part_error("map.vary", &m),
+        SweepError::Seeds(m) => part_error("map.seeds", &m),
+    })?;
+    Ok((sweep, scheme))
+}
+
+/// Checks a map `definition` ({ vary: ["task.q0[0]=0:0.2:32", …], scheme, metric,
+/// seeds }) of `scenario`: { cells, shape: [nx, ny], order (the cells
+/// coarse to fine), axes: [{ path, log, values }], title }, or an `Error` whose
+/// `field` names the part refused (`map.vary1`, `map.metric`, `map.seeds`, …).
+#[wasm_bindgen(js_name = checkMap)]
+pub fn check_map(scenario: JsValue, definition: JsValue) -> Result<JsValue, JsValue> {
+    #[derive(Serialize)]
+    struct AxisInfo {
+        path: String,
+        log: bool,
+        values: Vec<f64>,
+    }
+    #[derive(Serialize)]
+    struct MapInfo {
+        cells: usize,
+        shape: [usize; 2],
+        order: Vec<usize>,
+        axes: Vec<AxisInfo>,
+        metric: String,
+    }
+    let scenario = read_scenario(scenario)?;
+    let (sweep, _) = read_map(&scenario, definition)?;
+    let nx = sweep.axes[0].values.len();
+    let ny = sweep.axes.get(1).map_or(1, |a| a.values.len());
+    Ok(to_js(&MapInfo {
+        cells: sweep.len(),
+        shape: [nx, ny],
+        order: crate::sweep::coarse_to_fine(nx, ny),
+        axes: sweep
+            .axes
+            .iter()
+            .map(|a| AxisInfo {
+                path: a.path.clone(),
+                log: a.log,
+                values: a.values.clone(),
+            })
+            .collect(),
+        metric: sweep.metric.describe(sweep.seeds),
+    })?)
+}
+
+/// One cell of a map: { c, values, ran, t_end, metric } over its seeds, or { c,
+/// values, invalid } with why its scenario is not allowed.
+#[wasm_bindgen(js_name = mapCell)]
+pub fn map_cell(scenario: JsValue, definition: JsValue, c: u32) -> Result<JsValue, JsValue> {
+    let scenario = read_scenario(scenario)?;
+    let (sweep, scheme) = read_map(&scenario, definition)?;
+    let c = c as usize;
+    if c >= sweep.len() {
+        return Err(part_error(
+            "map",
+            &format!("cell {c} of a map of {} cells", sweep.len()),
+        ));
+    }
+    let checked = sweep.scenario(c).and_then(|s| {
+        if scheme.constrained() {
+            s.validate_initial_error(scheme.name())?;
+        }
+        Ok(s)
+    });
+    let cell = match checked {
+        Err(e) => MapCell {
+            c,
+            values: sweep.point(c),
+            ran: None,
+            t_end: None,
+            metric: None,
+            invalid: Some(e.to_string()),
+        },
+        Ok(cell) => {
+            let outcomes = (0..sweep.seeds)
+                .map(|k| {
+                    crate::simulate(&sweep.seeded(&cell, k), scheme)
+                        .map(|run| sweep.outcome(&run))
+                        .map_err(scenario_error)
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            let done = sweep.cell(c, &outcomes);
+            MapCell {
+                c,
+                values: done.values,
+                ran: Some(done.ran),
+                t_end: Some(done.t_end),
+                metric: Some(done.metric),
+                invalid: None,
+            }
+        }
+    };
+    Ok(to_js(&cell)?)
+}
+
+/// A map's cell as JS sees it.
+#[derive(Serialize, serde::Deserialize)]
+struct MapCell {
+    c: usize,
+    values: Vec<f64>,
+    ran: Option<f64>,
+    t_end: Option<f64>,
+    metric: Option<f64>,
+    invalid: Option<String>,
+}
+
+/// Draws the map of `definition` over `scenario` from the cells finished so far
+/// (`cells`, as `mapCell` gives them, in any order) as SVG of `width` × `height`:
+/// a cell not yet finished takes the value of the finished cell that stands in for
+/// it (`coarse_to_fine`'s blocks), so a coarse picture comes first and refines.
+#[wasm_bindgen(js_name = mapSvg)]
+pub fn map_svg(
+    scenario: JsValue,
+    definition: JsValue,
+    cells: JsValue,
+    width: u32,
+    height: u32,
+) -> Result<String, JsValue> {
+    use plotters::prelude::*;
+    let scenario = read_scenario(scenario)?;
+    let (sweep, scheme) = read_map(&scenario, definition)?;
+    if !(200..=4000).contains(&width) || !(160..=4000).contains(&height) {
+        return Err(JsError::new("map size: width must be 200-4000 and height 160-4000 pixels").into());
+    }
+    let finished: Vec<MapCell> =
+        serde_wasm_bindgen::from_value(cells).map_err(|e| JsError::new(&format!("cells: {e}")))?;
+    let ny = sweep.axes.get(1).map_or(1, |a| a.values.len());
+    let mut known: Vec<Option<crate::sweep::Cell>> = vec![None; sweep.len()];
+    for cell in finished.into_iter().filter(|c| c.c < sweep.len()) {
+        known[cell.c] = Some(crate::sweep::Cell {
+            values: sweep.point(cell.c),
+            ran: cell.ran.unwrap_or(f64::NAN),
+            t_end: cell.t_end.unwrap_or(f64::NAN),
+            metric: cell.metric.unwrap_or(f64::NAN),
+        });
+    }
+    let done: Vec<bool> = known.iter().map(Option::is_some).collect();
+    let shown: Vec<crate::sweep::Cell> = (0..sweep.len())
+        .map(|c| {
+            let stand_in = crate::sweep::stand_in(c, ny, &done).and_then(|s| known[s].clone());
+            crate::sweep::Cell {
+                values: sweep.point(c),
+                ..stand_in.unwrap_or(crate::sweep::Cell {
+                    values: Vec::new(),
+                    ran: f64::NAN,
+                    t_end: f64::NAN,
+                    metric: f64::NAN,
+                })
+            }
+        })
+        .collect();
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        plot::draw_map(&root, &sweep, &shown, scheme)
+            .map_err(|e| JsError::new(&format!("drawing the map: {e}")))?;
+        root.present()
+            .map_err(|e| JsError::new(&format!("drawing the map: {e}")))?;
+    }
+    Ok(svg)
 }

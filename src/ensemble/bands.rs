@@ -41,6 +41,16 @@ pub struct BandTrace {
     values: Vec<Vec<f64>>,
 }
 
+/// One band signal over time: per grid point with a run present, the runs
+/// present and min, the [`QUANTILES`] and max.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BandSeries {
+    pub t: Vec<f64>,
+    pub n: Vec<u64>,
+    /// Min, p5, p25, p50, p75, p95, max, each over `t`.
+    pub values: [Vec<f64>; 7],
+}
+
 impl BandGrid {
     /// The times at which a run of `s` records its trace: the step points n t_f / N
     /// every out_dt, and t_f (as the simulator computes them, continuous or digital).
@@ -198,6 +208,30 @@ impl Bands {
                 Some([min, a.value(), b.value(), c.value(), d.value(), e.value(), max])
             }
         }
+    }
+
+    /// The runs the bands are over (those present at the first grid point).
+    pub fn runs(&self) -> u64 {
+        self.counts.first().copied().unwrap_or(0)
+    }
+
+    /// Band signal `name` (`q1`, `e1_2`, `tau1`, …) at the grid points with a run
+    /// present: what a chart draws. None for a name the grid does not have.
+    pub fn series(&self, name: &str) -> Option<BandSeries> {
+        let s = self.grid.names.iter().position(|n| n == name)?;
+        let points = self.counts.iter().take_while(|&&n| n > 0).count();
+        let mut out = BandSeries {
+            t: self.grid.t[..points].to_vec(),
+            n: self.counts[..points].to_vec(),
+            values: std::array::from_fn(|_| Vec::with_capacity(points)),
+        };
+        for i in 0..points {
+            let row = self.row(s, i).expect("a run is present");
+            for (column, v) in out.values.iter_mut().zip(row) {
+                column.push(v);
+            }
+        }
+        Some(out)
     }
 
     /// `bands-<scheme>.csv`: t, n, then `<signal>_min`, `_p5`, `_p25`, `_p50`,

@@ -8,15 +8,71 @@
 
 use std::fmt::Write;
 
+use crate::catalog::Dof;
 use crate::report::num;
+use crate::scenario::Scenario;
 use crate::scheme::Scheme;
 use crate::sim::{Metrics, Run, Status};
 
 pub mod bands;
 pub mod perturb;
 
-pub use bands::{BandGrid, BandTrace, Bands};
+pub use bands::{BandGrid, BandSeries, BandTrace, Bands};
 pub use perturb::{Ensemble, EnsembleError, Member, Perturbation, Seeds};
+
+/// An ensemble as the page and the CLI write it, before it is checked: the number
+/// of members, their noise seeds (first + k, or the base's for every member when
+/// `fixed_seed`), the perturbations in their `GROUP=P%` form and the draw seed.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Definition {
+    pub seeds: u64,
+    pub first_seed: u64,
+    pub fixed_seed: bool,
+    pub perturb: Vec<String>,
+    pub draw_seed: u64,
+}
+
+/// Why a [`Definition`] was refused: the part it is about (`seeds`, `first_seed`,
+/// `perturb`) and why.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{message}")]
+pub struct DefinitionError {
+    pub part: &'static str,
+    pub message: String,
+}
+
+impl Definition {
+    /// The ensemble of `base` (assumed valid) this defines, its members limited to
+    /// `max_members`.
+    pub fn build(&self, base: Scenario, max_members: u64) -> Result<Ensemble, DefinitionError> {
+        let fail = |part, message| DefinitionError { part, message };
+        if !(1..=max_members).contains(&self.seeds) {
+            return Err(fail(
+                "seeds",
+                format!("{} runs: must be between 1 and {max_members}", self.seeds),
+            ));
+        }
+        let perturbations = self
+            .perturb
+            .iter()
+            .map(|p| p.parse::<Perturbation>())
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| fail("perturb", e.to_string()))?;
+        let seeding = if self.fixed_seed {
+            Seeds::Fixed
+        } else {
+            Seeds::From(self.first_seed)
+        };
+        Ensemble::new(base, self.seeds, seeding, self.draw_seed, perturbations).map_err(|e| {
+            let part = match e {
+                EnsembleError::SeedOverflow { .. } => "first_seed",
+                EnsembleError::Size(_) => "seeds",
+                _ => "perturb",
+            };
+            fail(part, e.to_string())
+        })
+    }
+}
 
 /// What an ensemble keeps of one run.
 #[derive(Clone, Debug, PartialEq)]
@@ -141,10 +197,13 @@ pub fn runs_csv(lines: &[RunLine]) -> String {
     out
 }
 
-/// Median, smallest and largest of a set of numbers.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Median, 5 and 95 % quantiles (as [`bands::quantile`]), smallest and largest of
+/// a set of numbers.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Spread {
     pub median: f64,
+    pub p5: f64,
+    pub p95: f64,
     pub min: f64,
     pub max: f64,
     pub count: usize,
@@ -167,6 +226,8 @@ impl Spread {
         };
         Some(Spread {
             median,
+            p5: bands::quantile(&v, 0.05),
+            p95: bands::quantile(&v, 0.95),
             min: v[0],
             max: v[n - 1],
             count: n,
@@ -174,18 +235,50 @@ impl Spread {
     }
 }
 
-/// The summary of an ensemble from its runs.csv (as [`runs_csv`] writes it): per
-/// scheme, how many runs reached the horizon, and each metric's median with its
-/// range over the runs. Reading the file rather than the runs makes the summary of
-/// merged shards the summary of the whole ensemble, to the byte. None when `csv`
-/// is not such a file.
-pub fn summary(csv: &str) -> Option<String> {
-    struct Row<'a> {
-        scheme: Scheme,
-        seed: u64,
-        status: &'a str,
-        values: Vec<Option<f64>>,
+/// What a runs.csv column holds, in the words and units of the metrics table, for
+/// a plant whose degrees of freedom are `dofs`; the name itself when unknown.
+pub fn column_label(name: &str, dofs: &[Dof]) -> String {
+    let per_dof = |stem: &str| {
+        let i: usize = name.strip_prefix(stem)?.parse().ok()?;
+        dofs.get(i.checked_sub(1)?)
+    };
+    type Label = fn(&Dof) -> String;
+    let stems: [(&str, Label); 6] = [
+        ("iae", |d| format!("IAE e1,{} [{}·s]", d.index, d.unit)),
+        ("miac", |d| format!("MIAC {} [{}]", d.effort, d.effort_unit)),
+        ("max_abs_e", |d| format!("max |e1,{}| [{}]", d.index, d.unit)),
+        ("margin", |d| {
+            format!("margin κ_c − max|{}| [{}]", d.symbol, d.unit)
+        }),
+        ("chattering", |d| {
+            format!("chattering {} [{}/s]", d.effort, d.effort_unit)
+        }),
+        ("saturation", |d| format!("saturated fraction {}", d.effort)),
+    ];
+    if let Some(label) = stems.iter().find_map(|(stem, label)| per_dof(stem).map(label)) {
+        return label;
     }
+    match name {
+        "stop_t" => "stop time [s]".into(),
+        "t_end" => "t_end [s]".into(),
+        "theta_hat_final" => "Θ̂ final, or ‖Ŵ‖".into(),
+        "zeta_final" => "ζ final".into(),
+        _ => name.into(),
+    }
+}
+
+/// One line of a runs.csv, as [`read_runs`] reads it.
+struct RunRow<'a> {
+    scheme: Scheme,
+    seed: u64,
+    status: &'a str,
+    /// The reported numbers, in [`columns`] order (None where a run has none).
+    values: Vec<Option<f64>>,
+}
+
+/// The reported numbers' names and the lines of a runs.csv as [`runs_csv`] writes
+/// it; None when `csv` is not such a file.
+fn read_runs(csv: &str) -> Option<(Vec<String>, Vec<RunRow<'_>>)> {
     let mut text = csv.lines();
     let header: Vec<&str> = text.next()?.split(',').collect();
     let at = |name: &str| header.iter().position(|h| *h == name);
@@ -209,29 +302,73 @@ pub fn summary(csv: &str) -> Option<String> {
                 v => v.parse::<f64>().ok().map(Some),
             })
             .collect::<Option<_>>()?;
-        rows.push(Row {
+        rows.push(RunRow {
             scheme: Scheme::from_name(fields[scheme])?,
             seed: fields[seed].parse().ok()?,
             status: fields[status],
             values,
         });
     }
+    Some((names, rows))
+}
+
+/// One scheme's runs in an ensemble: how many, how many reached the horizon, and
+/// the spread of each reported number (named as runs.csv's columns) over the runs
+/// that have it.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct SchemeSpread {
+    pub scheme: Scheme,
+    pub runs: usize,
+    pub ran: usize,
+    pub spreads: Vec<(String, Spread)>,
+}
+
+/// Per scheme (in the schemes' order), the spread of its runs in a runs.csv; None
+/// when `csv` is not such a file.
+pub fn spreads(csv: &str) -> Option<Vec<SchemeSpread>> {
+    let (names, rows) = read_runs(csv)?;
+    let out = Scheme::ALL
+        .into_iter()
+        .filter_map(|scheme| {
+            let of: Vec<&RunRow> = rows.iter().filter(|l| l.scheme == scheme).collect();
+            (!of.is_empty()).then(|| SchemeSpread {
+                scheme,
+                runs: of.len(),
+                ran: of.iter().filter(|l| l.status == Status::Ok.name()).count(),
+                spreads: names
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(c, name)| {
+                        let values: Vec<f64> = of.iter().filter_map(|l| l.values[c]).collect();
+                        Spread::of(&values).map(|s| (name.clone(), s))
+                    })
+                    .collect(),
+            })
+        })
+        .collect();
+    Some(out)
+}
+
+/// The summary of an ensemble from its runs.csv (as [`runs_csv`] writes it): per
+/// scheme, how many runs reached the horizon, and each metric's median with its
+/// range over the runs. Reading the file rather than the runs makes the summary of
+/// merged shards the summary of the whole ensemble, to the byte. None when `csv`
+/// is not such a file.
+pub fn summary(csv: &str) -> Option<String> {
+    let (_, rows) = read_runs(csv)?;
     let mut out = String::new();
-    for scheme in Scheme::ALL {
-        let of: Vec<&Row> = rows.iter().filter(|l| l.scheme == scheme).collect();
-        if of.is_empty() {
-            continue;
-        }
-        let ok = of.iter().filter(|l| l.status == Status::Ok.name()).count();
+    for spread in spreads(csv)? {
+        let scheme = spread.scheme;
+        let of: Vec<&RunRow> = rows.iter().filter(|l| l.scheme == scheme).collect();
         let seeds: Vec<u64> = of.iter().map(|l| l.seed).collect();
         let _ = writeln!(
             out,
             "{}: {} runs (seeds {}-{}), {} ran to the horizon",
             scheme.name(),
-            of.len(),
+            spread.runs,
             seeds.iter().min().unwrap_or(&0),
             seeds.iter().max().unwrap_or(&0),
-            ok
+            spread.ran
         );
         let mut statuses: Vec<&str> = of.iter().map(|l| l.status).collect();
         statuses.sort_unstable();
@@ -240,19 +377,16 @@ pub fn summary(csv: &str) -> Option<String> {
             let n = of.iter().filter(|l| l.status == name).count();
             let _ = writeln!(out, "  status {name}: {n}");
         }
-        for (c, name) in names.iter().enumerate() {
-            let values: Vec<f64> = of.iter().filter_map(|l| l.values[c]).collect();
-            if let Some(s) = Spread::of(&values) {
-                let _ = writeln!(
-                    out,
-                    "  {:<16} median {:>11}  range [{}, {}]  (n = {})",
-                    name,
-                    num(s.median),
-                    num(s.min),
-                    num(s.max),
-                    s.count
-                );
-            }
+        for (name, s) in &spread.spreads {
+            let _ = writeln!(
+                out,
+                "  {:<16} median {:>11}  range [{}, {}]  (n = {})",
+                name,
+                num(s.median),
+                num(s.min),
+                num(s.max),
+                s.count
+            );
         }
     }
     Some(out)
@@ -266,6 +400,8 @@ mod tests {
     fn spread_takes_the_middle_of_the_sorted_values() {
         let s = Spread::of(&[3.0, 1.0, 2.0]).unwrap();
         assert_eq!((s.median, s.min, s.max, s.count), (2.0, 1.0, 3.0, 3));
+        // Type-7 quantiles: (n - 1)p = 0.1 and 1.9 of the way along the sorted values.
+        assert_eq!((s.p5, s.p95), (1.1, 2.9));
         let s = Spread::of(&[4.0, 1.0, 3.0, 2.0]).unwrap();
         assert_eq!(s.median, 2.5);
         assert!(Spread::of(&[]).is_none());

@@ -9,7 +9,8 @@ mod rates;
 
 pub use heatmap::{draw_map, map_svg};
 pub use panel::{
-    decimate, draw_panel, draw_panels, Line, Mark, Panel, PlotArea, Rect, Scale, Theme, YAxis, REFERENCE,
+    decimate, draw_panel, draw_panels, Band, Line, Mark, Panel, PlotArea, Rect, Scale, Theme, YAxis,
+    REFERENCE,
 };
 pub use rates::{draw_rates, rates_svg};
 
@@ -99,6 +100,17 @@ impl Signal {
         }
     }
 
+    /// The band signal an ensemble keeps of this signal (`q1`, `e1_2`, `tau1`), if
+    /// it keeps one.
+    pub fn band_name(self) -> Option<String> {
+        match self {
+            Signal::Tracking(i) => Some(format!("q{}", i + 1)),
+            Signal::Error(i) => Some(format!("e1_{}", i + 1)),
+            Signal::Torque(i) => Some(format!("tau{}", i + 1)),
+            _ => None,
+        }
+    }
+
     /// The signal called `name` for a plant with `dofs` degrees of freedom.
     pub fn from_name(name: &str, dofs: usize) -> Option<Signal> {
         Signal::all(dofs).into_iter().find(|s| s.name() == name)
@@ -171,6 +183,7 @@ impl Signal {
                     lines: l,
                     bounds: vec![task.kappa_c[i], -task.kappa_c[i]],
                     scale: self.default_scale(),
+                    bands: Vec::new(),
                 }
             }
             Signal::Error(i) => {
@@ -184,6 +197,7 @@ impl Signal {
                     lines: lines(&|t| &t.e1[i], false),
                     bounds: vec![kappa[i], -kappa[i]],
                     scale: self.default_scale(),
+                    bands: Vec::new(),
                 }
             }
             Signal::Torque(i) => {
@@ -197,6 +211,7 @@ impl Signal {
                     lines: lines(&|t| &t.tau[i], false),
                     bounds: vec![scenario.actuator.tau_m[i], -scenario.actuator.tau_m[i]],
                     scale: self.default_scale(),
+                    bands: Vec::new(),
                 }
             }
             Signal::Estimate => Panel {
@@ -205,6 +220,7 @@ impl Signal {
                 lines: lines(&|t| &t.theta_hat, true),
                 bounds: vec![],
                 scale: self.default_scale(),
+                bands: Vec::new(),
             },
             Signal::Zeta => Panel {
                 title: "Nussbaum variable ζ".into(),
@@ -212,6 +228,7 @@ impl Signal {
                 lines: lines(&|t| &t.zeta, true),
                 bounds: vec![],
                 scale: self.default_scale(),
+                bands: Vec::new(),
             },
             Signal::NZeta => Panel {
                 title: format!("Nussbaum gain N(ζ) = {}", scenario.nussbaum.function.formula()),
@@ -219,6 +236,7 @@ impl Signal {
                 lines: lines(&|t| &t.n_zeta, true),
                 bounds: vec![],
                 scale: self.default_scale(),
+                bands: Vec::new(),
             },
         }
     }

@@ -69,6 +69,9 @@ impl Theme {
         }
     }
 }
+/// The opacities of an ensemble's 5-95 % and 25-75 % bands.
+const OUTER_BAND: f64 = 0.16;
+const INNER_BAND: f64 = 0.3;
 /// The colour of a pinned run's legend entry (its curves keep their scheme's colour).
 const PIN_LEGEND: RGBColor = RGBColor(90, 90, 90);
 
@@ -189,13 +192,30 @@ impl Scale {
     }
 }
 
-/// One chart panel: lines over time plus horizontal bounds (drawn grey).
+/// One scheme's spread over an ensemble of runs: the 5-95 % and 25-75 % bands,
+/// shaded under the lines, and the median, dotted.
+pub struct Band<'a> {
+    /// Its legend entry.
+    pub label: String,
+    /// What a value read off its median is called.
+    pub name: String,
+    pub color: RGBColor,
+    pub t: &'a [f64],
+    /// (low, high) of the outer and the inner band.
+    pub outer: (&'a [f64], &'a [f64]),
+    pub inner: (&'a [f64], &'a [f64]),
+    pub median: &'a [f64],
+}
+
+/// One chart panel: lines over time plus horizontal bounds (drawn grey), and the
+/// bands of ensembles under the lines.
 pub struct Panel<'a> {
     pub title: String,
     pub y_label: String,
     pub lines: Vec<Line<'a>>,
     pub bounds: Vec<f64>,
     pub scale: Scale,
+    pub bands: Vec<Band<'a>>,
 }
 
 /// The y axis of a panel: its range, and whether values are shown as
@@ -239,6 +259,8 @@ pub enum Mark {
     Arrows,
     /// A filled block: the colour of a map's cells.
     Block,
+    /// A shaded block with a dotted line through it: an ensemble's bands and median.
+    Band,
 }
 
 /// One entry of a panel's legend.
@@ -258,6 +280,11 @@ impl Panel<'_> {
         self.lines
             .iter()
             .flat_map(|l| l.y.iter().copied())
+            .chain(
+                self.bands
+                    .iter()
+                    .flat_map(|b| b.outer.0.iter().chain(b.outer.1).copied()),
+            )
             .chain(bounds.iter().copied())
             .filter(|v| v.is_finite())
     }
@@ -305,6 +332,11 @@ impl Panel<'_> {
                 });
             }
         }
+        out.extend(self.bands.iter().map(|b| LegendEntry {
+            label: b.label.clone(),
+            color: b.color,
+            mark: Mark::Band,
+        }));
         out
     }
 
@@ -339,6 +371,31 @@ impl Panel<'_> {
                 at(last),
                 at(lo),
                 at(hi)
+            ));
+        }
+        for band in &self.bands {
+            let inside: Vec<usize> = (0..band.t.len())
+                .filter(|&k| band.t[k] >= t_range.0 && band.t[k] <= t_range.1)
+                .collect();
+            let (Some(&first), Some(&last)) = (inside.first(), inside.last()) else {
+                continue;
+            };
+            let width = |k: usize| band.outer.1[k] - band.outer.0[k];
+            let widest = inside
+                .iter()
+                .copied()
+                .max_by(|&a, &b| width(a).total_cmp(&width(b)))
+                .unwrap_or(first);
+            out.push_str(&format!(
+                " {}: from {} at {} s to {} at {} s; the 5-95 % band is widest at {} s, from {} to {}.",
+                band.name,
+                num(band.median[first]),
+                num(band.t[first]),
+                num(band.median[last]),
+                num(band.t[last]),
+                num(band.t[widest]),
+                num(band.outer.0[widest]),
+                num(band.outer.1[widest])
             ));
         }
         out
@@ -477,6 +534,22 @@ pub fn draw_head<DB: DrawingBackend>(
                 [(x, y - 6), (x + SWATCH, y + 6)],
                 entry.color.filled(),
             ))?,
+            Mark::Band => {
+                area.draw(&Rectangle::new(
+                    [(x, y - 7), (x + SWATCH, y + 7)],
+                    entry.color.mix(OUTER_BAND).filled(),
+                ))?;
+                area.draw(&Rectangle::new(
+                    [(x, y - 4), (x + SWATCH, y + 4)],
+                    entry.color.mix(INNER_BAND).filled(),
+                ))?;
+                area.draw(&DashedPathElement::new(
+                    vec![(x, y), (x + SWATCH, y)],
+                    2,
+                    2,
+                    style,
+                ))?;
+            }
             Mark::Arrows => {
                 let fill = entry.color.filled();
                 area.draw(&Polygon::new(
@@ -573,6 +646,33 @@ pub fn draw_panel<DB: DrawingBackend>(
         ))?;
     }
     let (xs, ys) = chart.plotting_area().get_pixel_range();
+    let width = (xs.end - xs.start).max(1) as usize;
+    let drawn = |t: &[f64], y: &[f64]| -> Vec<(f64, f64)> {
+        decimate(t, y, t_range, width)
+            .into_iter()
+            .map(|(t, y)| (t, axis.map(y)))
+            .collect()
+    };
+    for band in &panel.bands {
+        for ((lo, hi), opacity) in [(band.outer, OUTER_BAND), (band.inner, INNER_BAND)] {
+            let mut outline = drawn(band.t, hi);
+            outline.extend(drawn(band.t, lo).into_iter().rev());
+            if outline.len() > 2 {
+                chart.draw_series(std::iter::once(Polygon::new(
+                    outline,
+                    band.color.mix(opacity).filled(),
+                )))?;
+            }
+        }
+    }
+    for band in &panel.bands {
+        chart.draw_series(DashedLineSeries::new(
+            drawn(band.t, band.median),
+            2,
+            3,
+            band.color.stroke_width(2),
+        ))?;
+    }
     for line in &panel.lines {
         let points: Vec<(f64, f64)> = decimate(line.t, line.y, t_range, (xs.end - xs.start).max(1) as usize)
             .into_iter()
@@ -710,6 +810,7 @@ mod tests {
             }],
             bounds: vec![],
             scale: Scale::Fit,
+            bands: Vec::new(),
         };
         assert_eq!(
             panel.describe((0.0, 3.0)),
@@ -741,6 +842,7 @@ mod tests {
             }],
             bounds: vec![1.2, -1.2],
             scale: Scale::Fit,
+            bands: Vec::new(),
         };
         let fit = panel.y_axis();
         assert!(fit.hi < 0.2 && fit.lo > -0.2, "{fit:?}");

@@ -20,6 +20,9 @@ import { player } from './player.js';
 import { pins } from './pins.js';
 import { rates } from './rates.js';
 import { embed } from './embed.js';
+import { explorer } from './explorer.js';
+import { robustness } from './robustness.js';
+import { maps } from './maps.js';
 
 async function loadModule() {
   const url = new URL('../pkg/els_playground_bg.wasm', import.meta.url);
@@ -94,6 +97,10 @@ class App {
     this.buildArmControls();
     this.buildPins();
     this.buildRateStudy();
+    this.buildEnsemble();
+    this.buildMap();
+    // A link's ensemble and map run once the first runs are done.
+    this.linked = { ensemble: Boolean(this.state.ensemble), map: Boolean(this.state.map) };
     if (this.state.ignored.length) this.note(`Ignored unknown link parameters: ${this.state.ignored.join(', ')}`);
     this.buildEmbedApi();
     this.refresh();
@@ -184,7 +191,7 @@ class App {
   }
 }
 
-Object.assign(App.prototype, model, toolbar, session, exports, player, pins, rates, embed);
+Object.assign(App.prototype, model, toolbar, session, exports, player, pins, rates, embed, explorer, robustness, maps);
 
 async function boot() {
   let module;

@@ -36,20 +36,22 @@ export class Runner {
   }
 
   /**
-   * Runs `schemes` on `scenario`. `onProgress(scheme, fraction)`,
+   * Runs `tasks` on `scenario`: scheme names, or objects whose fields join the
+   * message (an ensemble member's { scheme, k }, a map cell's { c }).
+   * `onProgress(scheme, fraction)`,
    * `onChunk(scheme, from, columns)` (new trace rows) and `onResult(scheme, message)`
    * report as the job goes; the promise resolves when
    * every scheme is done, or with { cancelled: true } when a newer job took over.
    * `job` is the message a worker gets per scheme besides its id, scheme and
    * scenario: { type: 'run' }, or { type: 'rates', from, to } for a rate study.
    */
-  run(scenario, schemes, { onProgress, onChunk, onResult }, job = { type: 'run' }) {
+  run(scenario, tasks, { onProgress, onChunk, onResult }, job = { type: 'run' }) {
     this.cancel();
     const id = this.job;
     this.message = job;
-    this.queue = [...schemes];
+    this.queue = [...tasks];
     this.callbacks = { onProgress, onChunk, onResult };
-    this.remaining = schemes.length;
+    this.remaining = tasks.length;
     return new Promise((resolve) => {
       this.pending = { resolve };
       if (this.remaining === 0) {
@@ -64,9 +66,10 @@ export class Runner {
 
   feed(slot, id) {
     if (slot.busy || id !== this.job || this.queue.length === 0) return;
-    const scheme = this.queue.shift();
-    Object.assign(slot, { busy: true, job: id, scheme });
-    slot.worker.postMessage({ ...this.message, id, scheme, scenario: this.scenario });
+    const task = this.queue.shift();
+    const fields = typeof task === 'string' ? { scheme: task } : task;
+    Object.assign(slot, { busy: true, job: id, scheme: fields.scheme });
+    slot.worker.postMessage({ ...this.message, ...fields, id, scenario: this.scenario });
   }
 
   onMessage(slot, data) {

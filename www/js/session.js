@@ -65,6 +65,7 @@ export const session = {
     const started = this.changedAt;
     const runStart = performance.now();
     this.scenarioUsed = scenario;
+    this.checkEnsembleScenario(scenario);
     // The charts keep the pins across runs; another plant needs new charts.
     if (this.charts && this.chartsPlant === this.plant.name) {
       this.charts.setScenario(scenario);
@@ -159,6 +160,16 @@ export const session = {
     this.renderPins();
     await this.simulatePins();
     this.renderPins();
+    this.runLinked();
+  },
+
+  /** Runs the ensemble and the map a permalink defined, once. */
+  runLinked() {
+    if (document.body.dataset.state !== 'done' || !this.linked) return;
+    const { ensemble, map } = this.linked;
+    this.linked = null;
+    if (ensemble) this.runEnsemble();
+    if (map) this.runMap();
   },
 
   /** Takes the finished run `data` of `scheme` into the results and charts. */

@@ -4,11 +4,14 @@
 // changed from it, the enabled schemes, the view and the pinned runs, as
 // `#preset=kappa-c&schemes=direct,indirect&plant.m1=1.7&pin=direct.k%3D16`;
 // `plant=vessel` alone opens the plant's first preset. A pin holds its own preset,
-// schemes and changed fields in the same form, and is simulated again on load.
+// schemes and changed fields in the same form, and is simulated again on load. An
+// ensemble's and a map's definitions (`ensemble=seeds=20;plant=20%`,
+// `map=vary=direct.k=4:64:16:log;scheme=direct;metric=status;seeds=1`) are kept,
+// not their results: they run again on load.
 // Field values stay text here: they are validated like typed input by the
 // controls, and never inserted as HTML.
 
-export const SECTIONS = ['arm', 'metrics', 'status', 'rates'];
+export const SECTIONS = ['arm', 'metrics', 'status', 'rates', 'ensemble', 'map'];
 export const MAX_PINS = 6;
 const MAX_PARAM = 200;
 const MAX_PIN = 2000;
@@ -85,6 +88,8 @@ export function readState(location, { fieldPaths, schemeNames, presetNames, sign
     pins: [],
     origins: null,
     locked: null,
+    ensemble: null,
+    map: null,
     ignored,
   };
   for (const text of pins) {
@@ -123,6 +128,8 @@ export function readState(location, { fieldPaths, schemeNames, presetNames, sign
         }
       });
       if (!state.origins.length) ignored.push(`origin=${value.slice(0, 40)}`);
+    } else if (key === 'ensemble' || key === 'map') {
+      state[key] = value;
     } else if (key === 'scales') {
       for (const item of value.split(',')) {
         const [signal, scale] = item.split(':');
@@ -152,6 +159,8 @@ export function writeHash(state) {
   if (state.origins?.length) p.set('origin', state.origins.join(','));
   const scales = Object.entries(state.scales).map(([signal, scale]) => `${signal}:${scale}`);
   if (scales.length) p.set('scales', scales.join(','));
+  if (state.ensemble) p.set('ensemble', state.ensemble);
+  if (state.map) p.set('map', state.map);
   for (const [k, v] of Object.entries(state.overrides)) p.set(k, v);
   for (const pin of state.pins) p.append('pin', writePin(pin));
   return '#' + p.toString();

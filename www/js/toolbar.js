@@ -20,6 +20,8 @@ export const toolbar = {
       this.usePlant(plant.value);
       this.buildFieldControls();
       this.limitControls();
+      this.state.map = null;
+      this.fillMapChoices();
       this.refresh();
     });
     const select = $('preset');
@@ -176,6 +178,8 @@ export const toolbar = {
       $('metrics-section').hidden = !plots.includes('metrics');
       $('statuses').hidden = !plots.includes('status');
       $('rate-section').hidden = !plots.includes('rates');
+      $('ens-section').hidden = !plots.includes('ensemble');
+      $('map-section').hidden = !plots.includes('map');
     }
   }
 };

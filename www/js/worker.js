@@ -1,7 +1,8 @@
 // A simulation worker: runs one scheme at a time in its own WASM instance, so the
 // page never waits on a simulation. Traces leave as transferred Float64Arrays; a
-// rate study's lines leave as plain objects.
-import { initSync, runScheme, rateStudy } from '../pkg/els_playground.js';
+// rate study's lines, an ensemble member's line and band signals (transferred
+// bytes) and a map cell leave as plain objects.
+import { initSync, runScheme, rateStudy, ensembleMember, mapCell } from '../pkg/els_playground.js';
 
 const text = (err) => String(err?.message ?? err);
 
@@ -22,6 +23,23 @@ self.onmessage = ({ data: msg }) => {
       self.postMessage({ type: 'done', id, scheme, lines, ms: performance.now() - started });
     } catch (err) {
       self.postMessage({ type: 'failed', id, scheme, message: text(err) });
+    }
+    return;
+  }
+  if (msg.type === 'member') {
+    try {
+      const run = ensembleMember(scenario, msg.definition, scheme, msg.k);
+      self.postMessage({ type: 'done', id, scheme, k: msg.k, run }, [run.signals.buffer]);
+    } catch (err) {
+      self.postMessage({ type: 'failed', id, scheme, k: msg.k, message: text(err) });
+    }
+    return;
+  }
+  if (msg.type === 'cell') {
+    try {
+      self.postMessage({ type: 'done', id, c: msg.c, cell: mapCell(scenario, msg.definition, msg.c) });
+    } catch (err) {
+      self.postMessage({ type: 'failed', id, c: msg.c, message: text(err) });
     }
     return;
   }

@@ -1,0 +1,51 @@
+// What the robustness panel and the map share: a worker pool each (so the main
+// runs, an ensemble and a map never cancel each other), the reading of their
+// form's numbers, and the definition text a permalink keeps.
+import { Runner } from './runner.js';
+
+/** Methods of the page's App. */
+export const explorer = {
+  /** The worker pool of `kind` ('ensemble' or 'map'), made on first use. */
+  explorerPool(kind) {
+    this.pools ??= {};
+    this.pools[kind] ??= new Runner(this.module, this.runner.size);
+    return this.pools[kind];
+  },
+};
+
+/**
+ * Reads the number in `text` for the field `label`: a finite number from `min` to
+ * `max` (whole when `integer`); { value } or { error } naming the field and the
+ * allowed range.
+ */
+export function readNumber(text, label, { min, max, integer = false, unit = '' }) {
+  const t = String(text).trim();
+  const v = /^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(t) ? Number(t) : NaN;
+  const range = `${integer ? 'a whole number ' : ''}from ${min} to ${max}${unit ? ' ' + unit : ''}`;
+  if (!Number.isFinite(v)) return { error: `${label}: "${t}" is not a number; must be ${range}` };
+  if (v < min || v > max || (integer && !Number.isInteger(v))) return { error: `${label} = ${t}: must be ${range}` };
+  return { value: v };
+}
+
+/** A definition's permalink text, `key=value` parts joined by `;` (a key may repeat). */
+export function writeDefinition(parts) {
+  return parts.map(([k, v]) => `${k}=${v}`).join(';');
+}
+
+/** The [key, value] parts of a definition's permalink text. */
+export function readDefinition(text) {
+  return String(text ?? '').split(';').filter(Boolean).map((part) => {
+    const at = part.indexOf('=');
+    return at < 0 ? [part, ''] : [part.slice(0, at), part.slice(at + 1)];
+  });
+}
+
+/** A button that runs `action`. */
+export function button(text, action, title) {
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.textContent = text;
+  if (title) b.title = title;
+  b.addEventListener('click', action);
+  return b;
+}

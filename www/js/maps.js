@@ -1,0 +1,335 @@
+// The map view: one scheme over a grid of one or two numeric fields, each cell run
+// in the explorer's worker pool and coloured by the chosen outcome. Cells run
+// coarse to fine (every 8th point of each axis first, then every 4th, …) and a cell
+// not yet run is drawn with the value of the finished cell that stands for it, so a
+// picture appears at once and sharpens. The chart, grid.csv and the words are the
+// module's, as `els sweep` writes them; hovering a cell reads it, clicking it loads
+// its scenario into the main view (Back returns).
+import { checkMap, mapSvg } from '../pkg/els_playground.js';
+import { $ } from './dom.js';
+import { download } from './plots.js';
+import { readNumber, writeDefinition, readDefinition, button } from './explorer.js';
+import { fieldText } from './controls.js';
+import { getPath } from './state.js';
+
+const METRICS = [
+  ['status', 'ran to the end or stopped'],
+  ['stop_time', 'time the run ended'],
+  ['iae', 'IAE (sum over the DOFs)'],
+  ['miac', 'MIAC (sum over the DOFs)'],
+  ['max_e1', 'largest |e1|'],
+  ['margin', 'smallest margin to κ_c'],
+  ['chattering', 'chattering (sum over the DOFs)'],
+];
+const MAX_SEEDS = 100;
+const HEIGHT = 460;
+/** Redraws of the map while it fills, at most every this many ms. */
+const REDRAW_MS = 250;
+
+/** Methods of the page's App. */
+export const maps = {
+  buildMap() {
+    for (const axis of ['x', 'y']) {
+      $(`map-${axis}-field`).addEventListener('change', () => this.defaultAxisRange(axis));
+    }
+    $('map-run').addEventListener('click', () => this.runMap());
+    $('map-stop').addEventListener('click', () => this.pools?.map?.cancel());
+    $('map-form').addEventListener('input', () => {
+      $('map-error').textContent = '';
+    });
+    for (const [name, text] of METRICS) $('map-metric').add(new Option(text, name));
+    this.fillMapChoices();
+  },
+
+  /** The field and scheme choices of the current plant, and the form from the link
+   *  or the defaults: q0 of the first DOF against the direct scheme's gain k. */
+  fillMapChoices() {
+    const numeric = this.fields.filter((f) => f.kind === 'number' || f.kind === 'integer');
+    for (const axis of ['x', 'y']) {
+      const select = $(`map-${axis}-field`);
+      select.replaceChildren();
+      if (axis === 'y') select.add(new Option('none (a line over the first field)', ''));
+      for (const f of numeric) {
+        if (!f.per_joint) {
+          select.add(new Option(f.label, f.path));
+          continue;
+        }
+        this.plant.dofs.forEach((d, i) => select.add(new Option(`${f.label}, ${d.name}`, `${f.path}[${i}]`)));
+        select.add(new Option(`${f.label}, every ${this.plant.dofs.length > 1 ? 'DOF' : 'one'}`, f.path));
+      }
+    }
+    $('map-scheme').replaceChildren(...this.schemes.map((s) => new Option(s.label, s.name)));
+    const parts = readDefinition(this.state.map);
+    if (parts.length) this.fillMapForm(parts);
+    else this.fillMapForm([['vary', 'task.q0[0]'], ['vary', 'direct.k'], ['scheme', 'direct'], ['metric', 'status'], ['seeds', '1']]);
+  },
+
+  fillMapForm(parts) {
+    const vary = parts.filter(([k]) => k === 'vary').map(([, v]) => v);
+    ['x', 'y'].forEach((axis, i) => {
+      const spec = vary[i];
+      if (spec === undefined) {
+        if (axis === 'y') $('map-y-field').value = '';
+        return;
+      }
+      const at = spec.indexOf('=');
+      $(`map-${axis}-field`).value = at < 0 ? spec : spec.slice(0, at);
+      if (at < 0) return this.defaultAxisRange(axis);
+      const [from, to, n, log] = spec.slice(at + 1).split(':');
+      Object.assign($(`map-${axis}-from`), { value: from ?? '' });
+      Object.assign($(`map-${axis}-to`), { value: to ?? '' });
+      Object.assign($(`map-${axis}-n`), { value: n ?? '16' });
+      $(`map-${axis}-log`).checked = log === 'log';
+    });
+    for (const [k, v] of parts) {
+      if (k === 'scheme' && this.schemes.some((s) => s.name === v)) $('map-scheme').value = v;
+      if (k === 'metric' && METRICS.some(([m]) => m === v)) $('map-metric').value = v;
+      if (k === 'seeds') $('map-seeds').value = v;
+    }
+  },
+
+  /** A field's range around its current value: a quarter to four times it (log
+   *  spaced) when positive, ±1 around it otherwise. */
+  defaultAxisRange(axis) {
+    const choice = $(`map-${axis}-field`).value;
+    if (!choice) return;
+    const value = this.currentValue(choice);
+    const positive = value > 0;
+    const round = (v) => String(Number(v.toPrecision(3)));
+    $(`map-${axis}-from`).value = round(positive ? value / 4 : value - 1);
+    $(`map-${axis}-to`).value = round(positive ? value * 4 : value + 1);
+    $(`map-${axis}-n`).value = '16';
+    $(`map-${axis}-log`).checked = positive;
+  },
+
+  /** The current value of `path` or `path[i]` in the main view's scenario. */
+  currentValue(choice) {
+    const [, path, index] = choice.match(/^([^[]+)(?:\[(\d+)\])?$/);
+    const v = getPath(this.scenarioUsed ?? this.preset().scenario, path);
+    return Array.isArray(v) ? v[Number(index ?? 0)] : v;
+  },
+
+  /** The form as { definition, text }, or { error } naming the field at fault. */
+  readMapForm() {
+    const vary = [];
+    for (const axis of ['x', 'y']) {
+      const path = $(`map-${axis}-field`).value;
+      if (!path) continue;
+      const which = axis === 'x' ? 'First field' : 'Second field';
+      const label = $(`map-${axis}-field`).selectedOptions[0].textContent;
+      const n = readNumber($(`map-${axis}-n`).value, `${which} (${label}): points`, { min: 2, max: 256, integer: true });
+      if (n.error) return { error: n.error };
+      for (const end of ['from', 'to']) {
+        if (!Number.isFinite(Number($(`map-${axis}-${end}`).value.trim() || NaN))) {
+          return { error: `${which} (${label}): "${$(`map-${axis}-${end}`).value}" is not a number` };
+        }
+      }
+      const from = $(`map-${axis}-from`).value.trim();
+      const to = $(`map-${axis}-to`).value.trim();
+      vary.push({ spec: `${path}=${from}:${to}:${n.value}${$(`map-${axis}-log`).checked ? ':log' : ''}`, which, label });
+    }
+    if (!vary.length) return { error: 'First field: choose a field to vary' };
+    const seeds = readNumber($('map-seeds').value, 'Seeds per cell', { min: 1, max: MAX_SEEDS, integer: true });
+    if (seeds.error) return { error: seeds.error };
+    const definition = { vary: vary.map((v) => v.spec), scheme: $('map-scheme').value, metric: $('map-metric').value, seeds: seeds.value };
+    const parts = [...definition.vary.map((v) => ['vary', v]), ['scheme', definition.scheme], ['metric', definition.metric], ['seeds', definition.seeds]];
+    return { definition, vary, text: writeDefinition(parts) };
+  },
+
+  async runMap() {
+    const scenario = this.scenarioUsed;
+    if (!scenario) {
+      $('map-state').textContent = 'Wait for the simulator to start.';
+      return;
+    }
+    const form = this.readMapForm();
+    let info;
+    try {
+      if (form.error) throw new Error(form.error);
+      info = checkMap(scenario, form.definition);
+    } catch (err) {
+      // The module names the part: map.vary1 is the first field, map.vary2 the second.
+      const part = String(err.field ?? '');
+      const which = { 'map.vary1': form.vary?.[0], 'map.vary2': form.vary?.[1] }[part];
+      const message = String(err.message ?? err).replace(/^map\.\w+: /, '');
+      $('map-error').textContent = which ? `${which.which} (${which.label}): ${message}` : message;
+      return;
+    }
+    this.state.map = form.text;
+    this.writeUrl();
+    const map = {
+      scenario,
+      definition: form.definition,
+      info,
+      base: { plant: this.plant.name, preset: this.state.preset, overrides: { ...this.state.overrides } },
+      cells: new Map(),
+      failures: [],
+      started: performance.now(),
+    };
+    this.map = map;
+    $('map-section').dataset.state = 'running';
+    $('map-stop').disabled = false;
+    const bar = $('map-progress');
+    bar.hidden = false;
+    bar.value = 0;
+    $('map-readout').textContent = 'Hover a cell to read it; click it to load its scenario above.';
+    $('map-state').textContent = `Running ${info.cells} cells, coarse to fine…`;
+    this.drawMap();
+    const outcome = await this.explorerPool('map').run(scenario, info.order.map((c) => ({ c, scheme: form.definition.scheme })), {
+      onProgress: () => {},
+      onResult: (_, data) => this.takeCell(map, data),
+    }, { type: 'cell', definition: form.definition });
+    if (this.map !== map) return;
+    $('map-stop').disabled = true;
+    bar.hidden = true;
+    map.ms = performance.now() - map.started;
+    window.__elsMap = { cells: map.cells.size, ms: map.ms, firstPicture: map.firstPicture ?? null };
+    const seconds = (map.ms / 1000).toFixed(1);
+    const invalid = [...map.cells.values()].filter((c) => c.invalid).length;
+    const notAllowed = invalid ? `; ${invalid} cell(s) are not a valid scenario (grey)` : '';
+    $('map-state').textContent = outcome.cancelled
+      ? `Stopped: ${map.cells.size} of ${info.cells} cells finished and kept (${seconds} s)${notAllowed}.`
+      : `Done: ${info.cells} cells in ${seconds} s${notAllowed}.`;
+    $('map-section').dataset.state = outcome.cancelled ? 'stopped' : 'done';
+    this.drawMap();
+  },
+
+  takeCell(map, data) {
+    if (this.map !== map) return;
+    if (data.type === 'failed') map.failures.push(`cell ${data.c}: ${data.message}`);
+    else map.cells.set(data.c, data.cell);
+    const done = map.cells.size + map.failures.length;
+    $('map-progress').value = done / map.info.cells;
+    const now = performance.now();
+    // The first full coarse picture is drawn the moment its last cell arrives.
+    const first = map.firstPicture === undefined && done >= map.info.coarse;
+    if (first || now - (map.drawn ?? 0) >= REDRAW_MS || done === map.info.cells) {
+      map.drawn = now;
+      $('map-state').textContent = `${done} of ${map.info.cells} cells…`;
+      this.drawMap();
+      if (first) map.firstPicture = performance.now() - map.started;
+    }
+  },
+
+  /** Draws the map as far as it has got, with its exports. */
+  drawMap() {
+    const map = this.map;
+    if (!map) return;
+    const frame = $('map-result');
+    const width = Math.max(320, Math.min(900, frame.clientWidth || 900));
+    const theme = matchMedia('(prefers-color-scheme: dark)').matches ? 'dark' : 'light';
+    let drawn;
+    try {
+      drawn = mapSvg(map.scenario, map.definition, [...map.cells.values()], width, HEIGHT, theme);
+    } catch (err) {
+      $('map-error').textContent = `The map could not be drawn: ${err.message ?? err}`;
+      return;
+    }
+    map.drawnMap = drawn;
+    const blob = new Blob([drawn.svg], { type: 'image/svg+xml' });
+    let img = $('map-image');
+    if (!img) {
+      img = document.createElement('img');
+      img.id = 'map-image';
+      img.className = 'map-chart';
+      img.addEventListener('mousemove', (e) => this.readMapCell(e));
+      img.addEventListener('click', (e) => this.loadMapCell(e));
+      frame.querySelector('.map-frame').append(img);
+    }
+    if (img.src) URL.revokeObjectURL(img.src);
+    img.src = URL.createObjectURL(blob);
+    img.width = width;
+    img.height = HEIGHT;
+    img.alt = drawn.description;
+    const files = $('map-files');
+    files.replaceChildren(
+      button('grid.csv', () => download(new Blob([drawn.csv], { type: 'text/csv' }), 'grid.csv'), 'One line per finished cell, as els sweep writes it'),
+      ' ',
+      button('heatmap.svg', () => download(blob, 'heatmap.svg'), 'The map as drawn'),
+    );
+  },
+
+  /** The cell under the pointer of event `e`, or null. */
+  cellAt(e) {
+    const map = this.map;
+    const geometry = map?.drawnMap;
+    if (!geometry) return null;
+    const box = e.target.getBoundingClientRect();
+    const x = ((e.clientX - box.left) * e.target.width) / box.width;
+    const y = ((e.clientY - box.top) * e.target.height) / box.height;
+    const find = (edges, v) => {
+      for (let i = 0; i + 1 < edges.length; i++) {
+        const [a, b] = [edges[i], edges[i + 1]].sort((p, q) => p - q);
+        if (v >= a && v < b) return i;
+      }
+      return -1;
+    };
+    const i = find(geometry.x_edges, x);
+    if (i < 0) return null;
+    const [nx, ny] = map.info.shape;
+    const j = ny === 1 ? 0 : find(geometry.y_edges, y);
+    if (j < 0 || i >= nx) return null;
+    return i * ny + j;
+  },
+
+  readMapCell(e) {
+    const c = this.cellAt(e);
+    const map = this.map;
+    const out = $('map-readout');
+    if (c === null) {
+      out.textContent = 'Hover a cell to read it; click it to load its scenario above.';
+      return;
+    }
+    const ny = map.info.shape[1];
+    const point = map.info.axes.map((a, k) => `${a.path} = ${fmt(a.values[k === 0 ? Math.floor(c / ny) : c % ny])}`).join(', ');
+    const cell = map.cells.get(c);
+    if (!cell) {
+      out.textContent = `${point}: not run yet (shown with the value of a coarser cell).`;
+      return;
+    }
+    if (cell.invalid) {
+      out.textContent = `${point}: not a valid scenario: ${cell.invalid}`;
+      return;
+    }
+    const seeds = map.definition.seeds;
+    const ran = seeds === 1 ? (cell.ran === 1 ? 'ran to the end' : `stopped at ${fmt(cell.t_end)} s`) : `${Math.round(cell.ran * 100)} % of ${seeds} seeds ran to the end, median end ${fmt(cell.t_end)} s`;
+    const metric = ['status', 'stop_time'].includes(map.definition.metric) ? '' : `; ${map.info.metric} ${fmt(cell.metric)}`;
+    out.textContent = `${point}: ${ran}${metric}. Click to load it.`;
+  },
+
+  /** Loads the scenario of the clicked cell into the main view: the map's base with
+   *  the cell's values (a new history entry, so Back returns). */
+  loadMapCell(e) {
+    const c = this.cellAt(e);
+    const map = this.map;
+    if (c === null) return;
+    if (map.base.plant !== this.plant.name) {
+      $('map-readout').textContent = 'This map is of another plant: switch the plant back to load its cells.';
+      return;
+    }
+    const ny = map.info.shape[1];
+    const preset = this.presets.find((p) => p.name === map.base.preset);
+    const overrides = { ...map.base.overrides };
+    map.info.axes.forEach((axis, k) => {
+      const value = axis.values[k === 0 ? Math.floor(c / ny) : c % ny];
+      const [, path, index] = axis.path.match(/^([^[]+)(?:\[(\d+)\])?$/);
+      const spec = this.fieldByPath.get(path);
+      if (!spec.per_joint) {
+        overrides[path] = String(value);
+        return;
+      }
+      const current = (overrides[path] ?? fieldText(spec, getPath(preset.scenario, path))).split(',');
+      overrides[path] = current.map((v, i) => (index === undefined || Number(index) === i ? String(value) : v)).join(',');
+    });
+    this.state.preset = map.base.preset;
+    this.state.overrides = overrides;
+    this.pushNextUrl = true;
+    this.refresh();
+    $('map-readout').textContent = `Loaded ${map.info.axes.map((a) => a.path).join(' and ')} of that cell into the view above (Back returns).`;
+    $('plots').scrollIntoView({ block: 'start' });
+  },
+};
+
+function fmt(v) {
+  return Number.isFinite(v) ? String(Number(v.toPrecision(4))) : String(v);
+}

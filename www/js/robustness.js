@@ -1,0 +1,304 @@
+// The robustness panel: an ensemble of the current scenario (noise seeds, and plant,
+// actuator and noise parameters drawn around their values; the controllers never
+// see the drawn values) run member by member in the explorer's worker pool. The
+// members' band signals are added to the charts' bands in member order, so the
+// bands are those `els ensemble` writes for the same definition, and the table is
+// read off runs.csv, the same file. A change of the scenario drops the ensemble;
+// Stop keeps what finished.
+import { checkEnsemble, ensembleTable } from '../pkg/els_playground.js';
+import { $ } from './dom.js';
+import { download } from './plots.js';
+import { readNumber, writeDefinition, readDefinition, button } from './explorer.js';
+
+const MAX_RUNS = 1000;
+const MAX_SEED = 2 ** 53 - 1;
+const GROUPS = [
+  { name: 'plant', label: 'Plant parameters' },
+  { name: 'actuator', label: 'Actuator limits τ_m' },
+  { name: 'disturbance', label: 'Noise amplitudes v' },
+];
+const LABELS = { seeds: 'Runs per scheme', first_seed: 'First noise seed', draw_seed: 'Draw seed', perturb: 'Uncertainty' };
+/** Redraws of the charts and the table while an ensemble runs, at most every this many ms. */
+const REDRAW_MS = 600;
+
+/** Methods of the page's App. */
+export const robustness = {
+  buildEnsemble() {
+    const groups = $('ens-groups');
+    for (const g of GROUPS) {
+      const row = document.createElement('div');
+      row.className = 'ens-group';
+      const label = document.createElement('label');
+      label.htmlFor = `ens-${g.name}`;
+      label.textContent = g.label;
+      const level = document.createElement('input');
+      Object.assign(level, { id: `ens-${g.name}`, type: 'text', inputMode: 'decimal', value: '0', size: 4 });
+      const law = document.createElement('select');
+      law.id = `ens-${g.name}-law`;
+      law.setAttribute('aria-label', `${g.label}: distribution`);
+      for (const [value, text] of [['uniform', '% uniform (±)'], ['normal', '% normal (sd)']]) law.add(new Option(text, value));
+      row.append(label, level, law);
+      groups.append(row);
+    }
+    $('ens-run').addEventListener('click', () => this.runEnsemble());
+    $('ens-stop').addEventListener('click', () => this.stopEnsemble('stopped'));
+    $('ens-clear').addEventListener('click', () => this.clearEnsemble('Cleared.'));
+    $('ens-form').addEventListener('input', () => {
+      $('ens-error').textContent = '';
+    });
+    if (this.state.ensemble) this.fillEnsembleForm(this.state.ensemble);
+  },
+
+  /** Fills the form from a permalink's definition text. */
+  fillEnsembleForm(text) {
+    for (const [key, value] of readDefinition(text)) {
+      if (key === 'seeds') $('ens-seeds').value = value;
+      else if (key === 'first') $('ens-first').value = value;
+      else if (key === 'draw') $('ens-draw').value = value;
+      else if (key === 'fixed') $('ens-fixed').checked = true;
+      else if (GROUPS.some((g) => g.name === key)) {
+        const [law, level] = value.includes(':') ? value.split(':') : ['uniform', value];
+        $(`ens-${key}`).value = level.replace('%', '');
+        $(`ens-${key}-law`).value = law === 'normal' ? 'normal' : 'uniform';
+      }
+    }
+  },
+
+  /** The form as { definition, text } (text: its permalink form), or { error }. */
+  readEnsembleForm() {
+    const seeds = readNumber($('ens-seeds').value, LABELS.seeds, { min: 1, max: MAX_RUNS, integer: true });
+    const first = readNumber($('ens-first').value, LABELS.first_seed, { min: 0, max: MAX_SEED, integer: true });
+    const draw = readNumber($('ens-draw').value, LABELS.draw_seed, { min: 0, max: MAX_SEED, integer: true });
+    const failed = [seeds, first, draw].find((r) => r.error);
+    if (failed) return { error: failed.error };
+    const perturb = [];
+    const parts = [['seeds', seeds.value], ['first', first.value], ['draw', draw.value]];
+    for (const g of GROUPS) {
+      const level = readNumber($(`ens-${g.name}`).value, g.label, { min: 0, max: 100, unit: '%' });
+      if (level.error) return { error: `${level.error} (0: not drawn)` };
+      if (level.value === 0) continue;
+      const law = $(`ens-${g.name}-law`).value;
+      const spec = law === 'normal' ? `normal:${level.value}%` : `${level.value}%`;
+      perturb.push(`${g.name}=${spec}`);
+      parts.push([g.name, spec]);
+    }
+    const fixed = $('ens-fixed').checked;
+    if (fixed) parts.push(['fixed', '1']);
+    return {
+      definition: { seeds: seeds.value, first_seed: first.value, fixed_seed: fixed, perturb, draw_seed: draw.value },
+      text: writeDefinition(parts),
+    };
+  },
+
+  async runEnsemble() {
+    const scenario = this.scenarioUsed;
+    const schemes = this.enabledWithResults().map((s) => s.name);
+    const say = (text) => { $('ens-state').textContent = text; };
+    if (!scenario || document.body.dataset.state !== 'done' || !schemes.length) {
+      say('Wait for the runs above to finish (and enable a scheme) first.');
+      return;
+    }
+    const form = this.readEnsembleForm();
+    let description;
+    try {
+      if (form.error) throw new Error(form.error);
+      description = checkEnsemble(scenario, form.definition);
+    } catch (err) {
+      const label = LABELS[err.field];
+      $('ens-error').textContent = label ? `${label}: ${err.message.replace(/^\w+: /, '')}` : err.message;
+      say('');
+      return;
+    }
+    this.state.ensemble = form.text;
+    this.writeUrl();
+    this.clearEnsemble();
+    const n = form.definition.seeds;
+    const ens = {
+      scenario,
+      key: JSON.stringify(scenario),
+      schemes,
+      description,
+      header: null,
+      lines: new Map(schemes.map((s) => [s, []])),
+      next: new Map(schemes.map((s) => [s, 0])),
+      waiting: new Map(schemes.map((s) => [s, new Map()])),
+      finished: 0,
+      total: n * schemes.length,
+      failures: [],
+      started: performance.now(),
+    };
+    this.ensemble = ens;
+    for (const s of schemes) this.charts.startBands(s, n);
+    // Every scheme's member k before any scheme's member k + 1: the bands of all
+    // schemes grow together.
+    const tasks = [];
+    for (let k = 0; k < n; k++) for (const scheme of schemes) tasks.push({ scheme, k });
+    $('ens-section').dataset.state = 'running';
+    $('ens-stop').disabled = false;
+    const bar = $('ens-progress');
+    bar.hidden = false;
+    bar.value = 0;
+    say(`Running ${n} runs of ${schemes.join(', ')} (${description})…`);
+    const outcome = await this.explorerPool('ensemble').run(scenario, tasks, {
+      onProgress: () => {},
+      onResult: (scheme, data) => this.takeMember(ens, scheme, data),
+    }, { type: 'member', definition: form.definition });
+    if (this.ensemble !== ens) return;
+    this.flushMembers(ens);
+    $('ens-stop').disabled = true;
+    bar.hidden = true;
+    const kept = ens.finished - ens.failures.length;
+    const seconds = ((performance.now() - ens.started) / 1000).toFixed(1);
+    ens.ms = performance.now() - ens.started;
+    window.__elsEnsemble = { runs: kept, ms: ens.ms, schemes };
+    if (outcome.cancelled) {
+      say(`Stopped: ${kept} of ${ens.total} runs finished and kept (${seconds} s).`);
+      $('ens-section').dataset.state = 'stopped';
+    } else {
+      say(`Done: ${kept} runs in ${seconds} s (${description}).`);
+      $('ens-section').dataset.state = 'done';
+    }
+    this.showEnsemble();
+  },
+
+  /** Takes one finished member; members join the bands in order, per scheme. */
+  takeMember(ens, scheme, data) {
+    if (this.ensemble !== ens) return;
+    ens.finished += 1;
+    $('ens-progress').value = ens.finished / ens.total;
+    if (data.type === 'failed') ens.failures.push(`${scheme}, run ${data.k + 1}: ${data.message}`);
+    ens.waiting.get(scheme).set(data.k, data.type === 'failed' ? null : data.run);
+    const waiting = ens.waiting.get(scheme);
+    let k = ens.next.get(scheme);
+    while (waiting.has(k)) {
+      this.addMember(ens, scheme, waiting.get(k));
+      waiting.delete(k);
+      k += 1;
+    }
+    ens.next.set(scheme, k);
+    const now = performance.now();
+    if (now - (ens.drawn ?? 0) >= REDRAW_MS) {
+      ens.drawn = now;
+      this.showEnsemble();
+    }
+  },
+
+  addMember(ens, scheme, run) {
+    if (!run) return;
+    ens.header ??= run.header;
+    ens.lines.get(scheme).push(run.line);
+    this.charts.addBands(scheme, run.signals);
+  },
+
+  /** After a stop: the members that finished past a gap join too, in order. */
+  flushMembers(ens) {
+    for (const [scheme, waiting] of ens.waiting) {
+      for (const k of [...waiting.keys()].sort((a, b) => a - b)) this.addMember(ens, scheme, waiting.get(k));
+      waiting.clear();
+    }
+  },
+
+  /** runs.csv of the ensemble so far: scheme by scheme, members in order. */
+  ensembleCsv(ens) {
+    if (!ens.header) return null;
+    const lines = this.schemes.filter((s) => ens.lines.has(s.name)).flatMap((s) => ens.lines.get(s.name));
+    return [ens.header, ...lines].join('\n') + '\n';
+  },
+
+  stopEnsemble() {
+    if (this.ensemble && $('ens-section').dataset.state === 'running') this.pools?.ensemble?.cancel();
+  },
+
+  /** Drops the ensemble, its bands and its table; `why` says so. */
+  clearEnsemble(why = '') {
+    const running = $('ens-section').dataset.state === 'running';
+    this.ensemble = null;
+    if (running) this.pools?.ensemble?.cancel();
+    this.charts?.clearBands();
+    $('ens-result').replaceChildren();
+    $('ens-progress').hidden = true;
+    $('ens-stop').disabled = true;
+    $('ens-section').dataset.state = why ? 'cleared' : 'idle';
+    $('ens-state').textContent = why;
+    if (why) this.draw();
+  },
+
+  /** Called with each new scenario the main view runs: an ensemble of another one goes. */
+  checkEnsembleScenario(scenario) {
+    if (this.ensemble && this.ensemble.key !== JSON.stringify(scenario)) {
+      this.clearEnsemble('The scenario changed, so the ensemble and its bands were dropped: run it again for the new settings.');
+    }
+  },
+
+  /** Draws the bands on the charts and fills the table and the exports. */
+  showEnsemble() {
+    const ens = this.ensemble;
+    this.draw();
+    const csv = ens && this.ensembleCsv(ens);
+    const out = $('ens-result');
+    out.replaceChildren();
+    if (!csv) return;
+    const table = ensembleTable(csv, ens.scenario);
+    out.append(ensembleTableElement(table, this.schemes));
+    const files = document.createElement('p');
+    files.className = 'exports';
+    files.append(button('runs.csv', () => download(new Blob([csv], { type: 'text/csv' }), 'runs.csv'), 'One line per run: its seed, drawn values, status and metrics, as els ensemble writes it'));
+    for (const s of ens.schemes) {
+      files.append(' ', button(`bands-${s}.csv`, () => download(new Blob([this.charts.bandsCsv(s)], { type: 'text/csv' }), `bands-${s}.csv`), `The quantiles of q, e1 and τ over time for ${s}`));
+    }
+    if (ens.failures.length) {
+      const failed = document.createElement('p');
+      failed.className = 'field-error';
+      failed.textContent = `${ens.failures.length} run(s) failed: ${ens.failures.slice(0, 3).join('; ')}`;
+      out.append(failed);
+    }
+    out.append(files);
+  },
+};
+
+/** The table of an ensemble: per scheme, the share that ran to the end, then each
+ *  metric's median with its 5-95 % range. */
+function ensembleTableElement(table, schemes) {
+  const el = document.createElement('table');
+  el.className = 'ensemble-table';
+  el.createCaption().textContent = 'Median [5 %, 95 %] over the runs of each scheme';
+  const head = el.createTHead().insertRow();
+  const corner = document.createElement('th');
+  corner.scope = 'col';
+  corner.textContent = 'metric';
+  head.append(corner);
+  for (const t of table) {
+    const th = document.createElement('th');
+    th.scope = 'col';
+    th.textContent = t.label;
+    th.className = 'scheme-head';
+    th.style.setProperty('--scheme', schemes.find((s) => s.name === t.scheme)?.color ?? 'currentColor');
+    head.append(th);
+  }
+  const body = el.createTBody();
+  const row = (label, cells) => {
+    const tr = body.insertRow();
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.textContent = label;
+    tr.append(th);
+    cells.forEach((text, i) => {
+      const td = tr.insertCell();
+      td.textContent = text;
+      td.dataset.label = table[i].label;
+    });
+    return tr;
+  };
+  row('ran to the end', table.map((t) => `${t.ran} of ${t.runs} (${Math.round((100 * t.ran) / t.runs)} %)`)).dataset.row = 'ran';
+  const names = [...new Set(table.flatMap((t) => t.rows.map((r) => r.name)))];
+  const num = (v) => String(Number(v.toPrecision(4)));
+  for (const name of names) {
+    const label = table.flatMap((t) => t.rows).find((r) => r.name === name).label;
+    const tr = row(label, table.map((t) => {
+      const r = t.rows.find((x) => x.name === name);
+      return r ? `${num(r.median)} [${num(r.p5)}, ${num(r.p95)}]` : '—';
+    }));
+    tr.dataset.row = name;
+  }
+  return el;
+}
