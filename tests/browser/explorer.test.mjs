@@ -1,0 +1,124 @@
+// The robustness explorer in headless Debian chromium: an ensemble's bands and
+// table against `els ensemble` for the same definition, Stop keeping what
+// finished, a scenario change dropping the bands; a map filling in, a cell click
+// loading its scenario, and Stop.
+import { describe, test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { start, openPage, finished, runs, setField, repo } from './harness.mjs';
+
+const els = join(repo, 'target/release/els');
+
+/** The text of the file the button `name` downloads. */
+async function downloaded(page, name) {
+  const download = page.waitForEvent('download');
+  await page.locator('button', { hasText: name }).first().click();
+  return readFileSync(await (await download).path(), 'utf8');
+}
+
+/** The SVG text of the chart of `signal`, as its SVG button downloads it. */
+async function chartSvg(page, signal) {
+  const download = page.waitForEvent('download');
+  await page.locator(`figure.plot[data-signal=${signal}] button`, { hasText: 'SVG' }).click();
+  return readFileSync(await (await download).path(), 'utf8');
+}
+
+const settled = (page, section) => page.waitForFunction(
+  (id) => ['done', 'stopped'].includes(document.getElementById(id).dataset.state), section, { timeout: 120_000 });
+
+/** The type-7 quantile p of sorted values, as the module computes it. */
+function quantile(sorted, p) {
+  const h = (sorted.length - 1) * p;
+  const lo = Math.floor(h);
+  const hi = Math.min(lo + 1, sorted.length - 1);
+  return sorted[lo] + (h - lo) * (sorted[hi] - sorted[lo]);
+}
+
+describe('robustness panel', () => {
+  let context, base, close;
+  before(async () => ({ context, base, close } = await start()));
+  after(() => close());
+
+  test('an ensemble draws its bands, and its runs.csv, bands and table are those of els ensemble', async () => {
+    const page = await openPage(context, `${base}#preset=kappa-c&schemes=direct,smc&sim.t_f=2`);
+    await page.fill('#ens-seeds', '6');
+    await page.fill('#ens-plant', '20');
+    await page.selectOption('#ens-actuator-law', 'normal');
+    await page.fill('#ens-actuator', '5');
+    await page.click('#ens-run');
+    await settled(page, 'ens-section');
+    assert.match(await page.locator('#ens-state').innerText(), /^Done: 12 runs/);
+    assert.match(await page.evaluate(() => location.hash), /ensemble=seeds%3D6%3Bfirst%3D1%3Bdraw%3D1%3Bplant%3D20%25%3Bactuator%3Dnormal%3A5%25/);
+
+    const pageRuns = await downloaded(page, 'runs.csv');
+    const pageBands = await downloaded(page, 'bands-direct.csv');
+    const out = mkdtempSync(join(tmpdir(), 'els-ensemble-'));
+    const config = JSON.parse(readFileSync(join(repo, 'scenarios/kappa-c.json'), 'utf8'));
+    config.sim = { ...config.sim, t_f: 2 };
+    writeFileSync(join(out, 'scenario.json'), JSON.stringify(config));
+    execFileSync(els, ['ensemble', '--config', join(out, 'scenario.json'), '--seeds', '6', '--perturb', 'plant=20%',
+      '--perturb', 'actuator=normal:5%', '--scheme', 'direct', '--scheme', 'smc', '--out', out], { stdio: 'pipe' });
+    assert.equal(pageRuns, readFileSync(join(out, 'runs.csv'), 'utf8'), 'runs.csv as els ensemble writes it');
+    assert.equal(pageBands, readFileSync(join(out, 'bands-direct.csv'), 'utf8'), 'bands as els ensemble writes them');
+
+    // The table's IAE of joint 1: median [5 %, 95 %] of the runs' iae1, per scheme.
+    const [head, ...lines] = pageRuns.trim().split('\n');
+    const col = head.split(',').indexOf('iae1');
+    const cell = (v) => String(Number(v.toPrecision(4)));
+    const table = await page.locator('.ensemble-table').evaluate((t) =>
+      Object.fromEntries([...t.querySelectorAll('tbody tr')].map((tr) => [tr.dataset.row, [...tr.querySelectorAll('td')].map((td) => td.textContent)])));
+    ['direct', 'smc'].forEach((scheme, k) => {
+      const v = lines.filter((l) => l.startsWith(`${scheme},`)).map((l) => Number(l.split(',')[col])).sort((a, b) => a - b);
+      assert.equal(table.iae1[k], `${cell(quantile(v, 0.5))} [${cell(quantile(v, 0.05))}, ${cell(quantile(v, 0.95))}]`);
+    });
+    assert.deepEqual(table.ran, ['6 of 6 (100 %)', '6 of 6 (100 %)']);
+
+    // The bands are on the error chart: two shaded polygons and the legend per scheme.
+    const svg = await chartSvg(page, 'error1');
+    assert.equal((svg.match(/<polygon opacity="0\.16"/g) ?? []).length, 2, 'one outer band per scheme');
+    assert.match(svg, /Direct \(30\): median, 50 and 90 % of 6 runs/);
+    assert.match(await page.locator('figure.plot[data-signal=error1] img').getAttribute('alt'), /Direct \(30\), median of 6 runs: from/);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('Stop keeps the runs that finished, and a scenario change drops the bands', async () => {
+    const page = await openPage(context, `${base}#preset=kappa-c&schemes=direct`);
+    await page.fill('#ens-seeds', '400');
+    await page.click('#ens-run');
+    await page.waitForFunction(() => document.getElementById('ens-progress').value >= 4 / 400);
+    await page.click('#ens-stop');
+    await settled(page, 'ens-section');
+    const state = await page.locator('#ens-state').innerText();
+    const [, kept] = state.match(/^Stopped: (\d+) of 400 runs finished and kept/);
+    const csv = await downloaded(page, 'runs.csv');
+    assert.equal(csv.trim().split('\n').length - 1, Number(kept), 'runs.csv has every kept run');
+    assert.deepEqual(await page.locator('.ensemble-table tr[data-row=ran] td').allTextContents(), [`${kept} of ${kept} (100 %)`]);
+    assert.match(await chartSvg(page, 'tracking1'), new RegExp(`median, 50 and 90 % of ${kept} runs`));
+
+    const before = await runs(page);
+    await setField(page, 'direct.k', '20');
+    await finished(page, before);
+    assert.match(await page.locator('#ens-state').innerText(), /scenario changed/);
+    assert.equal(await page.locator('.ensemble-table').count(), 0);
+    assert.doesNotMatch(await chartSvg(page, 'tracking1'), /median, 50 and 90 %/);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('a bad definition is refused with the field named, and nothing runs', async () => {
+    const page = await openPage(context, `${base}#preset=kappa-c&schemes=direct`);
+    await page.fill('#ens-seeds', '0');
+    await page.click('#ens-run');
+    assert.equal(await page.locator('#ens-error').innerText(), 'Runs per scheme = 0: must be a whole number from 1 to 1000');
+    await page.fill('#ens-seeds', '5');
+    await page.fill('#ens-plant', '150');
+    await page.click('#ens-run');
+    assert.match(await page.locator('#ens-error').innerText(), /^Plant parameters = 150: must be from 0 to 100 %/);
+    assert.equal(await page.locator('#ens-section').getAttribute('data-state'), 'idle');
+    await page.close();
+  });
+});
