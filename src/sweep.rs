@@ -2,13 +2,16 @@
 //! outcome per cell. A cell's scenario is the base with the field set to the
 //! cell's value, exactly as a config file setting it reads; with K seeds, seed k
 //! (from 0) of a cell takes the noise seed of the cell's scenario + k. The cells
-//! are plain scenarios, so any caller can map them over cores.
+//! are plain scenarios, so any caller can map them over cores. A cell whose
+//! scenario is not allowed (it fails validation, or puts a constrained scheme's
+//! initial error outside its bound) is not run: it is kept as [`NotAllowed`].
 
 use std::fmt::Write;
 
 use crate::catalog::{FieldKind, FieldSpec};
 use crate::ensemble::Spread;
 use crate::scenario::{Scenario, ScenarioError};
+use crate::scheme::Scheme;
 use crate::sim::{Run, Status};
 
 /// Fewest and most points of one axis.
@@ -304,15 +307,68 @@ pub struct Outcome {
     pub metric: f64,
 }
 
+/// Why a cell was not run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum NotAllowed {
+    /// The cell's scenario breaks one of the scenario's own rules (κ_c ≤ κ_d,
+    /// grids that do not line up, a value out of its range, …).
+    Scenario,
+    /// The scenario is valid, but the scheme is constrained and an initial error
+    /// |q0,i - q_d,i(0)| is not below its bound κ_i (Assumption 3 / Lemma 7).
+    InitialError,
+}
+
+impl NotAllowed {
+    pub const ALL: [NotAllowed; 2] = [NotAllowed::Scenario, NotAllowed::InitialError];
+
+    /// Why, in a few words (a map's legend: "not allowed: …").
+    pub fn short(self) -> &'static str {
+        match self {
+            NotAllowed::Scenario => "not a valid scenario",
+            NotAllowed::InitialError => "initial error ≥ its bound κ",
+        }
+    }
+}
+
+/// A cell refused: why, and the validation error, which names the field.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Refusal {
+    pub why: NotAllowed,
+    pub error: ScenarioError,
+}
+
 /// What a map keeps of one cell: its values on the axes, the share of its seeds
 /// that ran to the end, and the medians over its seeds of t_end and the metric
-/// (for status the share, for stop_time the median t_end).
-#[derive(Clone, Debug, PartialEq)]
+/// (for status the share, for stop_time the median t_end). A cell that is not
+/// allowed ran nothing: `not_allowed` says why, and `ran`, `t_end` and `metric`
+/// are NaN.
+///
+/// Two cells are equal when they are the same to the bit (NaN equals NaN).
+#[derive(Clone, Debug)]
 pub struct Cell {
     pub values: Vec<f64>,
     pub ran: f64,
     pub t_end: f64,
     pub metric: f64,
+    pub not_allowed: Option<NotAllowed>,
+}
+
+impl PartialEq for Cell {
+    fn eq(&self, other: &Cell) -> bool {
+        let bits = |c: &Cell| {
+            let mut v: Vec<u64> = c.values.iter().map(|x| x.to_bits()).collect();
+            v.extend([c.ran, c.t_end, c.metric].map(f64::to_bits));
+            v
+        };
+        bits(self) == bits(other) && self.not_allowed == other.not_allowed
+    }
+}
+
+impl Cell {
+    /// Whether the cell ran (its scenario was allowed).
+    pub fn is_allowed(&self) -> bool {
+        self.not_allowed.is_none()
+    }
 }
 
 impl Sweep {
@@ -369,8 +425,13 @@ impl Sweep {
     /// each axis's field (every element of a per-DOF field without an index) set,
     /// validated.
     pub fn scenario(&self, c: usize) -> Result<Scenario, ScenarioError> {
+        self.scenario_at(&self.point(c))
+    }
+
+    /// The scenario at the axis values `point`, validated.
+    fn scenario_at(&self, point: &[f64]) -> Result<Scenario, ScenarioError> {
         let mut tree = serde_json::to_value(&self.base).expect("a scenario always serialises");
-        for (axis, v) in self.axes.iter().zip(self.point(c)) {
+        for (axis, &v) in self.axes.iter().zip(point) {
             let pointer = format!("/{}", axis.field.path.replace('.', "/"));
             match (tree.pointer_mut(&pointer), axis.index) {
                 (Some(serde_json::Value::Array(items)), Some(i)) => items[i] = v.into(),
@@ -385,6 +446,34 @@ impl Sweep {
         })?;
         s.validate()?;
         Ok(s)
+    }
+
+    /// The scenario of cell `c` as `scheme` runs it, or why the cell is not
+    /// allowed: its scenario fails validation, or the scheme is constrained and the
+    /// initial error is not inside its bound.
+    pub fn check(&self, c: usize, scheme: Scheme) -> Result<Scenario, Refusal> {
+        let s = self.scenario(c).map_err(|error| Refusal {
+            why: NotAllowed::Scenario,
+            error,
+        })?;
+        if scheme.constrained() {
+            s.validate_initial_error(scheme.name()).map_err(|error| Refusal {
+                why: NotAllowed::InitialError,
+                error,
+            })?;
+        }
+        Ok(s)
+    }
+
+    /// Cell `c`, not allowed for the reason `why`.
+    pub fn refused(&self, c: usize, why: NotAllowed) -> Cell {
+        Cell {
+            values: self.point(c),
+            ran: f64::NAN,
+            t_end: f64::NAN,
+            metric: f64::NAN,
+            not_allowed: Some(why),
+        }
     }
 
     /// Seed `k` of a cell's scenario.
@@ -421,6 +510,7 @@ impl Sweep {
             ran,
             t_end,
             metric,
+            not_allowed: None,
         }
     }
 
@@ -435,37 +525,65 @@ impl Sweep {
         out.join(",") + "\n"
     }
 
-    /// The line of `cell` in grid.csv.
+    /// The line of `cell` in grid.csv. A cell that is not allowed has its values
+    /// and empty `ran`, `t_end` and metric fields.
     pub fn line(&self, cell: &Cell) -> String {
         let mut out = String::new();
         for v in &cell.values {
             let _ = write!(out, "{v},");
         }
-        let _ = write!(out, "{},{}", cell.ran, cell.t_end);
-        if self.metric.has_column() {
-            let _ = write!(out, ",{}", cell.metric);
+        if cell.is_allowed() {
+            let _ = write!(out, "{},{}", cell.ran, cell.t_end);
+            if self.metric.has_column() {
+                let _ = write!(out, ",{}", cell.metric);
+            }
+        } else {
+            out.push(',');
+            if self.metric.has_column() {
+                out.push(',');
+            }
         }
         out.push('\n');
         out
     }
 
-    /// Reads back a line [`Sweep::line`] wrote: the same cell, to the bit.
+    /// Reads back a line [`Sweep::line`] wrote: the same cell, to the bit. For a
+    /// cell that is not allowed the line holds no reason: it is the scenario's own
+    /// rules when the scenario at those values fails validation, else (the scheme
+    /// being constrained) the initial error.
     pub fn parse_line(&self, line: &str) -> Option<Cell> {
-        let fields: Vec<f64> = line.split(',').map(|f| f.parse().ok()).collect::<Option<_>>()?;
+        let fields: Vec<&str> = line.split(',').collect();
         let n = self.axes.len();
         let want = n + 2 + usize::from(self.metric.has_column());
         if fields.len() != want {
             return None;
         }
+        let number = |f: &str| f.parse::<f64>().ok();
+        let values: Vec<f64> = fields[..n].iter().map(|f| number(f)).collect::<Option<_>>()?;
+        if fields[n..].iter().all(|f| f.is_empty()) {
+            let why = match self.scenario_at(&values) {
+                Ok(_) => NotAllowed::InitialError,
+                Err(_) => NotAllowed::Scenario,
+            };
+            return Some(Cell {
+                values,
+                ran: f64::NAN,
+                t_end: f64::NAN,
+                metric: f64::NAN,
+                not_allowed: Some(why),
+            });
+        }
+        let rest: Vec<f64> = fields[n..].iter().map(|f| number(f)).collect::<Option<_>>()?;
         Some(Cell {
-            values: fields[..n].to_vec(),
-            ran: fields[n],
-            t_end: fields[n + 1],
+            values,
+            ran: rest[0],
+            t_end: rest[1],
             metric: match self.metric {
-                Metric::Status => fields[n],
-                Metric::StopTime => fields[n + 1],
-                Metric::PerDof(..) => fields[n + 2],
+                Metric::Status => rest[0],
+                Metric::StopTime => rest[1],
+                Metric::PerDof(..) => rest[2],
             },
+            not_allowed: None,
         })
     }
 }

@@ -685,8 +685,24 @@ fn sweep_refuses_bad_flags_naming_them() {
             "--shard 1/3: N = 3 is more than the 2 cells",
         ),
         (
-            vec!["--vary", "task.q0[0]=0.5:1:2"],
-            "--vary: at task.q0[0] = 0.5: task.q0[0] = 0.5 is not allowed",
+            vec!["--vary", "plant.m1=1:2:2", "--mark", "1.5"],
+            "--mark 1.5: no '=' (write NAME=X for a map over one field, NAME=X,Y over two)",
+        ),
+        (
+            vec!["--vary", "plant.m1=1:2:2", "--mark", "=1.5"],
+            "--mark =1.5: the mark has no name",
+        ),
+        (
+            vec!["--vary", "plant.m1=1:2:2", "--mark", "a=1.5,2"],
+            "--mark a=1.5,2: the map has 1 axes, so a mark takes 1 values, not 2",
+        ),
+        (
+            vec!["--vary", "plant.m1=1:2:2", "--mark", "a=x"],
+            "--mark a=x: \"x\" is not a list of finite numbers",
+        ),
+        (
+            vec!["--vary", "plant.m1=1:2:2", "--mark", "a=2.5"],
+            "--mark a=2.5: plant.m1 = 2.5 lies off the map, whose plant.m1 runs from 1 to 2",
         ),
     ] {
         let mut all = vec!["sweep", "--tf", "0.1", "--scheme", "direct", "--out", out];
@@ -724,4 +740,161 @@ fn a_perturbed_ensemble_in_three_shards_merges_to_the_same_bytes() {
         &args,
         &["bands-direct.csv", "bands-smc.csv", "runs.csv", "summary.txt"],
     );
+}
+
+/// FNV-1a, 64 bits, as tests/golden.rs digests its texts.
+fn digest(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+#[test]
+fn maps_whose_cells_all_ran_are_the_bytes_they_were() {
+    // Recorded before cells could be refused and maps take a theme and marks.
+    let cases: [(&[&str], u64, u64); 3] = [
+        (
+            &[
+                "--config",
+                "scenarios/kappa-c.json",
+                "--tf",
+                "0.3",
+                "--vary",
+                "actuator.tau_m[0]=2:40:4:log",
+                "--vary",
+                "task.delta=0.1:1:3",
+                "--metric",
+                "iae1",
+                "--seeds",
+                "2",
+            ],
+            0x9c3fcdbef99ccda3,
+            0x8ad9ac50a23d5be9,
+        ),
+        (
+            &[
+                "--tf",
+                "0.2",
+                "--vary",
+                "task.delta=0.1:1:2",
+                "--vary",
+                "plant.m1=0.5:2:2",
+                "--metric",
+                "status",
+            ],
+            0x14a55d0730bf4fb6,
+            0x6118116c1df2d98b,
+        ),
+        (
+            &[
+                "--tf",
+                "0.2",
+                "--vary",
+                "task.delta=0.1:1:5",
+                "--metric",
+                "stop_time",
+            ],
+            0xb88dce1d4377ab25,
+            0xdf334629305be2fd,
+        ),
+    ];
+    for (k, (args, grid, map)) in cases.into_iter().enumerate() {
+        let dir = temp_dir(&format!("sweep-bytes-{k}"));
+        let mut all = vec!["sweep", "--scheme", "damwooc", "--out", dir.to_str().unwrap()];
+        all.extend(args);
+        let out = els(&all);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
+        let read = |name: &str| digest(&std::fs::read(dir.join(name)).unwrap());
+        assert_eq!((read("grid.csv"), read("heatmap.svg")), (grid, map), "{args:?}");
+    }
+}
+
+#[test]
+fn a_sweep_keeps_the_cells_that_are_not_allowed_and_says_why() {
+    // kappa-c: κ = κ_c and e1(0) = [0.2, 0.1], so the direct law may not start
+    // from κ_c = 0.1 or 0.2.
+    let args = [
+        "sweep",
+        "--config",
+        "scenarios/kappa-c.json",
+        "--tf",
+        "0.2",
+        "--vary",
+        "task.kappa_c=0.1:0.4:4",
+        "--vary",
+        "task.delta=0.2:0.6:2",
+        "--scheme",
+        "direct",
+        "--metric",
+        "iae",
+        "--mark",
+        "a point=0.3,0.4",
+        "--mark",
+        "b=0.4,0.6",
+    ];
+    let files = sharded_equals_unsharded("sweep-refused", &args, &["grid.csv", "heatmap.svg"]);
+    let grid = String::from_utf8(files[0].1.clone()).unwrap();
+    let lines: Vec<&str> = grid.lines().collect();
+    assert_eq!(lines[0], "task.kappa_c,task.delta,ran,t_end,iae");
+    assert_eq!(lines.len(), 1 + 8);
+    for (c, line) in lines[1..].iter().enumerate() {
+        let fields: Vec<&str> = line.split(',').collect();
+        assert_eq!(fields.len(), 5, "{line}");
+        if c < 4 {
+            assert_eq!(fields[2..], ["", "", ""], "cell {c}: {line}");
+        } else {
+            let ran: f64 = fields[2].parse().unwrap();
+            let t_end: f64 = fields[3].parse().unwrap();
+            assert!(
+                (ran == 0.0 || ran == 1.0) && 0.0 < t_end && t_end <= 0.2,
+                "{line}"
+            );
+            assert!(fields[4].parse::<f64>().unwrap() > 0.0);
+        }
+    }
+    assert!(lines[1].starts_with("0.1,0.2,"), "{}", lines[1]);
+    let svg = String::from_utf8(files[1].1.clone()).unwrap();
+    for text in ["not allowed: initial error ≥ its bound κ", "\na point\n", "\nb\n"] {
+        assert!(svg.contains(text), "the map lacks {text}");
+    }
+    // stdout counts them; stderr says why, with the first one's error in full.
+    let dir = temp_dir("sweep-refused-again");
+    let mut all = args.to_vec();
+    all.extend(["--out", dir.to_str().unwrap()]);
+    let out = els(&all);
+    assert!(out.status.success());
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        stdout.contains(" of 8 cells ran to the end, 4 not allowed; simulated 4 runs"),
+        "{stdout}"
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        stderr.trim_end(),
+        "direct: 4 of 8 cells not allowed, not run (4 initial error ≥ its bound κ); the first, at task.kappa_c = 0.1, task.delta = 0.2: task.q0[0] = 0.2 is not allowed: the initial error |q0 - q_d(0)| = 0.2000 rad must be < κ = κ_c - κ_d = 0.1000 rad for the constrained scheme direct"
+    );
+    // The unconstrained variant runs every cell; a κ_c below the printed κ_d = 1
+    // is no scenario at all, for any scheme.
+    let out = els(&[
+        "sweep",
+        "--tf",
+        "0.1",
+        "--vary",
+        "task.kappa_c=0.5:1.5:3",
+        "--scheme",
+        "smc",
+        "--metric",
+        "status",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.starts_with("smc: 2 of 3 cells not allowed, not run (2 not a valid scenario); the first, at task.kappa_c = 0.5: task.kappa_c[0] = 0.5 is not allowed: must be > task.kappa_d[0] = 1"),
+        "{stderr}"
+    );
+    let svg = std::fs::read_to_string(dir.join("heatmap.svg")).unwrap();
+    assert!(svg.contains("not allowed: not a valid scenario"));
 }

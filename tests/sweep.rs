@@ -3,7 +3,7 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use els_playground::sweep::{Axis, Metric, PerDof, Sweep, SweepError};
+use els_playground::sweep::{Axis, Metric, NotAllowed, PerDof, Refusal, Sweep, SweepError};
 use els_playground::{simulate, Scenario, Scheme};
 
 fn base() -> Scenario {
@@ -167,4 +167,176 @@ fn seeds_of_a_cell_follow_its_noise_seed_and_reduce_to_a_share_and_medians() {
     let c = sweep.cell(1, &[outcome(true, 0.3), outcome(false, 0.1), outcome(false, 0.2)]);
     assert_eq!((c.ran, c.t_end, c.metric), (1.0 / 3.0, 0.2, 1.0 / 3.0));
     assert_eq!(sweep.header(), "task.q0[1],ran,t_end\n");
+}
+
+#[test]
+fn cells_a_constrained_scheme_may_not_start_from_are_kept_as_not_allowed() {
+    // κ_d = 0, so κ = κ_c; e1(0) = q0 - q_d(0) = [0.2, 0.1].
+    let sweep = Sweep::new(
+        base(),
+        vec![axis("task.kappa_c=0.1:0.3:3"), axis("task.delta=0.1:0.7:2")],
+        Metric::PerDof(PerDof::Iae, None),
+        1,
+    )
+    .unwrap();
+    for c in 0..sweep.len() {
+        let outside = sweep.point(c)[0] <= 0.2;
+        // The scenario itself is valid; only the constrained laws refuse it.
+        assert!(sweep.scenario(c).is_ok());
+        assert!(sweep.check(c, Scheme::Damwooc).is_ok());
+        assert!(sweep.check(c, Scheme::Smc).is_ok());
+        for scheme in [Scheme::Direct, Scheme::Indirect] {
+            match sweep.check(c, scheme) {
+                Ok(s) => {
+                    assert!(!outside, "cell {c}");
+                    assert_eq!(s, sweep.scenario(c).unwrap());
+                }
+                Err(Refusal { why, error }) => {
+                    assert!(outside, "cell {c}");
+                    assert_eq!(why, NotAllowed::InitialError);
+                    assert_eq!(error.field(), "task.q0[0]");
+                    let message = error.to_string();
+                    assert!(
+                        message.contains("must be < κ = κ_c - κ_d") && message.contains(scheme.name()),
+                        "{message}"
+                    );
+                }
+            }
+        }
+    }
+    let refused = sweep.refused(0, NotAllowed::InitialError);
+    assert_eq!(refused.values, sweep.point(0));
+    assert!(!refused.is_allowed());
+    assert!(refused.ran.is_nan() && refused.t_end.is_nan() && refused.metric.is_nan());
+    // The header and an allowed cell's line keep their columns; a refused cell's
+    // line has its values and empty fields, and reads back to the bit.
+    assert_eq!(sweep.header(), "task.kappa_c,task.delta,ran,t_end,iae\n");
+    assert_eq!(sweep.line(&refused), "0.1,0.1,,,\n");
+    assert_eq!(sweep.parse_line("0.1,0.1,,,"), Some(refused.clone()));
+    assert_eq!(refused, refused.clone(), "NaN fields compare equal to the bit");
+    let ran = sweep.cell(
+        5,
+        &[els_playground::sweep::Outcome {
+            ran: true,
+            t_end: 0.3,
+            metric: 0.125,
+        }],
+    );
+    assert!(ran.is_allowed());
+    assert_eq!(sweep.line(&ran), "0.3,0.7,1,0.3,0.125\n");
+    assert_eq!(sweep.parse_line("0.3,0.7,1,0.3,0.125"), Some(ran));
+    for bad in [
+        "0.1,0.1,,",
+        "0.1,0.1,1,,",
+        "0.1,0.1,,0.3,",
+        "x,0.1,,,",
+        "0.1,0.1,,,,",
+    ] {
+        assert_eq!(sweep.parse_line(bad), None, "{bad}");
+    }
+}
+
+#[test]
+fn cells_whose_scenario_is_invalid_are_not_allowed_for_every_scheme() {
+    // The printed κ_d = 1: κ_c = 0.5 and 1 leave no error bound.
+    let mut printed = Scenario::default();
+    printed.sim.dt = 0.001;
+    printed.sim.t_f = 0.3;
+    let kappa_c = Axis::parse("task.kappa_c=0.5:1.5:3", &printed).unwrap();
+    let sweep = Sweep::new(printed, vec![kappa_c], Metric::Status, 1).unwrap();
+    for scheme in [Scheme::Direct, Scheme::Smc] {
+        for c in 0..2 {
+            let r = sweep.check(c, scheme).unwrap_err();
+            assert_eq!(r.why, NotAllowed::Scenario);
+            assert_eq!(r.error.field(), "task.kappa_c[0]");
+            assert!(
+                r.error.to_string().contains("must be > task.kappa_d[0] = 1"),
+                "{}",
+                r.error
+            );
+        }
+        assert!(sweep.check(2, scheme).is_ok());
+    }
+    let refused = sweep.refused(1, NotAllowed::Scenario);
+    assert_eq!(sweep.header(), "task.kappa_c,ran,t_end\n");
+    assert_eq!(sweep.line(&refused), "1,,\n");
+    // The reason is read back from the definition: here the scenario's own rules.
+    assert_eq!(sweep.parse_line("1,,"), Some(refused));
+    assert_eq!(
+        sweep.parse_line("1.5,,").and_then(|c| c.not_allowed),
+        Some(NotAllowed::InitialError)
+    );
+    assert_eq!(NotAllowed::Scenario.short(), "not a valid scenario");
+    assert_eq!(NotAllowed::InitialError.short(), "initial error ≥ its bound κ");
+}
+
+/// Maps are drawn natively only: in WASM, text is measured by the page's DOM.
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn maps_draw_in_either_theme_with_the_marks_that_fit_them() {
+    use els_playground::plot::{map_svg, MapMark, Theme};
+    use els_playground::sweep::{Cell, Outcome};
+    let sweep = Sweep::new(
+        base(),
+        vec![axis("task.kappa_c=0.1:0.3:3"), axis("task.delta=0.1:0.7:2")],
+        Metric::Status,
+        1,
+    )
+    .unwrap();
+    let cells: Vec<Cell> = (0..sweep.len())
+        .map(|c| match sweep.check(c, Scheme::Direct) {
+            Ok(_) => sweep.cell(
+                c,
+                &[Outcome {
+                    ran: c % 2 == 0,
+                    t_end: 0.3,
+                    metric: 0.0,
+                }],
+            ),
+            Err(r) => sweep.refused(c, r.why),
+        })
+        .collect();
+    assert_eq!(cells.iter().filter(|c| !c.is_allowed()).count(), 4);
+    let marks = [
+        MapMark::parse("kappa-c (κ = 0.3)=0.3,0.7", &sweep).unwrap(),
+        MapMark {
+            name: "off the map".into(),
+            at: vec![9.0, 0.1],
+        },
+    ];
+    assert!(marks[1].fits(&sweep).unwrap_err().contains("lies off the map"));
+    let light = map_svg(&sweep, &cells, Scheme::Direct, &Theme::LIGHT, &marks).unwrap();
+    let dark = map_svg(&sweep, &cells, Scheme::Direct, &Theme::DARK, &marks).unwrap();
+    for svg in [&light, &dark] {
+        for text in [
+            "ran to the end",
+            "stopped",
+            "not allowed: initial error ≥ its bound κ",
+            "\nkappa-c (κ = 0.3)\n",
+            "#808080",
+        ] {
+            assert!(svg.contains(text), "the map lacks {text:?}");
+        }
+        assert!(!svg.contains("off the map"), "a mark off the map is left out");
+    }
+    // The dark theme's background and text; the light one's white.
+    for colour in ["#202226", "#E8E8EA"] {
+        assert!(dark.contains(colour) && !light.contains(colour), "{colour}");
+    }
+    assert!(light.contains("#FFFFFF") && !dark.contains("#FFFFFF"));
+    // Without refused cells or marks, neither legend entry nor label.
+    let plain: Vec<Cell> = (0..sweep.len())
+        .map(|c| {
+            sweep.cell(
+                c,
+                &[Outcome {
+                    ran: true,
+                    t_end: 0.3,
+                    metric: 0.0,
+                }],
+            )
+        })
+        .collect();
+    let svg = map_svg(&sweep, &plain, Scheme::Direct, &Theme::LIGHT, &[]).unwrap();
+    assert!(!svg.contains("not allowed") && !svg.contains("#808080"));
 }

@@ -11,8 +11,9 @@ use els_playground::ensemble::perturb::MAX_MEMBERS;
 use els_playground::ensemble::{
     BandGrid, BandTrace, Bands, Ensemble, EnsembleError, Member, Perturbation, RunLine, Seeds,
 };
+use els_playground::plot::{MapMark, Theme};
 use els_playground::rates::RateLine;
-use els_playground::sweep::{Axis, Cell, Metric, Outcome, Sweep, SweepError};
+use els_playground::sweep::{Axis, Cell, Metric, NotAllowed, Outcome, Sweep, SweepError};
 use els_playground::{plot, report, simulate, Run, Scenario, Scheme};
 use serde::{Deserialize, Serialize};
 
@@ -116,6 +117,11 @@ enum Command {
     /// to the end), the median t_end and the median metric (no column of its own
     /// for status and stop_time). Seed k of a cell takes the scenario's noise seed
     /// + k.
+    ///
+    /// A cell whose scenario is not allowed (it fails validation, or puts a
+    /// constrained scheme's initial error outside its bound) is not run: its line
+    /// has empty `ran`, `t_end` and metric fields, the map hatches it grey, and
+    /// stderr says how many there were and why the first was refused.
     Sweep {
         #[command(flatten)]
         setup: Setup,
@@ -136,6 +142,11 @@ enum Command {
         /// Noise seeds per cell (medians over them).
         #[arg(long, value_name = "K", default_value_t = 1)]
         seeds: u64,
+        /// A named point to mark and label on the map (repeatable): NAME=X for a
+        /// map over one field, NAME=X,Y over two, each value within its axis.
+        /// Example: --mark paper-printed=1.22,0.909.
+        #[arg(long = "mark", value_name = "NAME=X[,Y]")]
+        marks: Vec<String>,
         /// Run only the I-th of N contiguous slices of the cells and write a
         /// partial output for `els merge`.
         #[arg(long, value_name = "I/N")]
@@ -315,7 +326,7 @@ fn ensemble(
 const RUNS_PER_BATCH: usize = 256;
 
 /// The cells `range` of `sweep` under `scheme`, every scenario checked first (with
-/// the scheme's own precondition), on
+/// the scheme's own precondition; a cell that fails is kept as not allowed), on
 /// every core; `done` takes each batch of cells in cell order.
 fn sweep_cells(
     sweep: &Sweep,
@@ -325,47 +336,36 @@ fn sweep_cells(
 ) -> Result<Vec<Cell>, String> {
     use rayon::prelude::*;
     use std::io::IsTerminal;
-    let at = |c: usize| {
-        let point: Vec<String> = sweep
-            .axes
-            .iter()
-            .zip(sweep.point(c))
-            .map(|(a, v)| format!("{} = {v}", a.path))
-            .collect();
-        point.join(", ")
-    };
-    let scenarios: Vec<Scenario> = range
+    let checked: Vec<Result<Scenario, NotAllowed>> = range
         .clone()
         .into_par_iter()
-        .map(|c| {
-            let checked = sweep.scenario(c).and_then(|s| {
-                if scheme.constrained() {
-                    s.validate_initial_error(scheme.name())?;
-                }
-                Ok(s)
-            });
-            checked.map_err(|e| format!("--vary: at {}: {e}", at(c)))
-        })
-        .collect::<Result<_, String>>()?;
+        .map(|c| sweep.check(c, scheme).map_err(|r| r.why))
+        .collect();
     let seeds = sweep.seeds as usize;
     let per_batch = (RUNS_PER_BATCH / seeds).max(1);
     let show = std::io::stderr().is_terminal();
     let mut cells = Vec::with_capacity(range.len());
     for start in range.clone().step_by(per_batch) {
         let end = (start + per_batch).min(range.end);
-        let outcomes: Vec<Outcome> = (start * seeds..end * seeds)
+        let jobs: Vec<(usize, &Scenario)> = (start..end)
+            .filter_map(|c| checked[c - range.start].as_ref().ok().map(|s| (c, s)))
+            .collect();
+        let outcomes: Vec<Outcome> = (0..jobs.len() * seeds)
             .into_par_iter()
             .map(|job| {
-                let (c, k) = (job / seeds, job % seeds);
-                let s = sweep.seeded(&scenarios[c - range.start], k as u64);
+                let ((c, cell), k) = (jobs[job / seeds], job % seeds);
+                let s = sweep.seeded(cell, k as u64);
                 let run = simulate(&s, scheme)
-                    .map_err(|e| format!("at {}, seed {}: {e}", at(c), s.disturbance.seed))?;
+                    .map_err(|e| format!("at {}, seed {}: {e}", at(sweep, c), s.disturbance.seed))?;
                 Ok(sweep.outcome(&run))
             })
             .collect::<Result<_, String>>()?;
+        let mut runs = outcomes.chunks(seeds);
         let batch: Vec<Cell> = (start..end)
-            .zip(outcomes.chunks(seeds))
-            .map(|(c, runs)| sweep.cell(c, runs))
+            .map(|c| match checked[c - range.start] {
+                Ok(_) => sweep.cell(c, runs.next().unwrap_or_default()),
+                Err(why) => sweep.refused(c, why),
+            })
             .collect();
         done(&batch)?;
         cells.extend(batch);
@@ -377,6 +377,43 @@ fn sweep_cells(
         eprintln!();
     }
     Ok(cells)
+}
+
+/// Cell `c`'s values, as `task.delta = 0.3, plant.m1 = 2`.
+fn at(sweep: &Sweep, c: usize) -> String {
+    let point: Vec<String> = sweep
+        .axes
+        .iter()
+        .zip(sweep.point(c))
+        .map(|(a, v)| format!("{} = {v}", a.path))
+        .collect();
+    point.join(", ")
+}
+
+/// What stderr says of the cells `cells` (from cell `first` on) that were not
+/// allowed: how many, why, and the first one's error in full; None when every
+/// cell ran.
+fn refusals(sweep: &Sweep, scheme: Scheme, first: usize, cells: &[Cell]) -> Option<String> {
+    let refused = cells.iter().filter(|c| !c.is_allowed()).count();
+    let c = first + cells.iter().position(|c| !c.is_allowed())?;
+    let why: Vec<String> = NotAllowed::ALL
+        .into_iter()
+        .filter_map(|w| {
+            let n = cells.iter().filter(|c| c.not_allowed == Some(w)).count();
+            (n > 0).then(|| format!("{n} {}", w.short()))
+        })
+        .collect();
+    let reason = match sweep.check(c, scheme) {
+        Err(r) => r.error.to_string(),
+        Ok(_) => "(allowed when checked again)".into(),
+    };
+    Some(format!(
+        "{}: {refused} of {} cells not allowed, not run ({}); the first, at {}: {reason}",
+        scheme.name(),
+        cells.len(),
+        why.join(", "),
+        at(sweep, c)
+    ))
 }
 
 /// Every scheme in continuous time (rate 0) and at each of `rates`, on every core;
@@ -655,10 +692,12 @@ struct SweepSpec {
     scheme: String,
     metric: String,
     seeds: u64,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    marks: Vec<String>,
 }
 
 impl SweepSpec {
-    fn build(&self) -> Result<(Sweep, Scheme), String> {
+    fn build(&self) -> Result<(Sweep, Scheme, Vec<MapMark>), String> {
         let base = read_scenario(&self.scenario)?;
         let scheme = parse_schemes(std::slice::from_ref(&self.scheme))?[0];
         let axes = self
@@ -671,7 +710,12 @@ impl SweepSpec {
             SweepError::Axes(e) => format!("--vary: {e}"),
             SweepError::Seeds(e) => format!("--seeds {e}"),
         })?;
-        Ok((sweep, scheme))
+        let marks = self
+            .marks
+            .iter()
+            .map(|m| MapMark::parse(m, &sweep).map_err(|e| format!("--mark {m}: {e}")))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok((sweep, scheme, marks))
     }
 }
 
@@ -863,7 +907,7 @@ fn merge(out: &Path, dirs: &[PathBuf]) -> Result<(), String> {
         }
         "sweep" => {
             let spec: SweepSpec = serde_json::from_value(definition).map_err(|e| e.to_string())?;
-            let (sweep, scheme) = spec.build()?;
+            let (sweep, scheme, marks) = spec.build()?;
             let mut cells = Vec::with_capacity(sweep.len());
             for (m, dir) in &shards {
                 let range = slice(m.shard, of, sweep.len() as u64);
@@ -897,7 +941,13 @@ fn merge(out: &Path, dirs: &[PathBuf]) -> Result<(), String> {
                 .chain(cells.iter().map(|c| sweep.line(c)))
                 .collect();
             write(&out.join("grid.csv"), &grid)?;
-            write(&out.join("heatmap.svg"), &plot::map_svg(&sweep, &cells, scheme)?)?;
+            write(
+                &out.join("heatmap.svg"),
+                &plot::map_svg(&sweep, &cells, scheme, &Theme::LIGHT, &marks)?,
+            )?;
+            if let Some(text) = refusals(&sweep, scheme, 0, &cells) {
+                eprintln!("{text}");
+            }
         }
         other => return Err(format!("shard.json: unknown command {other:?}")),
     }
@@ -1036,6 +1086,7 @@ fn execute(command: Command) -> Result<(), String> {
             scheme,
             metric,
             seeds,
+            marks,
             shard,
             out,
         } => {
@@ -1045,8 +1096,9 @@ fn execute(command: Command) -> Result<(), String> {
                 scheme,
                 metric,
                 seeds,
+                marks,
             };
-            let (sweep, scheme) = spec.build()?;
+            let (sweep, scheme, marks) = spec.build()?;
             let shard = shard
                 .map(|s| parse_shard(&s, sweep.len() as u64, "cells"))
                 .transpose()?;
@@ -1065,15 +1117,26 @@ fn execute(command: Command) -> Result<(), String> {
                 grid.put(batch.iter().map(|c| sweep.line(c)).collect::<String>().as_bytes())
             })?;
             if shard.is_none() {
-                write(&out.join("heatmap.svg"), &plot::map_svg(&sweep, &cells, scheme)?)?;
+                write(
+                    &out.join("heatmap.svg"),
+                    &plot::map_svg(&sweep, &cells, scheme, &Theme::LIGHT, &marks)?,
+                )?;
+            }
+            if let Some(text) = refusals(&sweep, scheme, range.start, &cells) {
+                eprintln!("{text}");
             }
             let ran = cells.iter().filter(|c| c.ran == 1.0).count();
+            let allowed = cells.iter().filter(|c| c.is_allowed()).count();
             println!(
-                "{}: {ran} of {} cells ran to the end{}; simulated {} runs in {:.1} s wall time on {} threads; wrote {}",
+                "{}: {ran} of {} cells ran to the end{}{}; simulated {} runs in {:.1} s wall time on {} threads; wrote {}",
                 scheme.name(),
                 cells.len(),
                 if sweep.seeds > 1 { " on every seed" } else { "" },
-                cells.len() * sweep.seeds as usize,
+                match cells.len() - allowed {
+                    0 => String::new(),
+                    n => format!(", {n} not allowed"),
+                },
+                allowed * sweep.seeds as usize,
                 start.elapsed().as_secs_f64(),
                 rayon::current_num_threads(),
                 out.display()

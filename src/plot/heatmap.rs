@@ -1,14 +1,19 @@
 //! The chart of a parameter map: over two fields a heat map (one rectangle per
 //! cell, a labelled colour bar for numbers, a legend in words for status), over
 //! one field a line chart. A log-spaced axis is drawn in log10 of its values.
+//! Cells that are not allowed are hatched grey, with their reason in the legend;
+//! named points (the presets, say) can be marked and labelled on the map.
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::panel::{draw_head, LegendEntry, Mark, Theme};
 use super::DrawResult;
 use crate::scheme::Scheme;
-use crate::sweep::{Axis, Cell, Metric, Sweep};
+use crate::sweep::{Axis, Cell, Metric, NotAllowed, Sweep};
 
 const TEXT: f64 = 16.0;
 /// A cell that ran to the end, and one that stopped (status maps).
@@ -16,6 +21,8 @@ pub const RAN: RGBColor = RGBColor(31, 119, 180);
 pub const STOPPED: RGBColor = RGBColor(255, 127, 14);
 /// A cell without a finite value.
 pub const NO_VALUE: RGBColor = RGBColor(190, 190, 190);
+/// A cell that is not allowed (hatched in the background colour).
+pub const NOT_ALLOWED: RGBColor = RGBColor(128, 128, 128);
 /// Viridis at nine even steps, low to high.
 const SCALE: [(u8, u8, u8); 9] = [
     (68, 1, 84),
@@ -98,17 +105,99 @@ fn value_range(values: &[f64]) -> (f64, f64) {
     }
 }
 
-/// Draws the map of `cells` (in the sweep's cell order) for `scheme` into `root`.
+/// A named point to mark on a map: its values on the map's axes, in the axes'
+/// order (one value for a map over one field).
+#[derive(Clone, Debug, PartialEq)]
+pub struct MapMark {
+    pub name: String,
+    pub at: Vec<f64>,
+}
+
+/// The form of a mark, for error messages and help.
+pub const MARK_SYNTAX: &str = "NAME=X for a map over one field, NAME=X,Y over two";
+
+impl MapMark {
+    /// Reads `NAME=X` or `NAME=X,Y` (the name may hold any text; the last '='
+    /// ends it) and checks it against `sweep`: one value per axis, each within
+    /// its axis's range.
+    pub fn parse(spec: &str, sweep: &Sweep) -> Result<MapMark, String> {
+        let (name, values) = spec
+            .rsplit_once('=')
+            .ok_or_else(|| format!("no '=' (write {MARK_SYNTAX})"))?;
+        let name = name.trim();
+        if name.is_empty() {
+            return Err(format!("the mark has no name (write {MARK_SYNTAX})"));
+        }
+        let at = values
+            .split(',')
+            .map(|v| v.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
+            .collect::<Option<Vec<f64>>>()
+            .ok_or_else(|| format!("{values:?} is not a list of finite numbers (write {MARK_SYNTAX})"))?;
+        let mark = MapMark {
+            name: name.into(),
+            at,
+        };
+        mark.fits(sweep)?;
+        Ok(mark)
+    }
+
+    /// Whether the mark lies on the map of `sweep`: one value per axis, each from
+    /// the axis's first to its last value. The error says which does not.
+    pub fn fits(&self, sweep: &Sweep) -> Result<(), String> {
+        if self.at.len() != sweep.axes.len() {
+            return Err(format!(
+                "the map has {} axes, so a mark takes {} values, not {} (write {MARK_SYNTAX})",
+                sweep.axes.len(),
+                sweep.axes.len(),
+                self.at.len()
+            ));
+        }
+        for (axis, &v) in sweep.axes.iter().zip(&self.at) {
+            let (lo, hi) = (axis.values[0], axis.values[axis.values.len() - 1]);
+            if !(lo <= v && v <= hi) {
+                return Err(format!(
+                    "{} = {v} lies off the map, whose {} runs from {lo} to {hi}",
+                    axis.path, axis.path
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The legend entry of the cells that are not allowed, with their reasons.
+fn not_allowed_entry(cells: &[Cell]) -> Option<LegendEntry> {
+    let why: Vec<&str> = NotAllowed::ALL
+        .into_iter()
+        .filter(|w| cells.iter().any(|c| c.not_allowed == Some(*w)))
+        .map(NotAllowed::short)
+        .collect();
+    if why.is_empty() {
+        return None;
+    }
+    Some(LegendEntry {
+        label: format!("not allowed: {}", why.join(", or ")),
+        color: NOT_ALLOWED,
+        mark: Mark::Hatched,
+    })
+}
+
+/// Draws the map of `cells` (in the sweep's cell order) for `scheme` into `root`
+/// in `theme`'s colours, with `marks` drawn and labelled on it (a mark that does
+/// not [fit](MapMark::fits) the map is left out).
 pub fn draw_map<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     sweep: &Sweep,
     cells: &[Cell],
     scheme: Scheme,
+    theme: &Theme,
+    marks: &[MapMark],
 ) -> DrawResult<DB> {
-    let theme = Theme::LIGHT;
+    let theme = *theme;
     root.fill(&theme.background)?;
     let words = sweep.metric == Metric::Status && sweep.seeds == 1;
     let values: Vec<f64> = cells.iter().map(|c| c.metric).collect();
+    let marks: Vec<&MapMark> = marks.iter().filter(|m| m.fits(sweep).is_ok()).collect();
     let mut legend = Vec::new();
     if words {
         legend.push(LegendEntry {
@@ -122,13 +211,14 @@ pub fn draw_map<DB: DrawingBackend>(
             mark: Mark::Block,
         });
     }
-    if values.iter().any(|v| !v.is_finite()) {
+    if cells.iter().any(|c| c.is_allowed() && !c.metric.is_finite()) {
         legend.push(LegendEntry {
             label: "no finite value".into(),
             color: NO_VALUE,
             mark: Mark::Block,
         });
     }
+    legend.extend(not_allowed_entry(cells));
     let paths: Vec<&str> = sweep.axes.iter().map(|a| a.path.as_str()).collect();
     let title = format!(
         "{}: {} over {}",
@@ -155,16 +245,29 @@ pub fn draw_map<DB: DrawingBackend>(
     let x = &sweep.axes[0];
     let xe = edges(x);
     let style = |size| ("sans-serif", size).into_font().color(&theme.text);
+    let hatch = theme.background.stroke_width(1);
+    // A not-allowed cell over [x0, x1] × [y0, y1]: grey, hatched by three
+    // diagonals that join their neighbours' into lines across the region.
+    let hatched = |x0: f64, x1: f64, y0: f64, y1: f64| {
+        let (xm, ym) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+        [
+            vec![(x0, y0), (x1, y1)],
+            vec![(x0, ym), (xm, y1)],
+            vec![(xm, y0), (x1, ym)],
+        ]
+        .map(|points| PathElement::new(points, hatch))
+    };
     let Some(y) = sweep.axes.get(1) else {
         // One field: the value against it.
         let pad = 0.05 * (hi - lo);
+        let (y0, y1) = (lo - pad, hi + pad);
         let mut chart = ChartBuilder::on(&body)
             .margin(8)
             .margin_top(0)
             .margin_right(20)
             .x_label_area_size(38)
             .y_label_area_size(74)
-            .build_cartesian_2d(xe[0]..xe[xe.len() - 1], (lo - pad)..(hi + pad))?;
+            .build_cartesian_2d(xe[0]..xe[xe.len() - 1], y0..y1)?;
         chart
             .configure_mesh()
             .x_desc(x.path.as_str())
@@ -176,6 +279,22 @@ pub fn draw_map<DB: DrawingBackend>(
             .bold_line_style(theme.grid)
             .light_line_style(theme.fine_grid)
             .draw()?;
+        let refused: Vec<usize> = (0..cells.len()).filter(|&i| !cells[i].is_allowed()).collect();
+        if !refused.is_empty() {
+            chart.draw_series(
+                refused
+                    .iter()
+                    .map(|&i| Rectangle::new([(xe[i], y0), (xe[i + 1], y1)], NOT_ALLOWED.filled())),
+            )?;
+            // Square hatching: the band's height as wide as a cell.
+            chart.draw_series(refused.iter().flat_map(|&i| {
+                let h = y1 - y0;
+                [
+                    PathElement::new(vec![(xe[i], y0), (xe[i + 1], y0 + 0.5 * h)], hatch),
+                    PathElement::new(vec![(xe[i], y0 + 0.5 * h), (xe[i + 1], y1)], hatch),
+                ]
+            }))?;
+        }
         let points: Vec<(f64, f64)> = x
             .values
             .iter()
@@ -191,6 +310,20 @@ pub fn draw_map<DB: DrawingBackend>(
                 .filter(|(_, v)| v.is_finite())
                 .map(|(&p, &v)| Circle::new((drawn(x, p), v), 3, color(v).filled())),
         )?;
+        if !marks.is_empty() {
+            let (right, _) = chart.plotting_area().get_pixel_range();
+            for m in &marks {
+                let px = drawn(x, m.at[0]);
+                chart.draw_series(std::iter::once(DashedPathElement::new(
+                    vec![(px, y0), (px, y1)],
+                    5,
+                    3,
+                    theme.text.stroke_width(2),
+                )))?;
+                let (left, _) = chart.backend_coord(&(px, y1));
+                draw_mark_label(&mut chart, (px, y1), &m.name, &theme, left, right.end, 12)?;
+            }
+        }
         return Ok(());
     };
     let ye = edges(y);
@@ -219,10 +352,37 @@ pub fn draw_map<DB: DrawingBackend>(
         .y_label_formatter(&|p| label(y, *p))
         .draw()?;
     let ny = y.values.len();
-    chart.draw_series(values.iter().enumerate().map(|(c, &v)| {
+    chart.draw_series(cells.iter().enumerate().map(|(c, cell)| {
         let (i, j) = (c / ny, c % ny);
-        Rectangle::new([(xe[i], ye[j]), (xe[i + 1], ye[j + 1])], color(v).filled())
+        let fill = if cell.is_allowed() {
+            color(cell.metric)
+        } else {
+            NOT_ALLOWED
+        };
+        Rectangle::new([(xe[i], ye[j]), (xe[i + 1], ye[j + 1])], fill.filled())
     }))?;
+    if cells.iter().any(|c| !c.is_allowed()) {
+        chart.draw_series(
+            cells
+                .iter()
+                .enumerate()
+                .filter(|(_, cell)| !cell.is_allowed())
+                .flat_map(|(c, _)| {
+                    let (i, j) = (c / ny, c % ny);
+                    hatched(xe[i], xe[i + 1], ye[j], ye[j + 1])
+                }),
+        )?;
+    }
+    if !marks.is_empty() {
+        let (right, _) = chart.plotting_area().get_pixel_range();
+        for m in &marks {
+            let p = (drawn(x, m.at[0]), drawn(y, m.at[1]));
+            chart.draw_series(std::iter::once(Circle::new(p, 6, theme.background.filled())))?;
+            chart.draw_series(std::iter::once(Circle::new(p, 6, theme.text.stroke_width(2))))?;
+            let (left, _) = chart.backend_coord(&p);
+            draw_mark_label(&mut chart, p, &m.name, &theme, left, right.end, 0)?;
+        }
+    }
     if let Some(bar) = bar {
         let steps = 128;
         let mut scale = ChartBuilder::on(&bar)
@@ -252,12 +412,49 @@ pub fn draw_map<DB: DrawingBackend>(
     Ok(())
 }
 
-/// The map as an SVG document.
-pub fn map_svg(sweep: &Sweep, cells: &[Cell], scheme: Scheme) -> Result<String, String> {
+/// A mark's name beside its point `p`, `down` pixels below it: on a box of the
+/// background colour, right of the point, or left of it where the text would
+/// pass `right` (the plot's right edge in pixels; the point is at `left`).
+fn draw_mark_label<DB: DrawingBackend>(
+    chart: &mut ChartContext<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    p: (f64, f64),
+    name: &str,
+    theme: &Theme,
+    left: i32,
+    right: i32,
+    down: i32,
+) -> DrawResult<DB> {
+    let area = chart.plotting_area();
+    let font = ("sans-serif", TEXT).into_font().color(&theme.text);
+    let (w, h) = area
+        .estimate_text_size(name, &font)
+        // With room to spare: the native build only estimates text widths.
+        .map_or((0, 16), |(w, h)| ((f64::from(w) * 1.15) as i32, h as i32));
+    let (w, h) = (w + 6, h + 4);
+    let gap = 10;
+    let x0 = if left + gap + w > right { -gap - w } else { gap };
+    let (y0, y1) = (down - h / 2, down + h / 2);
+    let anchor = Pos::new(HPos::Left, VPos::Center);
+    chart.draw_series(std::iter::once(
+        EmptyElement::at(p)
+            + Rectangle::new([(x0, y0), (x0 + w, y1)], theme.background.mix(0.85).filled())
+            + Text::new(name.to_string(), (x0 + 3, down), font.pos(anchor)),
+    ))?;
+    Ok(())
+}
+
+/// The map as an SVG document, with `marks` on it.
+pub fn map_svg(
+    sweep: &Sweep,
+    cells: &[Cell],
+    scheme: Scheme,
+    theme: &Theme,
+    marks: &[MapMark],
+) -> Result<String, String> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (900, 720)).into_drawing_area();
-        draw_map(&root, sweep, cells, scheme).map_err(|e| format!("drawing the map: {e}"))?;
+        draw_map(&root, sweep, cells, scheme, theme, marks).map_err(|e| format!("drawing the map: {e}"))?;
         root.present().map_err(|e| format!("drawing the map: {e}"))?;
     }
     Ok(svg)

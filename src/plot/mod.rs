@@ -7,7 +7,7 @@ mod heatmap;
 mod panel;
 mod rates;
 
-pub use heatmap::{draw_map, map_svg};
+pub use heatmap::{draw_map, map_svg, MapMark, MARK_SYNTAX, NOT_ALLOWED};
 pub use panel::{
     decimate, draw_panel, draw_panels, Line, Mark, Panel, PlotArea, Rect, Scale, Theme, YAxis, REFERENCE,
 };

@@ -239,6 +239,9 @@ pub enum Mark {
     Arrows,
     /// A filled block: the colour of a map's cells.
     Block,
+    /// A filled block hatched in the background colour: a map's cells that are
+    /// not allowed.
+    Hatched,
 }
 
 /// One entry of a panel's legend.
@@ -477,6 +480,18 @@ pub fn draw_head<DB: DrawingBackend>(
                 [(x, y - 6), (x + SWATCH, y + 6)],
                 entry.color.filled(),
             ))?,
+            Mark::Hatched => {
+                area.draw(&Rectangle::new(
+                    [(x, y - 6), (x + SWATCH, y + 6)],
+                    entry.color.filled(),
+                ))?;
+                for dx in [0, 8, 16] {
+                    area.draw(&PathElement::new(
+                        vec![(x + dx, y + 6), (x + dx + 6, y - 6)],
+                        theme.background.stroke_width(1),
+                    ))?;
+                }
+            }
             Mark::Arrows => {
                 let fill = entry.color.filled();
                 area.draw(&Polygon::new(

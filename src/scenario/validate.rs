@@ -212,8 +212,8 @@ impl Scenario {
         Ok(())
     }
 
-    /// Checks Assumption 3 / Lemma 7 for a constrained scheme: |e1,i(0)| < κ_i.
-    pub fn validate_initial_error(&self, scheme_name: &str) -> Result<(), ScenarioError> {
+    /// The desired position q_d(0) of the plant's reference at t = 0.
+    pub fn reference_start(&self) -> Vec<f64> {
         struct Start;
         impl PlantVisitor for Start {
             type Output = Vec<f64>;
@@ -221,7 +221,12 @@ impl Scenario {
                 plant.reference(0.0).q.as_slice().to_vec()
             }
         }
-        let qd0 = self.plant.accept(Start);
+        self.plant.accept(Start)
+    }
+
+    /// Checks Assumption 3 / Lemma 7 for a constrained scheme: |e1,i(0)| < κ_i.
+    pub fn validate_initial_error(&self, scheme_name: &str) -> Result<(), ScenarioError> {
+        let qd0 = self.reference_start();
         let kappa = self.task.kappa();
         for i in 0..self.dofs() {
             let e = self.task.q0[i] - qd0[i];
