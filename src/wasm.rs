@@ -522,6 +522,15 @@ fn put(traces: &mut Vec<(Scheme, Trace)>, scheme: Scheme, trace: Trace) {
     traces.sort_by_key(|(s, _)| Scheme::ALL.iter().position(|x| x == s));
 }
 
+/// A chart theme by name: "light" (the default) or "dark".
+fn read_theme(name: Option<&str>) -> Result<plot::Theme, JsError> {
+    match name {
+        None => Ok(plot::Theme::LIGHT),
+        Some(name) => plot::Theme::from_name(name)
+            .ok_or_else(|| JsError::new(&format!("theme: unknown theme {name:?}; choose light or dark"))),
+    }
+}
+
 fn read_scale(value: &JsValue, signal: Signal) -> Result<Scale, JsError> {
     match value.as_string() {
         None if value.is_undefined() || value.is_null() => Ok(signal.default_scale()),
@@ -872,12 +881,7 @@ impl Charts {
         scale: JsValue,
         theme: Option<String>,
     ) -> Result<Chart, JsError> {
-        let theme = match theme.as_deref() {
-            None => plot::Theme::LIGHT,
-            Some(name) => plot::Theme::from_name(name).ok_or_else(|| {
-                JsError::new(&format!("theme: unknown theme {name:?}; choose light or dark"))
-            })?,
-        };
+        let theme = read_theme(theme.as_deref())?;
         if !(100..=4000).contains(&width) || !(80..=4000).contains(&height) {
             return Err(JsError::new(
                 "chart size: width must be 100-4000 and height 80-4000 pixels",
@@ -1099,7 +1103,8 @@ fn read_map(scenario: &Scenario, definition: JsValue) -> Result<(crate::sweep::S
 
 /// Checks a map `definition` ({ vary: ["task.q0[0]=0:0.2:32", …], scheme, metric,
 /// seeds }) of `scenario`: { cells, shape: [nx, ny], order (the cells
-/// coarse to fine), axes: [{ path, log, values }], title }, or an `Error` whose
+/// coarse to fine), coarse (how many of them make the first picture), axes: [{
+/// path, log, values }], metric }, or an `Error` whose
 /// `field` names the part refused (`map.vary1`, `map.metric`, `map.seeds`, …).
 #[wasm_bindgen(js_name = checkMap)]
 pub fn check_map(scenario: JsValue, definition: JsValue) -> Result<JsValue, JsValue> {
@@ -1114,6 +1119,8 @@ pub fn check_map(scenario: JsValue, definition: JsValue) -> Result<JsValue, JsVa
         cells: usize,
         shape: [usize; 2],
         order: Vec<usize>,
+        /// The cells of the first, coarsest picture (the first ones of `order`).
+        coarse: usize,
         axes: Vec<AxisInfo>,
         metric: String,
     }
@@ -1125,6 +1132,7 @@ pub fn check_map(scenario: JsValue, definition: JsValue) -> Result<JsValue, JsVa
         cells: sweep.len(),
         shape: [nx, ny],
         order: crate::sweep::coarse_to_fine(nx, ny),
+        coarse: crate::sweep::coarse_cells(nx, ny),
         axes: sweep
             .axes
             .iter()
@@ -1138,8 +1146,9 @@ pub fn check_map(scenario: JsValue, definition: JsValue) -> Result<JsValue, JsVa
     })?)
 }
 
-/// One cell of a map: { c, values, ran, t_end, metric } over its seeds, or { c,
-/// values, invalid } with why its scenario is not allowed.
+/// One cell of a map: { c, values, ran, t_end, metric } over its seeds, and, for
+/// a cell that is not allowed, `not_allowed` ("scenario" or "initial_error") with
+/// `why` (the validation's message, naming the field) and NaN numbers.
 #[wasm_bindgen(js_name = mapCell)]
 pub fn map_cell(scenario: JsValue, definition: JsValue, c: u32) -> Result<JsValue, JsValue> {
     let scenario = read_scenario(scenario)?;
@@ -1151,21 +1160,8 @@ pub fn map_cell(scenario: JsValue, definition: JsValue, c: u32) -> Result<JsValu
             &format!("cell {c} of a map of {} cells", sweep.len()),
         ));
     }
-    let checked = sweep.scenario(c).and_then(|s| {
-        if scheme.constrained() {
-            s.validate_initial_error(scheme.name())?;
-        }
-        Ok(s)
-    });
-    let cell = match checked {
-        Err(e) => MapCell {
-            c,
-            values: sweep.point(c),
-            ran: None,
-            t_end: None,
-            metric: None,
-            invalid: Some(e.to_string()),
-        },
+    let cell = match sweep.check(c, scheme) {
+        Err(refusal) => MapCell::of(c, &sweep.refused(c, refusal.why), Some(refusal.error.to_string())),
         Ok(cell) => {
             let outcomes = (0..sweep.seeds)
                 .map(|k| {
@@ -1174,21 +1170,13 @@ pub fn map_cell(scenario: JsValue, definition: JsValue, c: u32) -> Result<JsValu
                         .map_err(scenario_error)
                 })
                 .collect::<Result<Vec<_>, _>>()?;
-            let done = sweep.cell(c, &outcomes);
-            MapCell {
-                c,
-                values: done.values,
-                ran: Some(done.ran),
-                t_end: Some(done.t_end),
-                metric: Some(done.metric),
-                invalid: None,
-            }
+            MapCell::of(c, &sweep.cell(c, &outcomes), None)
         }
     };
     Ok(to_js(&cell)?)
 }
 
-/// A map's cell as JS sees it.
+/// A map's cell as JS sees it (NaN numbers go as null).
 #[derive(Serialize, serde::Deserialize)]
 struct MapCell {
     c: usize,
@@ -1196,13 +1184,53 @@ struct MapCell {
     ran: Option<f64>,
     t_end: Option<f64>,
     metric: Option<f64>,
-    invalid: Option<String>,
+    not_allowed: Option<String>,
+    why: Option<String>,
+}
+
+fn not_allowed_name(why: crate::sweep::NotAllowed) -> &'static str {
+    match why {
+        crate::sweep::NotAllowed::Scenario => "scenario",
+        crate::sweep::NotAllowed::InitialError => "initial_error",
+    }
+}
+
+impl MapCell {
+    fn of(c: usize, cell: &crate::sweep::Cell, why: Option<String>) -> MapCell {
+        let finite = |v: f64| Some(v).filter(|v| !v.is_nan());
+        MapCell {
+            c,
+            values: cell.values.clone(),
+            ran: finite(cell.ran),
+            t_end: finite(cell.t_end),
+            metric: finite(cell.metric),
+            not_allowed: cell.not_allowed.map(|w| not_allowed_name(w).to_string()),
+            why,
+        }
+    }
+
+    /// The cell back, to the bit (NaN where JS has null).
+    fn cell(&self, sweep: &crate::sweep::Sweep) -> crate::sweep::Cell {
+        let not_allowed = crate::sweep::NotAllowed::ALL
+            .into_iter()
+            .find(|w| self.not_allowed.as_deref() == Some(not_allowed_name(*w)));
+        crate::sweep::Cell {
+            values: sweep.point(self.c),
+            ran: self.ran.unwrap_or(f64::NAN),
+            t_end: self.t_end.unwrap_or(f64::NAN),
+            metric: self.metric.unwrap_or(f64::NAN),
+            not_allowed,
+        }
+    }
 }
 
 /// Draws the map of `definition` over `scenario` from the cells finished so far
-/// (`cells`, as `mapCell` gives them, in any order) as SVG of `width` × `height`:
-/// a cell not yet finished takes the value of the finished cell that stands in for
-/// it (`coarse_to_fine`'s blocks), so a coarse picture comes first and refines.
+/// (`cells`, as `mapCell` gives them, in any order) as SVG of `width` × `height`
+/// in `theme` ("light" or "dark"): a cell not yet finished takes the value of the
+/// finished cell that stands for it (`coarse_to_fine`'s blocks), so a coarse
+/// picture comes first and refines. Gives { svg, x_edges, y_edges (the cells'
+/// edges in SVG pixels), csv (grid.csv of the finished cells, as `els sweep` writes
+/// it), description (a text alternative) }.
 #[wasm_bindgen(js_name = mapSvg)]
 pub fn map_svg(
     scenario: JsValue,
@@ -1210,47 +1238,68 @@ pub fn map_svg(
     cells: JsValue,
     width: u32,
     height: u32,
-) -> Result<String, JsValue> {
+    theme: Option<String>,
+) -> Result<JsValue, JsValue> {
     use plotters::prelude::*;
+    #[derive(Serialize)]
+    struct MapChart {
+        svg: String,
+        x_edges: Vec<i32>,
+        y_edges: Vec<i32>,
+        csv: String,
+        description: String,
+    }
     let scenario = read_scenario(scenario)?;
     let (sweep, scheme) = read_map(&scenario, definition)?;
+    let theme = read_theme(theme.as_deref())?;
     if !(200..=4000).contains(&width) || !(160..=4000).contains(&height) {
         return Err(JsError::new("map size: width must be 200-4000 and height 160-4000 pixels").into());
     }
     let finished: Vec<MapCell> =
         serde_wasm_bindgen::from_value(cells).map_err(|e| JsError::new(&format!("cells: {e}")))?;
-    let ny = sweep.axes.get(1).map_or(1, |a| a.values.len());
     let mut known: Vec<Option<crate::sweep::Cell>> = vec![None; sweep.len()];
-    for cell in finished.into_iter().filter(|c| c.c < sweep.len()) {
-        known[cell.c] = Some(crate::sweep::Cell {
-            values: sweep.point(cell.c),
-            ran: cell.ran.unwrap_or(f64::NAN),
-            t_end: cell.t_end.unwrap_or(f64::NAN),
-            metric: cell.metric.unwrap_or(f64::NAN),
-        });
+    for cell in finished.iter().filter(|c| c.c < sweep.len()) {
+        known[cell.c] = Some(cell.cell(&sweep));
     }
     let done: Vec<bool> = known.iter().map(Option::is_some).collect();
+    let ny = sweep.axes.get(1).map_or(1, |a| a.values.len());
+    // Before any cell finishes, every cell is drawn as having no value.
+    let nothing = |c: usize| crate::sweep::Cell {
+        values: sweep.point(c),
+        ran: f64::NAN,
+        t_end: f64::NAN,
+        metric: f64::NAN,
+        not_allowed: None,
+    };
     let shown: Vec<crate::sweep::Cell> = (0..sweep.len())
-        .map(|c| {
-            let stand_in = crate::sweep::stand_in(c, ny, &done).and_then(|s| known[s].clone());
-            crate::sweep::Cell {
-                values: sweep.point(c),
-                ..stand_in.unwrap_or(crate::sweep::Cell {
-                    values: Vec::new(),
-                    ran: f64::NAN,
-                    t_end: f64::NAN,
-                    metric: f64::NAN,
-                })
-            }
-        })
+        .map(
+            |c| match crate::sweep::stand_in(c, ny, &done).and_then(|s| known[s].clone()) {
+                Some(cell) => crate::sweep::Cell {
+                    values: sweep.point(c),
+                    ..cell
+                },
+                None => nothing(c),
+            },
+        )
         .collect();
     let mut svg = String::new();
-    {
+    let area = {
         let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        plot::draw_map(&root, &sweep, &shown, scheme)
-            .map_err(|e| JsError::new(&format!("drawing the map: {e}")))?;
-        root.present()
-            .map_err(|e| JsError::new(&format!("drawing the map: {e}")))?;
+        let drawing = |e: &dyn std::fmt::Display| JsError::new(&format!("drawing the map: {e}"));
+        let area = plot::draw_map(&root, &sweep, &shown, scheme, &theme, &[]).map_err(|e| drawing(&e))?;
+        root.present().map_err(|e| drawing(&e))?;
+        area
+    };
+    let finished: Vec<crate::sweep::Cell> = known.into_iter().flatten().collect();
+    let mut csv = sweep.header();
+    for cell in &finished {
+        csv.push_str(&sweep.line(cell));
     }
-    Ok(svg)
+    Ok(to_js(&MapChart {
+        svg,
+        x_edges: area.x_edges,
+        y_edges: area.y_edges,
+        csv,
+        description: plot::describe_map(&sweep, scheme, &finished),
+    })?)
 }

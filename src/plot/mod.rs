@@ -7,7 +7,7 @@ mod heatmap;
 mod panel;
 mod rates;
 
-pub use heatmap::{draw_map, map_svg};
+pub use heatmap::{describe_map, draw_map, map_svg, MapArea, MapMark, MARK_SYNTAX, NOT_ALLOWED};
 pub use panel::{
     decimate, draw_panel, draw_panels, Band, Line, Mark, Panel, PlotArea, Rect, Scale, Theme, YAxis,
     REFERENCE,

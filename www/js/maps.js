@@ -185,8 +185,8 @@ export const maps = {
     map.ms = performance.now() - map.started;
     window.__elsMap = { cells: map.cells.size, ms: map.ms, firstPicture: map.firstPicture ?? null };
     const seconds = (map.ms / 1000).toFixed(1);
-    const invalid = [...map.cells.values()].filter((c) => c.invalid).length;
-    const notAllowed = invalid ? `; ${invalid} cell(s) are not a valid scenario (grey)` : '';
+    const refused = [...map.cells.values()].filter((c) => c.not_allowed).length;
+    const notAllowed = refused ? `; ${refused} cell(s) are not allowed (hatched grey: hover one for why)` : '';
     $('map-state').textContent = outcome.cancelled
       ? `Stopped: ${map.cells.size} of ${info.cells} cells finished and kept (${seconds} s)${notAllowed}.`
       : `Done: ${info.cells} cells in ${seconds} s${notAllowed}.`;
@@ -287,8 +287,8 @@ export const maps = {
       out.textContent = `${point}: not run yet (shown with the value of a coarser cell).`;
       return;
     }
-    if (cell.invalid) {
-      out.textContent = `${point}: not a valid scenario: ${cell.invalid}`;
+    if (cell.not_allowed) {
+      out.textContent = `${point}: not allowed, so not run: ${cell.why}`;
       return;
     }
     const seeds = map.definition.seeds;
