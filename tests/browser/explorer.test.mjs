@@ -122,3 +122,101 @@ describe('robustness panel', () => {
     await page.close();
   });
 });
+
+describe('map view', () => {
+  let context, base, close;
+  before(async () => ({ context, base, close } = await start()));
+  after(() => close());
+
+  /** Sets the map form: `x` and `y` as [field, from, to, points, log]. */
+  async function defineMap(page, x, y, extra = {}) {
+    for (const [axis, [field, from, to, n, log]] of [['x', x], ['y', y]]) {
+      await page.selectOption(`#map-${axis}-field`, field);
+      await page.fill(`#map-${axis}-from`, from);
+      await page.fill(`#map-${axis}-to`, to);
+      await page.fill(`#map-${axis}-n`, n);
+      await page.setChecked(`#map-${axis}-log`, log);
+    }
+    if (extra.metric) await page.selectOption('#map-metric', extra.metric);
+  }
+
+  test('a map fills in, its grid.csv is els sweep\'s, and a cell click loads its scenario', async () => {
+    const page = await openPage(context, `${base}#preset=gentle-start&schemes=direct&sim.t_f=1`);
+    // q0 of joint 1 up to 0.3 passes the error bound 0.22: those cells are not allowed.
+    await defineMap(page, ['task.q0[0]', '0.05', '0.3', '6', false], ['direct.k', '4', '64', '5', true], { metric: 'iae' });
+    await page.click('#map-run');
+    await settled(page, 'map-section');
+    assert.match(await page.locator('#map-state').innerText(), /^Done: 30 cells in .* s; 10 cell\(s\) are not allowed/);
+    const grid = await downloaded(page, 'grid.csv');
+    const out = mkdtempSync(join(tmpdir(), 'els-sweep-'));
+    const config = JSON.parse(readFileSync(join(repo, 'scenarios/gentle-start.json'), 'utf8'));
+    config.sim = { ...config.sim, t_f: 1 };
+    writeFileSync(join(out, 'scenario.json'), JSON.stringify(config));
+    execFileSync(els, ['sweep', '--config', join(out, 'scenario.json'), '--vary', 'task.q0[0]=0.05:0.3:6', '--vary', 'direct.k=4:64:5:log',
+      '--scheme', 'direct', '--metric', 'iae', '--out', out], { stdio: 'pipe' });
+    assert.equal(grid, readFileSync(join(out, 'grid.csv'), 'utf8'), 'grid.csv as els sweep writes it');
+    assert.match(await page.locator('#map-image').getAttribute('alt'), /^Direct \(30\): iae, sum over the DOFs over task\.q0\[0\] × direct\.k\. 30 of 30 cells finished: .*10 are not allowed\. Lowest /);
+
+    // The cell at the first axis's second point and the second axis's last: hover, then click.
+    const box = await page.locator('#map-image').boundingBox();
+    const edges = await page.evaluate(() => document.getElementById('map-image').dataset.edges);
+    const { x: xs, y: ys } = JSON.parse(edges);
+    const scale = box.width / (await page.locator('#map-image').evaluate((img) => img.width));
+    const at = (i, j) => ({ x: box.x + scale * (xs[i] + xs[i + 1]) / 2, y: box.y + scale * (ys[j] + ys[j + 1]) / 2 });
+    let p = at(1, 4);
+    await page.mouse.move(p.x, p.y);
+    const [head, ...lines] = grid.trim().split('\n');
+    const cell = lines[1 * 5 + 4].split(',');
+    const num = (v) => String(Number(Number(v).toPrecision(4)));
+    assert.equal(await page.locator('#map-readout').innerText(),
+      `task.q0[0] = ${num(cell[0])}, direct.k = ${num(cell[1])}: ran to the end; iae, sum over the DOFs ${num(cell[head.split(',').indexOf('iae')])}. Click to load it.`);
+    p = at(5, 0);
+    await page.mouse.move(p.x, p.y);
+    assert.match(await page.locator('#map-readout').innerText(), /^task\.q0\[0\] = 0\.3, direct\.k = 4: not allowed, so not run: /);
+
+    const before = await runs(page);
+    p = at(1, 4);
+    await page.mouse.click(p.x, p.y);
+    await finished(page, before);
+    assert.equal(await page.locator('.field[data-path="direct.k"] input').inputValue(), '64');
+    assert.equal(await page.locator('.field[data-path="task.q0"] input').first().inputValue(), String(Number(cell[0])));
+    assert.match(await page.evaluate(() => location.hash), /direct\.k=64/);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('Stop keeps the cells that finished, and the link holds the definition', async () => {
+    const page = await openPage(context, `${base}#preset=gentle-start&schemes=direct`);
+    await defineMap(page, ['task.q0[0]', '0.01', '0.2', '32', true], ['direct.k', '4', '64', '32', true]);
+    await page.click('#map-run');
+    await page.waitForFunction(() => document.getElementById('map-progress').value >= 20 / 1024);
+    await page.click('#map-stop');
+    await settled(page, 'map-section');
+    const [, kept] = (await page.locator('#map-state').innerText()).match(/^Stopped: (\d+) of 1024 cells finished and kept/);
+    assert.equal((await downloaded(page, 'grid.csv')).trim().split('\n').length - 1, Number(kept));
+    const hash = await page.evaluate(() => location.hash);
+    assert.match(hash, /map=vary%3Dtask\.q0%5B0%5D%3D0\.01%3A0\.2%3A32%3Alog%3Bvary%3Ddirect\.k%3D4%3A64%3A32%3Alog%3Bscheme%3Ddirect%3Bmetric%3Dstatus%3Bseeds%3D1/);
+    // The link opens with the same definition and runs it.
+    const again = await openPage(context, `${base}${hash}`);
+    assert.equal(await again.locator('#map-x-n').inputValue(), '32');
+    await again.waitForFunction(() => document.getElementById('map-section').dataset.state === 'running');
+    await again.click('#map-stop');
+    assert.deepEqual([...page.errors, ...again.errors], []);
+    await page.close();
+    await again.close();
+  });
+
+  test('a bad map definition names the field', async () => {
+    const page = await openPage(context, `${base}#preset=kappa-c&schemes=direct`);
+    await defineMap(page, ['direct.k', '4', '64', '300', true], ['task.delta[0]', '0.1', '1', '4', false]);
+    await page.click('#map-run');
+    assert.equal(await page.locator('#map-error').innerText(), 'First field (k, direct gain): points = 300: must be a whole number from 2 to 256');
+    await page.fill('#map-x-n', '4');
+    await page.fill('#map-x-from', '-5');
+    await page.setChecked('#map-x-log', false);
+    await page.click('#map-run');
+    assert.match(await page.locator('#map-error').innerText(), /^First field \(k, direct gain\): direct\.k = -5 is outside its range/);
+    assert.equal(await page.locator('#map-section').getAttribute('data-state'), 'idle');
+    await page.close();
+  });
+});

@@ -241,6 +241,8 @@ export const maps = {
     img.width = width;
     img.height = HEIGHT;
     img.alt = drawn.description;
+    // Where the cells lie in the image's pixels, for the pointer (and for tests).
+    img.dataset.edges = JSON.stringify({ x: drawn.x_edges, y: drawn.y_edges });
     const files = $('map-files');
     files.replaceChildren(
       button('grid.csv', () => download(new Blob([drawn.csv], { type: 'text/csv' }), 'grid.csv'), 'One line per finished cell, as els sweep writes it'),
