@@ -3,7 +3,10 @@
 // data, and `els:complete`, to the last scheme drawn) for the default view, over 20
 // changes of a control that one scheme reads (the direct law's k: the other two runs
 // are reused) and 20 of one that every scheme reads (the arm's m2: all three
-// simulate), with the number of cores the page saw, and the WASM module's size.
+// simulate), with the number of cores the page saw, and the WASM module's size;
+// then the robustness explorer's goals: a 100-run ensemble of the direct scheme on
+// kappa-c against 2 × (100 × one run / workers), and a 32 × 32 status map of the
+// direct scheme on gentle-start (10 s): the time to its first full coarse picture.
 import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { start, openPage, finished, setField } from '../tests/browser/harness.mjs';
@@ -39,6 +42,31 @@ async function opening(context, url) {
   console.log(`  opening the page to the three default schemes drawn: median ${times[2].toFixed(0)} ms of 5 (${times.map((t) => t.toFixed(0)).join(', ')})`);
 }
 
+/** The explorer's goals, each on a fresh page. */
+async function explorer(context, base) {
+  let page = await openPage(context, `${base}#preset=kappa-c&schemes=direct`);
+  // One warm run of the direct scheme in a worker: the same cost as a member's.
+  const n = await page.evaluate(() => window.__els.runs);
+  await setField(page, 'direct.k', '16.000001');
+  const one = (await finished(page, n)).schemeMs.direct;
+  const workers = await page.evaluate(() => Math.min(navigator.hardwareConcurrency || 2, 5));
+  await setField(page, 'direct.k', '16');
+  await finished(page, n + 1);
+  await page.fill('#ens-seeds', '100');
+  await page.click('#ens-run');
+  await page.waitForFunction(() => document.getElementById('ens-section').dataset.state === 'done', null, { timeout: 600_000 });
+  const ensemble = await page.evaluate(() => window.__elsEnsemble);
+  const bound = (2 * 100 * one) / workers;
+  console.log(`\nrobustness explorer, ${workers} workers:`);
+  console.log(`  100-run ensemble of direct on kappa-c (40 s): ${ensemble.ms.toFixed(0)} ms; goal ≤ 2 × 100 × ${one.toFixed(0)} ms (one run) / ${workers} = ${bound.toFixed(0)} ms: ${ensemble.ms <= bound ? 'met' : 'missed'}`);
+  await page.close();
+  page = await openPage(context, `${base}#preset=gentle-start&schemes=direct&map=vary%3Dtask.q0%5B0%5D%3D0.0125%3A0.2%3A32%3Alog%3Bvary%3Ddirect.k%3D4%3A64%3A32%3Alog%3Bscheme%3Ddirect%3Bmetric%3Dstatus%3Bseeds%3D1`);
+  await page.waitForFunction(() => document.getElementById('map-section').dataset.state === 'done', null, { timeout: 900_000 });
+  const map = await page.evaluate(() => window.__elsMap);
+  console.log(`  32 × 32 status map of direct on gentle-start (10 s): first full coarse picture (16 cells) ${map.firstPicture.toFixed(0)} ms (goal ≤ 1000 ms: ${map.firstPicture <= 1000 ? 'met' : 'missed'}), all 1024 cells ${(map.ms / 1000).toFixed(1)} s`);
+  await page.close();
+}
+
 const env = await start();
 try {
   await opening(env.context, env.base);
@@ -47,6 +75,7 @@ try {
   console.log(`\npage, default view (kappa-c; direct, indirect, SMC), ${cores} cores seen by the page, median of 20 changes:`);
   await changes(page, 'direct.k', (i) => 16 + (i % 2) * 4 + i * 0.01);
   await changes(page, 'plant.m2', (i) => 0.8 + (i % 2) * 0.02 + i * 0.001);
+  await explorer(env.context, env.base);
   const wasm = readFileSync(new URL('../www/pkg/els_playground_bg.wasm', import.meta.url));
   console.log(`WASM module: ${wasm.length} bytes, ${gzipSync(wasm, { level: 9 }).length} bytes gzipped`);
 } finally {
