@@ -169,7 +169,7 @@ describe('map view', () => {
     const cell = lines[1 * 5 + 4].split(',');
     const num = (v) => String(Number(Number(v).toPrecision(4)));
     assert.equal(await page.locator('#map-readout').innerText(),
-      `task.q0[0] = ${num(cell[0])}, direct.k = ${num(cell[1])}: ran to the end; iae, sum over the DOFs ${num(cell[head.split(',').indexOf('iae')])}. Click to load it.`);
+      `task.q0[0] = ${num(cell[0])}, direct.k = ${num(cell[1])}: ran to the end; iae, sum over the DOFs ${num(cell[head.split(',').indexOf('iae')])}. Click (or Enter) to load it.`);
     p = at(5, 0);
     await page.mouse.move(p.x, p.y);
     assert.match(await page.locator('#map-readout').innerText(), /^task\.q0\[0\] = 0\.3, direct\.k = 4: not allowed, so not run: /);
@@ -181,6 +181,14 @@ describe('map view', () => {
     assert.equal(await page.locator('.field[data-path="direct.k"] input').inputValue(), '64');
     assert.equal(await page.locator('.field[data-path="task.q0"] input').first().inputValue(), String(Number(cell[0])));
     assert.match(await page.evaluate(() => location.hash), /direct\.k=64/);
+    // By keyboard: from the cell clicked, one to the left, then Enter.
+    await page.focus('#map-image');
+    await page.keyboard.press('ArrowLeft');
+    assert.match(await page.locator('#map-readout').innerText(), /^task\.q0\[0\] = 0\.05, direct\.k = 64: ran to the end/);
+    const loaded = await runs(page);
+    await page.keyboard.press('Enter');
+    await finished(page, loaded);
+    assert.equal(await page.locator('.field[data-path="task.q0"] input').first().inputValue(), '0.05');
     assert.deepEqual(page.errors, []);
     await page.close();
   });

@@ -77,7 +77,7 @@ class App {
       hover: (t) => { if (!this.playing) this.moveCursor(Math.min(t, this.tEnd)); },
       window: (from, to) => this.setWindow(from, to),
       reset: () => this.setWindow(null),
-      theme: () => this.draw(),
+      theme: () => { this.draw(); this.drawMap(); },
       scale: (signal, scale) => {
         const fallback = this.catalog.get(this.plant.name).scales.get(signal);
         if (scale === fallback) delete this.state.scales[signal];

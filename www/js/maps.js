@@ -22,6 +22,7 @@ const METRICS = [
   ['chattering', 'chattering (sum over the DOFs)'],
 ];
 const MAX_SEEDS = 100;
+const HINT = 'Hover a cell to read it and click it to load its scenario above; or focus the map and use the arrow keys and Enter.';
 const HEIGHT = 460;
 /** Redraws of the map while it fills, at most every this many ms. */
 const REDRAW_MS = 250;
@@ -172,7 +173,7 @@ export const maps = {
     const bar = $('map-progress');
     bar.hidden = false;
     bar.value = 0;
-    $('map-readout').textContent = 'Hover a cell to read it; click it to load its scenario above.';
+    $('map-readout').textContent = HINT;
     $('map-state').textContent = `Running ${info.cells} cells, coarse to fine…`;
     this.drawMap();
     const outcome = await this.explorerPool('map').run(scenario, info.order.map((c) => ({ c, scheme: form.definition.scheme })), {
@@ -232,8 +233,11 @@ export const maps = {
       img = document.createElement('img');
       img.id = 'map-image';
       img.className = 'map-chart';
-      img.addEventListener('mousemove', (e) => this.readMapCell(e));
-      img.addEventListener('click', (e) => this.loadMapCell(e));
+      img.tabIndex = 0;
+      img.addEventListener('mousemove', (e) => this.readMapCell(this.cellAt(e)));
+      img.addEventListener('click', (e) => this.loadMapCell(this.cellAt(e)));
+      img.addEventListener('mouseleave', () => this.markMapCell(null));
+      img.addEventListener('keydown', (e) => this.mapKey(e));
       frame.querySelector('.map-frame').append(img);
     }
     if (img.src) URL.revokeObjectURL(img.src);
@@ -249,6 +253,35 @@ export const maps = {
       ' ',
       button('heatmap.svg', () => download(blob, 'heatmap.svg'), 'The map as drawn'),
     );
+  },
+
+  /** Outlines cell `c` (null: none) over the map image. */
+  markMapCell(c) {
+    const map = this.map;
+    const img = $('map-image');
+    let mark = $('map-cursor');
+    if (!mark) {
+      mark = document.createElement('div');
+      mark.id = 'map-cursor';
+      mark.className = 'map-cursor';
+      img.after(mark);
+    }
+    map.chosen = c ?? map.chosen;
+    mark.hidden = c === null;
+    if (c === null) return;
+    const ny = map.info.shape[1];
+    const { x_edges: xs, y_edges: ys } = map.drawnMap;
+    const scale = img.getBoundingClientRect().width / img.width;
+    const i = Math.floor(c / ny);
+    const j = c % ny;
+    const [x0, x1] = [xs[i], xs[i + 1]].sort((a, b) => a - b);
+    const [y0, y1] = ys.length ? [ys[j], ys[j + 1]].sort((a, b) => a - b) : [0, img.height];
+    Object.assign(mark.style, {
+      left: `${img.offsetLeft + x0 * scale}px`,
+      top: `${img.offsetTop + y0 * scale}px`,
+      width: `${(x1 - x0) * scale}px`,
+      height: `${(y1 - y0) * scale}px`,
+    });
   },
 
   /** The cell under the pointer of event `e`, or null. */
@@ -274,12 +307,34 @@ export const maps = {
     return i * ny + j;
   },
 
-  readMapCell(e) {
-    const c = this.cellAt(e);
+  /** Keys on the map: the arrows move the chosen cell, Enter loads it. */
+  mapKey(e) {
     const map = this.map;
+    const [nx, ny] = map.info.shape;
+    const c = map.chosen ?? 0;
+    let [i, j] = [Math.floor(c / ny), c % ny];
+    if (e.key === 'Enter' || e.key === ' ') {
+      e.preventDefault();
+      this.loadMapCell(c);
+      return;
+    }
+    const moves = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+    if (!moves[e.key]) return;
+    e.preventDefault();
+    if (map.chosen !== undefined) {
+      i = Math.min(nx - 1, Math.max(0, i + moves[e.key][0]));
+      j = Math.min(ny - 1, Math.max(0, j + moves[e.key][1]));
+    }
+    this.readMapCell(i * ny + j);
+  },
+
+  /** Says what cell `c` holds (null: none) and marks it on the map. */
+  readMapCell(c) {
+    const map = this.map;
+    this.markMapCell(c);
     const out = $('map-readout');
     if (c === null) {
-      out.textContent = 'Hover a cell to read it; click it to load its scenario above.';
+      out.textContent = HINT;
       return;
     }
     const ny = map.info.shape[1];
@@ -296,13 +351,12 @@ export const maps = {
     const seeds = map.definition.seeds;
     const ran = seeds === 1 ? (cell.ran === 1 ? 'ran to the end' : `stopped at ${fmt(cell.t_end)} s`) : `${Math.round(cell.ran * 100)} % of ${seeds} seeds ran to the end, median end ${fmt(cell.t_end)} s`;
     const metric = ['status', 'stop_time'].includes(map.definition.metric) ? '' : `; ${map.info.metric} ${fmt(cell.metric)}`;
-    out.textContent = `${point}: ${ran}${metric}. Click to load it.`;
+    out.textContent = `${point}: ${ran}${metric}. Click (or Enter) to load it.`;
   },
 
   /** Loads the scenario of the clicked cell into the main view: the map's base with
    *  the cell's values (a new history entry, so Back returns). */
-  loadMapCell(e) {
-    const c = this.cellAt(e);
+  loadMapCell(c) {
     const map = this.map;
     if (c === null) return;
     if (map.base.plant !== this.plant.name) {
