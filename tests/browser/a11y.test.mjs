@@ -1,5 +1,6 @@
 // Accessibility in headless Debian chromium: axe-core (pinned in package.json) finds
-// no violation on the default page, an embed, the dark theme and the phone layout.
+// no violation on the default page, an embed, the dark theme, the phone layout, and
+// the robustness panel and the map with their results.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -14,6 +15,8 @@ const CASES = [
   { name: 'the dark theme', url: '', dark: true },
   { name: 'the phone layout', url: '', phone: true },
   { name: 'the phone layout in the dark theme, fields open', url: '', phone: true, dark: true, sheet: true },
+  // An ensemble's bands and table and a map, run from the link.
+  { name: 'the robustness panel and the map with results', url: '#preset=gentle-start&schemes=direct,smc&sim.t_f=1&ensemble=seeds%3D4%3Bplant%3D10%25&map=vary%3Dtask.q0%5B0%5D%3D0.05%3A0.3%3A4%3Bvary%3Ddirect.k%3D4%3A64%3A4%3Alog%3Bscheme%3Ddirect%3Bmetric%3Diae%3Bseeds%3D1', explorer: true },
 ];
 
 describe('accessibility (axe-core)', () => {
@@ -29,6 +32,9 @@ describe('accessibility (axe-core)', () => {
       await page.goto(env.base + c.url);
       await finished(page, 0);
       if (c.sheet) await page.locator('#open-controls').click();
+      if (c.explorer) {
+        await page.waitForFunction(() => ['ens-section', 'map-section'].every((id) => document.getElementById(id).dataset.state === 'done'), null, { timeout: 120_000 });
+      }
       // Evaluated through the debugging protocol, so the page's script policy holds.
       await page.evaluate(AXE);
       const violations = await page.evaluate(async () => (await window.axe.run(document)).violations
