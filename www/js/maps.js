@@ -24,6 +24,7 @@ const METRICS = [
 const MAX_SEEDS = 100;
 const HINT = 'Hover a cell to read it and click it to load its scenario above; or focus the map and use the arrow keys and Enter.';
 const HEIGHT = 460;
+const MIN_WIDTH = 600;
 /** Redraws of the map while it fills, at most every this many ms. */
 const REDRAW_MS = 250;
 
@@ -217,7 +218,9 @@ export const maps = {
     const map = this.map;
     if (!map) return;
     const frame = $('map-result');
-    const width = Math.max(320, Math.min(900, frame.clientWidth || 900));
+    // Narrower than 600 px the colour bar and the title would crowd the cells: a
+    // phone scrolls the map sideways instead.
+    const width = Math.max(MIN_WIDTH, Math.min(900, frame.clientWidth || 900));
     const theme = matchMedia('(prefers-color-scheme: dark)').matches ? 'dark' : 'light';
     let drawn;
     try {
