@@ -898,3 +898,97 @@ fn a_sweep_keeps_the_cells_that_are_not_allowed_and_says_why() {
     let svg = std::fs::read_to_string(dir.join("heatmap.svg")).unwrap();
     assert!(svg.contains("not allowed: not a valid scenario"));
 }
+
+/// Sends SIGINT to a child process, as Ctrl-C in its terminal does.
+#[cfg(unix)]
+fn interrupt(child: &std::process::Child) {
+    let status = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success(), "kill -INT");
+}
+
+#[cfg(unix)]
+#[test]
+fn ctrl_c_stops_an_ensemble_which_writes_the_members_that_finished() {
+    // About ten seconds of runs on two cores, interrupted after 1.5 s.
+    let args = [
+        "ensemble",
+        "--config",
+        "scenarios/kappa-c.json",
+        "--tf",
+        "10",
+        "--seeds",
+        "200",
+        "--perturb",
+        "plant=10%",
+        "--scheme",
+        "direct",
+        "--scheme",
+        "indirect",
+    ];
+    let dir = temp_dir("ensemble-interrupted");
+    let child = Command::new(env!("CARGO_BIN_EXE_els"))
+        .args(args)
+        .args(["--out", dir.to_str().unwrap()])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    interrupt(&child);
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{stderr}");
+    assert!(
+        stderr.contains("interrupted: the runs in flight finish"),
+        "{stderr}"
+    );
+    let summary = std::fs::read_to_string(dir.join("summary.txt")).unwrap();
+    let runs = std::fs::read_to_string(dir.join("runs.csv")).unwrap();
+    let note = summary.lines().next().unwrap();
+    // Members 0 to m - 1, every scheme's run of each, scheme by scheme.
+    let m = runs.lines().skip(1).filter(|l| l.starts_with("direct,")).count();
+    assert!(m < 200, "the ensemble ended before the interrupt");
+    assert_eq!(runs.lines().count(), 1 + 2 * m, "{runs}");
+    assert!(
+        stderr.contains(&format!(
+            "interrupted: wrote the runs of members 0 to {m} (exclusive) of the 200 asked for"
+        )),
+        "{stderr}"
+    );
+    if m == 0 {
+        assert!(note.starts_with("interrupted (Ctrl-C) before any of the 200 members finished"));
+        return;
+    }
+    assert_eq!(
+        note,
+        format!(
+            "interrupted (Ctrl-C): members 0-{} of 200 finished every scheme; runs.csv, the bands and this summary are theirs",
+            m - 1
+        )
+    );
+    // They are the first m members of any ensemble of this definition: the
+    // same lines, bands and numbers as the ensemble of m members.
+    let whole = temp_dir("ensemble-interrupted-whole");
+    let seeds = m.to_string();
+    let mut all = args.to_vec();
+    let at = all.iter().position(|a| *a == "--seeds").unwrap() + 1;
+    all[at] = &seeds;
+    all.extend(["--out", whole.to_str().unwrap()]);
+    let done = els(&all);
+    assert!(done.status.success(), "{}", String::from_utf8_lossy(&done.stderr));
+    for name in ["runs.csv", "bands-direct.csv", "bands-indirect.csv"] {
+        assert!(
+            std::fs::read(dir.join(name)).unwrap() == std::fs::read(whole.join(name)).unwrap(),
+            "{name} differs from the {m}-member ensemble's"
+        );
+    }
+    // The summary: its note, the definition (of 200 members), then the same text.
+    let rest = std::fs::read_to_string(whole.join("summary.txt")).unwrap();
+    let tail = |text: &str, skip: usize| text.lines().skip(skip).collect::<Vec<_>>().join("\n");
+    assert_eq!(tail(&summary, 2), tail(&rest, 1));
+    assert!(summary.lines().nth(1).unwrap().starts_with("200 members"));
+}

@@ -275,50 +275,132 @@ fn run_all(scenario: &Scenario, schemes: &[Scheme]) -> Result<Vec<Run>, String> 
 /// Members drawn and run at a time: the memory in flight is their band signals.
 const MEMBERS_PER_BATCH: u64 = 64;
 
+/// Set by the first Ctrl-C while an ensemble runs: no run starts after it, and
+/// the members that finished are written.
+static INTERRUPTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+fn interrupted() -> bool {
+    INTERRUPTED.load(std::sync::atomic::Ordering::SeqCst)
+}
+
+/// From here on a first Ctrl-C (SIGINT, or SIGTERM) sets [`INTERRUPTED`] and
+/// says so on stderr; a second one ends the process at once (exit code 130).
+fn catch_interrupt() -> Result<(), String> {
+    #[cfg(not(target_arch = "wasm32"))]
+    ctrlc::set_handler(|| {
+        if INTERRUPTED.swap(true, std::sync::atomic::Ordering::SeqCst) {
+            std::process::exit(130);
+        }
+        // After the progress line, on a terminal.
+        use std::io::IsTerminal;
+        let end_line = if std::io::stderr().is_terminal() { "\n" } else { "" };
+        eprintln!(
+            "{end_line}interrupted: the runs in flight finish, then the members that finished are written (Ctrl-C again to quit at once and write nothing)"
+        );
+    })
+    .map_err(|e| format!("cannot catch Ctrl-C: {e}"))?;
+    Ok(())
+}
+
+/// `f` of 0..n on every core, started in index order, none started once
+/// [`INTERRUPTED`] is set: each index's result, None for those never started.
+/// Started in order, the finished runs of an interrupted batch are a prefix but
+/// for the few in flight.
+fn in_order<T: Send + Sync>(n: usize, f: impl Fn(usize) -> T + Sync) -> Vec<Option<T>> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::sync::OnceLock;
+    let next = AtomicUsize::new(0);
+    let slots: Vec<OnceLock<T>> = (0..n).map(|_| OnceLock::new()).collect();
+    rayon::scope(|scope| {
+        for _ in 0..rayon::current_num_threads().min(n) {
+            scope.spawn(|_| loop {
+                if interrupted() {
+                    break;
+                }
+                let j = next.fetch_add(1, Ordering::SeqCst);
+                if j >= n {
+                    break;
+                }
+                let _ = slots[j].set(f(j));
+            });
+        }
+    });
+    slots.into_iter().map(OnceLock::into_inner).collect()
+}
+
+/// An ensemble's lines (scheme by scheme, members in order) and, when Ctrl-C
+/// stopped it, the end of the members that finished (every scheme's run of
+/// members `range.start..end`, and nothing of the members after).
+struct EnsembleRuns {
+    lines: Vec<RunLine>,
+    interrupted_at: Option<u64>,
+}
+
 /// Every scheme over the members `range` of `def`, on every core, a batch of
 /// members at a time; lines come back scheme by scheme, members in order, and
-/// `keep` takes each run's band signals scheme by scheme, members in order.
+/// `keep` takes each run's band signals, each scheme's in member order. After
+/// Ctrl-C no run starts: the members all of whose runs finished, from the first
+/// on, are kept, and the runs of later members dropped.
 fn ensemble(
     def: &Ensemble,
     schemes: &[Scheme],
     range: std::ops::Range<u64>,
     mut keep: impl FnMut(usize, &BandTrace) -> Result<(), String>,
-) -> Result<Vec<RunLine>, String> {
+) -> Result<EnsembleRuns, String> {
     use rayon::prelude::*;
     use std::io::IsTerminal;
     let grid = BandGrid::of(def.base());
     let mut lines: Vec<Vec<RunLine>> = vec![Vec::new(); schemes.len()];
     let show = std::io::stderr().is_terminal();
+    let mut interrupted_at = None;
     for start in range.clone().step_by(MEMBERS_PER_BATCH as usize) {
+        if interrupted() {
+            interrupted_at = Some(start);
+            break;
+        }
         let end = (start + MEMBERS_PER_BATCH).min(range.end);
         let members: Vec<Member> = (start..end)
             .into_par_iter()
             .map(|k| def.member(k))
             .collect::<Result<_, _>>()
             .map_err(|e| e.to_string())?;
-        let jobs: Vec<(usize, &Member)> = (0..schemes.len())
-            .flat_map(|s| members.iter().map(move |m| (s, m)))
-            .collect();
-        let done: Vec<(RunLine, BandTrace)> = jobs
-            .par_iter()
-            .map(|&(s, member)| {
-                let run = simulate(&member.scenario, schemes[s])
-                    .map_err(|e| format!("member {}, {}: {e}", member.k, schemes[s].name()))?;
-                Ok((RunLine::of(&run, member), grid.take(&run.trace)))
-            })
-            .collect::<Result<_, String>>()?;
-        for (&(s, _), (line, trace)) in jobs.iter().zip(done) {
-            lines[s].push(line);
-            keep(s, &trace)?;
+        // Member by member, so that an interrupted batch has finished whole
+        // members from its first on.
+        let n = schemes.len();
+        let done = in_order(members.len() * n, |j| {
+            let (member, s) = (&members[j / n], j % n);
+            let run = simulate(&member.scenario, schemes[s])
+                .map_err(|e| format!("member {}, {}: {e}", member.k, schemes[s].name()))?;
+            Ok::<_, String>((RunLine::of(&run, member), grid.take(&run.trace)))
+        });
+        let mut runs = Vec::with_capacity(done.len());
+        for r in done {
+            match r {
+                Some(r) => runs.push(r?),
+                None => break,
+            }
         }
+        let whole = runs.len() / n;
+        for (j, (line, trace)) in runs.into_iter().take(whole * n).enumerate() {
+            lines[j % n].push(line);
+            keep(j % n, &trace)?;
+        }
+        let finished = start + whole as u64;
         if show {
-            eprint!("\r{end}/{} members", range.end);
+            eprint!("\r{finished}/{} members", range.end);
+        }
+        if finished < end {
+            interrupted_at = Some(finished);
+            break;
         }
     }
     if show {
         eprintln!();
     }
-    Ok(lines.concat())
+    Ok(EnsembleRuns {
+        lines: lines.concat(),
+        interrupted_at,
+    })
 }
 
 /// Cells run at a time, as runs: each batch's lines are written when it is done,
@@ -771,6 +853,17 @@ fn write_manifest(
     write(&out.join("shard.json"), &text)
 }
 
+/// The first line of an interrupted ensemble's summary: which members it holds.
+fn interrupted_note(end: u64, size: u64) -> String {
+    match end {
+        0 => format!("interrupted (Ctrl-C) before any of the {size} members finished: no runs"),
+        _ => format!(
+            "interrupted (Ctrl-C): members 0-{} of {size} finished every scheme; runs.csv, the bands and this summary are theirs",
+            end - 1
+        ),
+    }
+}
+
 /// An ensemble's files from its runs.csv and bands: runs.csv, bands-<scheme>.csv
 /// and summary.txt; returns the summary.
 fn write_ensemble(
@@ -959,7 +1052,7 @@ fn write(path: &Path, contents: &str) -> Result<(), String> {
     std::fs::write(path, contents).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
-fn execute(command: Command) -> Result<(), String> {
+fn execute(command: Command) -> Result<ExitCode, String> {
     match command {
         Command::Scenario => println!("{}", Scenario::default().to_json()),
         Command::Run { setup, schemes, out } => {
@@ -1036,9 +1129,10 @@ fn execute(command: Command) -> Result<(), String> {
                 .map(|s| parse_shard(&s, def.size(), "members"))
                 .transpose()?;
             create(&out)?;
+            catch_interrupt()?;
             let start = Instant::now();
             let grid = BandGrid::of(def.base());
-            let (lines, exact) = match shard {
+            let (runs, exact) = match shard {
                 Some((i, n)) => {
                     write_manifest(&out, "ensemble", (i, n), &spec)?;
                     let mut files = schemes
@@ -1046,39 +1140,54 @@ fn execute(command: Command) -> Result<(), String> {
                         .map(|&s| Appender::create(out.join(signals_file(s)), b""))
                         .collect::<Result<Vec<_>, _>>()?;
                     let mut bytes = Vec::new();
-                    let lines = ensemble(&def, &schemes, slice(i, n, def.size()), |s, trace| {
+                    let runs = ensemble(&def, &schemes, slice(i, n, def.size()), |s, trace| {
                         bytes.clear();
                         trace.encode(&mut bytes);
                         files[s].put(&bytes)
                     })?;
-                    write(&out.join("runs.csv"), &els_playground::ensemble::runs_csv(&lines))?;
+                    write(
+                        &out.join("runs.csv"),
+                        &els_playground::ensemble::runs_csv(&runs.lines),
+                    )?;
                     println!("shard {i}/{n}: members {:?}", slice(i, n, def.size()));
-                    (lines, Bands::new(&grid, def.size()).is_exact())
+                    (runs, Bands::new(&grid, def.size()).is_exact())
                 }
                 None => {
                     let mut bands: Vec<Bands> =
                         schemes.iter().map(|_| Bands::new(&grid, def.size())).collect();
-                    let lines = ensemble(&def, &schemes, 0..def.size(), |s, trace| {
+                    let runs = ensemble(&def, &schemes, 0..def.size(), |s, trace| {
                         bands[s].add(trace);
                         Ok(())
                     })?;
-                    let runs = els_playground::ensemble::runs_csv(&lines);
-                    let summary = write_ensemble(&out, &spec, &def, &schemes, &runs, &bands)?;
+                    let csv = els_playground::ensemble::runs_csv(&runs.lines);
+                    let mut summary = write_ensemble(&out, &spec, &def, &schemes, &csv, &bands)?;
+                    if let Some(end) = runs.interrupted_at {
+                        summary.insert_str(0, &format!("{}\n", interrupted_note(end, def.size())));
+                        write(&out.join("summary.txt"), &summary)?;
+                    }
                     if !def.base().title.is_empty() {
                         println!("{}", def.base().title);
                     }
                     print!("{summary}");
-                    (lines, bands.iter().all(Bands::is_exact))
+                    (runs, bands.iter().all(Bands::is_exact))
                 }
             };
             println!(
                 "simulated {} runs in {:.1} s wall time on {} threads; bands: {}; wrote {}",
-                lines.len(),
+                runs.lines.len(),
                 start.elapsed().as_secs_f64(),
                 rayon::current_num_threads(),
                 if exact { "exact quantiles" } else { "P² estimates" },
                 out.display()
             );
+            if let Some(end) = runs.interrupted_at {
+                let first = shard.map_or(0, |(i, n)| slice(i, n, def.size()).start);
+                eprintln!(
+                    "interrupted: wrote the runs of members {first} to {end} (exclusive) of the {} asked for",
+                    def.size()
+                );
+                return Ok(ExitCode::from(130));
+            }
         }
         Command::Sweep {
             setup,
@@ -1193,7 +1302,7 @@ fn execute(command: Command) -> Result<(), String> {
             }
         }
     }
-    Ok(())
+    Ok(ExitCode::SUCCESS)
 }
 
 fn main() -> ExitCode {
@@ -1210,7 +1319,7 @@ fn main() -> ExitCode {
         }
     };
     match execute(cli.command) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(message) => {
             eprintln!("error: {message}");
             ExitCode::from(2)
