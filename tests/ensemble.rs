@@ -5,7 +5,9 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use els_playground::ensemble::bands::{quantile, P2, QUANTILES};
 use els_playground::ensemble::perturb::{Group, Law, SpecError, SYNTAX};
-use els_playground::ensemble::{BandGrid, Bands, Ensemble, EnsembleError, Perturbation, Seeds};
+use els_playground::ensemble::{
+    runs_csv, BandGrid, Bands, Ensemble, EnsembleError, Perturbation, RunLine, Seeds,
+};
 use els_playground::sim::trace::Trace;
 use els_playground::{simulate, Scenario, Scheme};
 use rand_chacha::ChaCha8Rng;
@@ -494,4 +496,77 @@ fn bands_of_more_than_two_hundred_runs_are_p2_estimates_in_the_same_columns() {
     let min = x.iter().copied().fold(f64::INFINITY, f64::min);
     assert_eq!(rows[0][col("q1_min")], min);
     assert_eq!(rows[0][col("e1_1_max")], -min);
+}
+
+/// FNV-1a, 64 bits, as tests/golden.rs digests its texts.
+fn digest(text: &str) -> u64 {
+    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// `els ensemble --config scenarios/kappa-c.json --tf 2 --seeds 4 --perturb
+/// plant=20% --scheme direct`, member by member: its runs.csv and
+/// bands-direct.csv.
+fn kappa_c_plant20_direct() -> (String, String) {
+    let mut base = Scenario::from_json(include_str!("../scenarios/kappa-c.json")).unwrap();
+    base.sim.t_f = 2.0;
+    // The CLI's defaults: --first-seed 1, --draw-seed 1.
+    let def = Ensemble::new(base, 4, Seeds::From(1), 1, vec![spec("plant=20%")]).unwrap();
+    let grid = BandGrid::of(def.base());
+    let mut bands = Bands::new(&grid, def.size());
+    let mut lines = Vec::new();
+    for k in 0..def.size() {
+        let member = def.member(k).unwrap();
+        let run = simulate(&member.scenario, Scheme::Direct).unwrap();
+        lines.push(RunLine::of(&run, &member));
+        bands.add(&grid.take(&run.trace));
+    }
+    (runs_csv(&lines), bands.to_csv())
+}
+
+/// The same digests natively and in WASM (wasm-pack test --node): the drawn
+/// plants, the noise, the runs, their metrics and the bands, to the last bit.
+#[test]
+fn a_perturbed_ensemble_is_the_same_bytes_natively_and_in_wasm() {
+    let (runs, bands) = kappa_c_plant20_direct();
+    assert_eq!(runs.lines().count(), 1 + 4);
+    assert_eq!(
+        (digest(&runs), digest(&bands)),
+        (0x00622e93cd837d11, 0xdbfd89617d86cc98),
+        "runs.csv:\n{runs}"
+    );
+}
+
+/// And the CLI, which maps the members over every core, writes those bytes.
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn the_cli_writes_the_same_ensemble() {
+    let dir = std::env::temp_dir().join(format!("els-ensemble-digest-{}", std::process::id()));
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_els"))
+        .args([
+            "ensemble",
+            "--config",
+            "scenarios/kappa-c.json",
+            "--tf",
+            "2",
+            "--seeds",
+            "4",
+            "--perturb",
+            "plant=20%",
+            "--scheme",
+            "direct",
+            "--out",
+            dir.to_str().unwrap(),
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let (runs, bands) = kappa_c_plant20_direct();
+    assert_eq!(std::fs::read_to_string(dir.join("runs.csv")).unwrap(), runs);
+    assert_eq!(
+        std::fs::read_to_string(dir.join("bands-direct.csv")).unwrap(),
+        bands
+    );
 }
