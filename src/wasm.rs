@@ -953,7 +953,7 @@ fn read_definition(scenario: &Scenario, definition: JsValue) -> Result<crate::en
     let def: crate::ensemble::Definition = serde_wasm_bindgen::from_value(definition)
         .map_err(|e| part_error("ensemble", &format!("not an ensemble definition: {e}")))?;
     def.build(scenario.clone(), PAGE_MEMBERS)
-        .map_err(|e| part_error(e.part, &e.message))
+        .map_err(|e| part_error(e.part(), &e.to_string()))
 }
 
 /// Checks an ensemble `definition` ({ seeds, first_seed, fixed_seed, perturb:

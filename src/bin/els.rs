@@ -9,7 +9,7 @@ use std::time::Instant;
 use clap::{Args, Parser, Subcommand};
 use els_playground::ensemble::perturb::MAX_MEMBERS;
 use els_playground::ensemble::{
-    BandGrid, BandTrace, Bands, Ensemble, EnsembleError, Member, Perturbation, RunLine, Seeds,
+    BandGrid, BandTrace, Bands, Definition, DefinitionError, Ensemble, Member, RunLine,
 };
 use els_playground::plot::{MapMark, Theme};
 use els_playground::rates::RateLine;
@@ -728,40 +728,23 @@ fn read_scenario(tree: &serde_json::Value) -> Result<Scenario, String> {
 #[derive(Clone, PartialEq, Serialize, Deserialize)]
 struct EnsembleSpec {
     scenario: serde_json::Value,
-    seeds: u64,
-    first_seed: u64,
-    fixed_seed: bool,
-    perturb: Vec<String>,
-    draw_seed: u64,
+    #[serde(flatten)]
+    definition: Definition,
     schemes: Vec<String>,
 }
 
 impl EnsembleSpec {
     fn build(&self) -> Result<(Ensemble, Vec<Scheme>), String> {
-        let seeds = self.seeds;
-        if !(1..=MAX_MEMBERS).contains(&seeds) {
-            return Err(format!("--seeds {seeds}: must be between 1 and {MAX_MEMBERS}"));
-        }
-        let perturbations = self
-            .perturb
-            .iter()
-            .map(|p| p.parse::<Perturbation>().map_err(|e| format!("--perturb {e}")))
-            .collect::<Result<Vec<_>, _>>()?;
         let scenario = read_scenario(&self.scenario)?;
         let schemes = parse_schemes(&self.schemes)?;
-        let seeding = if self.fixed_seed {
-            Seeds::Fixed
-        } else {
-            Seeds::From(self.first_seed)
-        };
-        let def = Ensemble::new(scenario, seeds, seeding, self.draw_seed, perturbations).map_err(|e| {
-            let flag = match e {
-                EnsembleError::SeedOverflow { .. } => "--first-seed",
-                EnsembleError::Size(_) => "--seeds",
-                _ => "--perturb",
-            };
-            format!("{flag}: {e}")
-        })?;
+        let def = self
+            .definition
+            .build(scenario, MAX_MEMBERS)
+            .map_err(|e| match e {
+                DefinitionError::Size { runs, max } => format!("--seeds {runs}: must be between 1 and {max}"),
+                DefinitionError::Spec(e) => format!("--perturb {e}"),
+                e => format!("--{}: {e}", e.part().replace('_', "-")),
+            })?;
         Ok((def, schemes))
     }
 }
@@ -879,7 +862,7 @@ fn write_ensemble(
         write(&out.join(format!("bands-{}.csv", scheme.name())), &bands.to_csv())?;
     }
     let mut summary = els_playground::ensemble::summary(runs).ok_or("runs.csv is not an ensemble's")?;
-    if !def.perturbations().is_empty() || spec.fixed_seed {
+    if !def.perturbations().is_empty() || spec.definition.fixed_seed {
         summary.insert_str(0, &format!("{}\n", def.describe()));
     }
     write(&out.join("summary.txt"), &summary)?;
@@ -1117,11 +1100,13 @@ fn execute(command: Command) -> Result<ExitCode, String> {
             }
             let spec = EnsembleSpec {
                 scenario: serde_json::to_value(setup.scenario()?).expect("a scenario serialises"),
-                seeds,
-                first_seed,
-                fixed_seed,
-                perturb,
-                draw_seed,
+                definition: Definition {
+                    seeds,
+                    first_seed,
+                    fixed_seed,
+                    perturb,
+                    draw_seed,
+                },
                 schemes,
             };
             let (def, schemes) = spec.build()?;

@@ -32,45 +32,51 @@ pub struct Definition {
     pub draw_seed: u64,
 }
 
-/// Why a [`Definition`] was refused: the part it is about (`seeds`, `first_seed`,
-/// `perturb`) and why.
+/// Why a [`Definition`] was refused.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("{message}")]
-pub struct DefinitionError {
-    pub part: &'static str,
-    pub message: String,
+pub enum DefinitionError {
+    #[error("{runs} runs: must be between 1 and {max}")]
+    Size { runs: u64, max: u64 },
+    #[error("{0}")]
+    Spec(perturb::SpecError),
+    #[error("{0}")]
+    Ensemble(EnsembleError),
+}
+
+impl DefinitionError {
+    /// The part of the definition it is about: `seeds`, `first_seed` or `perturb`.
+    pub fn part(&self) -> &'static str {
+        match self {
+            DefinitionError::Size { .. } | DefinitionError::Ensemble(EnsembleError::Size(_)) => "seeds",
+            DefinitionError::Ensemble(EnsembleError::SeedOverflow { .. }) => "first_seed",
+            _ => "perturb",
+        }
+    }
 }
 
 impl Definition {
     /// The ensemble of `base` (assumed valid) this defines, its members limited to
     /// `max_members`.
     pub fn build(&self, base: Scenario, max_members: u64) -> Result<Ensemble, DefinitionError> {
-        let fail = |part, message| DefinitionError { part, message };
         if !(1..=max_members).contains(&self.seeds) {
-            return Err(fail(
-                "seeds",
-                format!("{} runs: must be between 1 and {max_members}", self.seeds),
-            ));
+            return Err(DefinitionError::Size {
+                runs: self.seeds,
+                max: max_members,
+            });
         }
         let perturbations = self
             .perturb
             .iter()
             .map(|p| p.parse::<Perturbation>())
             .collect::<Result<Vec<_>, _>>()
-            .map_err(|e| fail("perturb", e.to_string()))?;
+            .map_err(DefinitionError::Spec)?;
         let seeding = if self.fixed_seed {
             Seeds::Fixed
         } else {
             Seeds::From(self.first_seed)
         };
-        Ensemble::new(base, self.seeds, seeding, self.draw_seed, perturbations).map_err(|e| {
-            let part = match e {
-                EnsembleError::SeedOverflow { .. } => "first_seed",
-                EnsembleError::Size(_) => "seeds",
-                _ => "perturb",
-            };
-            fail(part, e.to_string())
-        })
+        Ensemble::new(base, self.seeds, seeding, self.draw_seed, perturbations)
+            .map_err(DefinitionError::Ensemble)
     }
 }
 
@@ -394,7 +400,34 @@ pub fn summary(csv: &str) -> Option<String> {
 
 #[cfg(test)]
 mod tests {
-    use super::Spread;
+    use super::{Definition, Spread};
+    use crate::scenario::Scenario;
+
+    #[test]
+    fn a_definition_names_the_part_it_is_refused_for() {
+        let def = |seeds, first_seed, perturb: &[&str]| Definition {
+            seeds,
+            first_seed,
+            fixed_seed: false,
+            perturb: perturb.iter().map(|p| p.to_string()).collect(),
+            draw_seed: 1,
+        };
+        let refused = |d: Definition| d.build(Scenario::default(), 1000).unwrap_err();
+        let e = refused(def(0, 1, &[]));
+        assert_eq!(
+            (e.part(), e.to_string().as_str()),
+            ("seeds", "0 runs: must be between 1 and 1000")
+        );
+        assert_eq!(refused(def(1001, 1, &[])).part(), "seeds");
+        assert_eq!(refused(def(5, u64::MAX, &[])).part(), "first_seed");
+        assert_eq!(refused(def(5, 1, &["plant=0%"])).part(), "perturb");
+        assert_eq!(refused(def(5, 1, &["plant=1%", "plant=2%"])).part(), "perturb");
+        let ensemble = def(5, 3, &["plant=10%"])
+            .build(Scenario::default(), 1000)
+            .unwrap();
+        assert_eq!(ensemble.size(), 5);
+        assert_eq!(ensemble.member(2).unwrap().scenario.disturbance.seed, 5);
+    }
 
     #[test]
     fn spread_takes_the_middle_of_the_sorted_values() {
