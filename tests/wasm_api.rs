@@ -167,3 +167,81 @@ fn presets_and_charts() {
         "columns missing"
     );
 }
+
+fn get(value: &JsValue, key: &str) -> JsValue {
+    Reflect::get(value, &key.into()).unwrap()
+}
+
+#[test]
+fn an_ensemble_member_is_its_runs_csv_line_and_its_bands_join_the_charts() {
+    use els_playground::wasm::{check_ensemble, ensemble_member, ensemble_table};
+    let definition = || {
+        js(r#"{"seeds": 3, "first_seed": 1, "fixed_seed": false, "perturb": ["plant=20%"], "draw_seed": 1}"#)
+    };
+    assert!(check_ensemble(short(), definition())
+        .unwrap()
+        .starts_with("3 members, noise seeds 1-3"));
+    let mut charts = Charts::new(short()).unwrap();
+    charts.start_bands("direct", 3).unwrap();
+    let mut csv = String::new();
+    for k in 0..3 {
+        let member = ensemble_member(short(), definition(), "direct", k).unwrap();
+        if k == 0 {
+            csv = get(&member, "header").as_string().unwrap() + "\n";
+        }
+        csv += &(get(&member, "line").as_string().unwrap() + "\n");
+        let signals: js_sys::Uint8Array = get(&member, "signals").dyn_into().unwrap();
+        charts.add_bands("direct", &signals.to_vec()).unwrap();
+    }
+    assert!(csv.starts_with("scheme,seed,member,plant.m1,"), "{csv}");
+    // The bands are over the three runs, every one present at the start.
+    let bands = charts.bands_csv("direct").unwrap();
+    assert!(bands.lines().nth(1).unwrap().starts_with("0,3,"), "{bands}");
+    let table = Array::from(&ensemble_table(&csv, short()).unwrap());
+    assert_eq!(table.length(), 1);
+    assert_eq!(get(&table.get(0), "runs").as_f64(), Some(3.0));
+    let rows = Array::from(&get(&table.get(0), "rows"));
+    let iae1 = rows
+        .iter()
+        .find(|r| get(r, "name").as_string().unwrap() == "iae1")
+        .unwrap();
+    assert_eq!(get(&iae1, "label").as_string().unwrap(), "IAE e1,1 [rad·s]");
+    assert!(get(&iae1, "p5").as_f64().unwrap() <= get(&iae1, "median").as_f64().unwrap());
+    // A bad part is named.
+    let err = check_ensemble(
+        short(),
+        js(r#"{"seeds": 0, "first_seed": 1, "fixed_seed": false, "perturb": [], "draw_seed": 1}"#),
+    )
+    .unwrap_err();
+    assert_eq!(field_of(&err), "seeds");
+    let err = check_ensemble(short(), js(r#"{"seeds": 2, "first_seed": 1, "fixed_seed": false, "perturb": ["plant=500%"], "draw_seed": 1}"#)).unwrap_err();
+    assert_eq!(field_of(&err), "perturb");
+}
+
+#[test]
+fn a_map_cell_runs_or_says_why_it_is_not_allowed() {
+    use els_playground::wasm::{check_map, map_cell};
+    let definition =
+        || js(r#"{"vary": ["task.q0[0]=0.05:1.3:6"], "scheme": "direct", "metric": "iae1", "seeds": 1}"#);
+    let info = check_map(short(), definition()).unwrap();
+    assert_eq!(get(&info, "cells").as_f64(), Some(6.0));
+    let ran = map_cell(short(), definition(), 0).unwrap();
+    assert_eq!(get(&ran, "ran").as_f64(), Some(1.0));
+    assert!(get(&ran, "not_allowed").is_null());
+    // q0 = 1.3 puts the initial error past its bound κ = κ_c = 1.22 (κ_d = 0).
+    let refused = map_cell(short(), definition(), 5).unwrap();
+    assert_eq!(get(&refused, "not_allowed").as_string().unwrap(), "initial_error");
+    assert!(get(&refused, "why").as_string().unwrap().contains("task.q0"));
+    let err = check_map(
+        short(),
+        js(r#"{"vary": ["task.q0[0]=0:1:900"], "scheme": "direct", "metric": "iae", "seeds": 1}"#),
+    )
+    .unwrap_err();
+    assert_eq!(field_of(&err), "map.vary1");
+    let err = check_map(
+        short(),
+        js(r#"{"vary": ["direct.k=1:2:4"], "scheme": "direct", "metric": "speed", "seeds": 1}"#),
+    )
+    .unwrap_err();
+    assert_eq!(field_of(&err), "map.metric");
+}
