@@ -185,7 +185,7 @@ export const maps = {
     $('map-stop').disabled = true;
     bar.hidden = true;
     map.ms = performance.now() - map.started;
-    window.__elsMap = { cells: map.cells.size, ms: map.ms, firstPicture: map.firstPicture ?? null };
+    window.__elsMap = { cells: map.cells.size, ms: map.ms, firstCell: map.firstCell ?? null, firstPicture: map.firstPicture ?? null };
     const seconds = (map.ms / 1000).toFixed(1);
     const refused = [...map.cells.values()].filter((c) => c.not_allowed).length;
     const notAllowed = refused ? `; ${refused} cell(s) are not allowed (hatched grey: hover one for why)` : '';
@@ -205,11 +205,14 @@ export const maps = {
     const now = performance.now();
     // The first full coarse picture is drawn the moment its last cell arrives.
     const first = map.firstPicture === undefined && done >= map.info.coarse;
-    if (first || now - (map.drawn ?? 0) >= REDRAW_MS || done === map.info.cells) {
-      map.drawn = now;
+    const wait = Math.max(REDRAW_MS, 4 * (map.drawCost ?? 0));
+    if (first || done === 1 || now - (map.drawn ?? 0) >= wait || done === map.info.cells) {
       $('map-state').textContent = `${done} of ${map.info.cells} cells…`;
       this.drawMap();
-      if (first) map.firstPicture = performance.now() - map.started;
+      map.drawn = performance.now();
+      map.drawCost = map.drawn - now;
+      if (done === 1) map.firstCell = map.drawn - map.started;
+      if (first) map.firstPicture = map.drawn - map.started;
     }
   },
 

@@ -176,10 +176,13 @@ export const robustness = {
       k += 1;
     }
     ens.next.set(scheme, k);
+    // Drawing takes the main thread, which shares the cores with the workers: at
+    // most a fifth of the time goes to it.
     const now = performance.now();
-    if (now - (ens.drawn ?? 0) >= REDRAW_MS) {
-      ens.drawn = now;
+    if (now - (ens.drawn ?? 0) >= Math.max(REDRAW_MS, 4 * (ens.drawCost ?? 0))) {
       this.showEnsemble();
+      ens.drawn = performance.now();
+      ens.drawCost = ens.drawn - now;
     }
   },
 
