@@ -145,6 +145,27 @@ fn digital_off_is_the_continuous_time_run_bit_for_bit() {
     }
 }
 
+#[test]
+fn both_run_loops_name_the_plant_of_their_scenario() {
+    // The vessel, off the paper, with three degrees of freedom: a run loop that
+    // named the arm, or the paper, would be caught on either field.
+    let mut vessel = Scenario::from_json(include_str!("../scenarios/vessel-figure-eight.json")).unwrap();
+    vessel.sim.t_f = 0.2;
+    let mut sampled = vessel.clone();
+    sampled.digital.ts = 0.01;
+    for s in [&vessel, &sampled] {
+        let r = run(s, Scheme::Smc);
+        assert_eq!(r.plant, "vessel");
+        assert_eq!(r.dofs, s.plant.dof_names());
+        assert_eq!(r.dofs.len(), 3);
+        assert!(!r.in_the_paper);
+        assert_eq!(r.trace.q.len(), 3);
+    }
+    let arm = scenario(r#""ts": 0.01"#, 0.2);
+    let r = run(&arm, Scheme::Smc);
+    assert_eq!((r.plant, r.in_the_paper, r.dofs.len()), ("two_link_arm", true, 2));
+}
+
 /// At T_s = 1e-5 s every scheme's IAE on kappa-c is within 1 % of continuous time.
 fn approaches_continuous_time(scheme: Scheme) {
     let continuous = run(

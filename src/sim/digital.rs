@@ -337,21 +337,13 @@ pub(super) fn run<const N: usize, P: Plant<N>>(
         plant_evals += 4;
     }
     watch.chunk(&trace, chunked);
-    Ok(Run {
-        scheme,
-        plant: scenario.plant.name(),
-        dofs: scenario.plant.dof_names(),
-        in_the_paper: scenario.plant.in_the_paper(),
-        status,
-        trace,
-        metrics: acc.finish(),
-        stats: Stats {
-            integrator: Integrator::Rk4,
-            dt: h,
-            steps: plant_evals / 4,
-            rejected: 0,
-            rhs_evals: plant_evals,
-            jacobians: 0,
-        },
-    })
+    let stats = Stats {
+        integrator: Integrator::Rk4,
+        dt: h,
+        steps: plant_evals / 4,
+        rejected: 0,
+        rhs_evals: plant_evals,
+        jacobians: 0,
+    };
+    Ok(Run::new(scenario, scheme, status, trace, acc.finish(), stats))
 }

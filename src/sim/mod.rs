@@ -307,6 +307,28 @@ pub struct Run {
 }
 
 impl Run {
+    /// The run of `scheme` on `scenario`'s plant that ended with `status`: the
+    /// plant's names are taken from the scenario, so both run loops build it alike.
+    pub fn new(
+        scenario: &Scenario,
+        scheme: Scheme,
+        status: Status,
+        trace: Trace,
+        metrics: Metrics,
+        stats: Stats,
+    ) -> Run {
+        Run {
+            scheme,
+            plant: scenario.plant.name(),
+            dofs: scenario.plant.dof_names(),
+            in_the_paper: scenario.plant.in_the_paper(),
+            status,
+            trace,
+            metrics,
+            stats,
+        }
+    }
+
     /// Time of the last step point the run reached.
     pub fn t_end(&self) -> f64 {
         self.trace.last_time().unwrap_or(0.0)
@@ -535,27 +557,19 @@ fn run<const N: usize, P: Plant<N>>(
         trace.push(sample);
     }
     watch.chunk(&trace, shown);
-    Ok(Run {
-        scheme,
-        plant: scenario.plant.name(),
-        dofs: scenario.plant.dof_names(),
-        in_the_paper: scenario.plant.in_the_paper(),
-        status,
-        trace,
-        metrics: acc.finish(),
-        stats: Stats {
-            integrator,
-            dt: if integrator == Integrator::Ros2 {
-                sim.dt
-            } else {
-                sim.dt / f64::from(substeps)
-            },
-            steps: work.steps,
-            rejected: work.rejected,
-            rhs_evals: work.rhs_evals,
-            jacobians: work.jacobians,
+    let stats = Stats {
+        integrator,
+        dt: if integrator == Integrator::Ros2 {
+            sim.dt
+        } else {
+            sim.dt / f64::from(substeps)
         },
-    })
+        steps: work.steps,
+        rejected: work.rejected,
+        rhs_evals: work.rhs_evals,
+        jacobians: work.jacobians,
+    };
+    Ok(Run::new(scenario, scheme, status, trace, acc.finish(), stats))
 }
 
 fn stop(t: f64, breach: Breach) -> Status {
