@@ -69,6 +69,20 @@ pub fn num(v: f64) -> String {
     }
 }
 
+/// A number rounded to three significant digits and written as briefly as it
+/// reads (0.11, 40, 1230, 0.000123): what sentences for students show.
+pub fn sig3(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    // Through the exponent form, which rounds to the digits asked for.
+    let rounded: f64 = format!("{v:.2e}").parse().unwrap_or(v);
+    format!("{rounded}")
+}
+
 fn opt(v: Option<f64>) -> String {
     v.map_or_else(|| "-".into(), num)
 }

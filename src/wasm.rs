@@ -358,9 +358,20 @@ impl RunResult {
         to_js(&crate::report::metric_rows(std::slice::from_ref(&self.run)))
     }
 
-    /// The metrics summary, as one entry of the CLI's metrics.json.
+    /// The metrics summary, as one entry of the CLI's metrics.json, with `plain`
+    /// beside it: the status in plain words ("ran the 40 s", "stopped at 0.11 s:
+    /// joint 2 reached its error bound"), which the page and the embed API show.
     pub fn metrics(&self) -> Result<JsValue, JsError> {
-        to_js(&Summary::of(&self.run))
+        #[derive(Serialize)]
+        struct WithPlain<'a> {
+            #[serde(flatten)]
+            summary: Summary<'a>,
+            plain: String,
+        }
+        to_js(&WithPlain {
+            summary: Summary::of(&self.run),
+            plain: self.run.status.plain(self.run.dofs, self.run.t_end()),
+        })
     }
 
     /// Names of the trace columns, in CSV order.

@@ -56,6 +56,14 @@ fn a_scenario_in_gives_traces_and_metrics_out() {
             .unwrap(),
         "ok"
     );
+    assert_eq!(
+        Reflect::get(&metrics, &"plain".into())
+            .unwrap()
+            .as_string()
+            .unwrap(),
+        "ran the 0.5 s",
+        "the status in plain words beside metrics.json's entry"
+    );
     let iae = Array::from(&Reflect::get(&metrics, &"iae".into()).unwrap());
     assert!(iae.get(0).as_f64().unwrap() > 0.0);
     assert!(run.csv().starts_with("t,q1,q2,"));

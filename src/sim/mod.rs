@@ -273,6 +273,27 @@ impl Status {
             }
         }
     }
+
+    /// The status in plain words for a student, as the page and the embed API say
+    /// it: "ran the 40 s" (`t_end`, the run's last time), or "stopped at 0.11 s:
+    /// joint 2 reached its error bound". Times to three significant digits.
+    pub fn plain(&self, dofs: &[crate::catalog::Dof], t_end: f64) -> String {
+        let seconds = |t: f64| format!("{} s", crate::report::sig3(t));
+        let Some(t) = self.stop_time() else {
+            return format!("ran the {}", seconds(t_end));
+        };
+        let why = match self {
+            Status::Barrier { joint, .. } => {
+                let name = dofs
+                    .get(joint.wrapping_sub(1))
+                    .map_or("a degree of freedom", |d| d.name);
+                format!("{name} reached its error bound")
+            }
+            Status::Diverged { .. } => "the simulation blew up (a value became infinite)".into(),
+            _ => "the integrator could not keep its accuracy".into(),
+        };
+        format!("stopped at {}: {why}", seconds(t))
+    }
 }
 
 /// Work done by a run.
@@ -582,7 +603,36 @@ fn stop(t: f64, breach: Breach) -> Status {
 
 #[cfg(test)]
 mod tests {
-    use super::all_finite;
+    use super::{all_finite, Status};
+    use crate::model::{two_link, vessel};
+
+    #[test]
+    fn statuses_in_plain_words_name_the_time_and_the_degree_of_freedom() {
+        let arm = &two_link::DOFS[..];
+        assert_eq!(Status::Ok.plain(arm, 40.0), "ran the 40 s");
+        assert_eq!(Status::Ok.plain(arm, 2.5), "ran the 2.5 s");
+        assert_eq!(
+            Status::Barrier { t: 0.11049, joint: 2 }.plain(arm, 0.1105),
+            "stopped at 0.11 s: joint 2 reached its error bound"
+        );
+        assert_eq!(
+            Status::Barrier { t: 1.2345, joint: 3 }.plain(&vessel::DOFS, 1.24),
+            "stopped at 1.23 s: heading reached its error bound"
+        );
+        assert_eq!(
+            Status::Diverged { t: 12.0 }.plain(arm, 12.0),
+            "stopped at 12 s: the simulation blew up (a value became infinite)"
+        );
+        assert_eq!(
+            Status::StepBudget { t: 0.000123456 }.plain(arm, 0.0002),
+            "stopped at 0.000123 s: the integrator could not keep its accuracy"
+        );
+        // metrics.json keeps its own wording.
+        assert_eq!(
+            Status::Barrier { t: 0.11049, joint: 2 }.describe(arm),
+            "stopped at t = 0.1105 s: joint 2 reached the error bound κ"
+        );
+    }
 
     #[test]
     fn all_finite_finds_any_non_finite_entry() {

@@ -110,7 +110,7 @@ export const embed = {
   /** What `get-state` answers: the scenario, the statuses and the metrics. */
   snapshot() {
     const metrics = Object.fromEntries([...(this.results ?? new Map())].map(([name, run]) => [name, run.metrics]));
-    const statuses = Object.fromEntries([...(this.results ?? new Map())].map(([name, run]) => [name, this.plainStatus(run.metrics)]));
+    const statuses = Object.fromEntries([...(this.results ?? new Map())].map(([name, run]) => [name, run.metrics.plain]));
     return {
       state: document.body.dataset.state,
       preset: this.state.preset,

@@ -167,7 +167,8 @@ export const session = {
     this.results.set(scheme, data);
     this.charts.setRun(scheme, data.columns);
     const m = data.metrics;
-    this.statusOf(scheme, this.plainStatus(m), m.status);
+    // The module words the status ("ran the 40 s", or when and why it stopped).
+    this.statusOf(scheme, m.plain, m.status);
   },
 
   /** Draws the curves as far as the runs have got on the next frame: the first
@@ -181,19 +182,6 @@ export const session = {
       if (text !== this.announced) $('announce').textContent = text;
       this.announced = text;
     }, ANNOUNCE_MS);
-  },
-
-  /** A run's outcome in plain words: "ran the 40 s", or when and why it stopped. */
-  plainStatus(m) {
-    const seconds = (t) => `${Number(t.toPrecision(3))} s`;
-    if (m.status === 'ok') return `ran the ${seconds(m.t_end)}`;
-    const at = `stopped at ${seconds(m.stop_t ?? m.t_end)}`;
-    if (m.status === 'barrier') {
-      const dof = this.plant.dofs[(m.stop_joint ?? 1) - 1]?.name ?? 'a degree of freedom';
-      return `${at}: ${dof} reached its error bound`;
-    }
-    if (m.status === 'diverged') return `${at}: the simulation blew up (a value became infinite)`;
-    return `${at}: the integrator could not keep its accuracy`;
   },
 
   scheduleDraw() {
