@@ -49,7 +49,10 @@ pub struct FieldSpec {
     pub path: &'static str,
     /// The group of controls it belongs to.
     pub group: &'static str,
-    /// The paper's symbol and meaning.
+    /// The paper's symbol alone ("k", "κ_c"), for short mentions such as a pin's
+    /// "k = 16"; empty for a field without one (the output step, the seed).
+    pub symbol: &'static str,
+    /// The paper's symbol and meaning ("k, direct gain").
     pub label: &'static str,
     /// SI unit, empty when dimensionless; for a per-DOF field one of [`COORDINATE`],
     /// [`RATE`] or [`EFFORT`] when the unit is the plant's. Exported resolved for the
@@ -143,10 +146,12 @@ impl FieldSpec {
     }
 }
 
-/// A numeric field with its range.
+/// A numeric field with its symbol (or "") and label, its unit and its range.
+#[allow(clippy::too_many_arguments)]
 pub const fn num(
     path: &'static str,
     group: &'static str,
+    symbol: &'static str,
     label: &'static str,
     unit: &'static str,
     min: Limit,
@@ -156,6 +161,7 @@ pub const fn num(
     FieldSpec {
         path,
         group,
+        symbol,
         label,
         unit,
         kind: FieldKind::Number,
@@ -165,11 +171,12 @@ pub const fn num(
     }
 }
 
-/// A true/false field.
+/// A true/false field (a switch, with no symbol of its own).
 pub const fn flag(path: &'static str, group: &'static str, label: &'static str) -> FieldSpec {
     FieldSpec {
         path,
         group,
+        symbol: "",
         label,
         unit: "",
         kind: FieldKind::Bool,

@@ -121,3 +121,32 @@ fn choices_are_the_names_serde_reads() {
     assert_eq!(choices("nussbaum.function"), Nussbaum::NAMES);
     assert_eq!(choices("sim.integrator"), Integrator::NAMES);
 }
+
+#[test]
+fn each_field_carries_its_symbol_which_its_label_starts_with_and_no_two_share() {
+    for name in PlantModel::NAMES {
+        let scenario = Scenario::default_for(PlantModel::from_name(name).unwrap());
+        let mut seen = std::collections::HashMap::new();
+        for f in scenario.fields().filter(|f| !f.symbol.is_empty()) {
+            assert!(
+                f.label == f.symbol
+                    || f.label.starts_with(&format!("{}, ", f.symbol))
+                    || f.label.starts_with(&format!("{} = ", f.symbol)),
+                "{name}: {} labelled {:?} has the symbol {:?}",
+                f.path,
+                f.label,
+                f.symbol
+            );
+            if let Some(other) = seen.insert(f.symbol, f.path) {
+                panic!("{name}: {other} and {} share the symbol {:?}", f.path, f.symbol);
+            }
+        }
+        let symbol = |path: &str| scenario.fields().find(|f| f.path == path).unwrap().symbol;
+        assert_eq!(symbol("task.kappa_c"), "κ_c");
+        assert_eq!(symbol("sim.out_dt"), "", "a field without a symbol says so");
+    }
+    let arm = Scenario::default();
+    let symbol = |path: &str| arm.fields().find(|f| f.path == path).unwrap().symbol;
+    assert_eq!((symbol("direct.k"), symbol("indirect.k1")), ("k", "k1"));
+    assert_eq!(symbol("direct.theta0"), "Θ̂(0)");
+}

@@ -84,10 +84,20 @@ const GROUP: &str = "Direct and indirect gains";
 impl DirectGains {
     /// Every field of the group, with its label, unit and range.
     pub const FIELDS: &'static [FieldSpec] = &[
-        num("direct.k", GROUP, "k, direct gain", "", Gt(0.0), Ge(1e6), false),
+        num(
+            "direct.k",
+            GROUP,
+            "k",
+            "k, direct gain",
+            "",
+            Gt(0.0),
+            Ge(1e6),
+            false,
+        ),
         num(
             "direct.rho",
             GROUP,
+            "ρ",
             "ρ, direct learning rate",
             "",
             Gt(0.0),
@@ -97,6 +107,7 @@ impl DirectGains {
         num(
             "direct.sigma",
             GROUP,
+            "σ",
             "σ, direct leakage",
             "1/s",
             Gt(0.0),
@@ -106,6 +117,7 @@ impl DirectGains {
         num(
             "direct.theta0",
             GROUP,
+            "Θ̂(0)",
             "Θ̂(0), direct initial estimate",
             "",
             Ge(0.0),
@@ -121,6 +133,7 @@ impl IndirectGains {
         num(
             "indirect.k1",
             GROUP,
+            "k1",
             "k1, indirect gain",
             "",
             Gt(0.0),
@@ -130,6 +143,7 @@ impl IndirectGains {
         num(
             "indirect.rho_bar",
             GROUP,
+            "ρ̄",
             "ρ̄, indirect learning rate",
             "",
             Gt(0.0),
@@ -139,6 +153,7 @@ impl IndirectGains {
         num(
             "indirect.sigma_bar",
             GROUP,
+            "σ̄",
             "σ̄, indirect leakage",
             "1/s",
             Gt(0.0),
@@ -148,6 +163,7 @@ impl IndirectGains {
         num(
             "indirect.theta0",
             GROUP,
+            "θ̂(0)",
             "θ̂(0), indirect initial estimate",
             "",
             Ge(0.0),

@@ -67,6 +67,7 @@ impl NussbaumParams {
         FieldSpec {
             path: "nussbaum.function",
             group: GROUP,
+            symbol: "N(ζ)",
             label: "N(ζ), Nussbaum function",
             unit: "",
             kind: FieldKind::Choice(Nussbaum::NAMES),
@@ -77,6 +78,7 @@ impl NussbaumParams {
         num(
             "nussbaum.zeta0",
             GROUP,
+            "ζ(0)",
             "ζ(0), initial Nussbaum variable",
             "",
             Ge(-1e3),

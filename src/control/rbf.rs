@@ -143,6 +143,7 @@ impl RbfParams {
         FieldSpec {
             path: "network.ell",
             group: GROUP,
+            symbol: "ℓ",
             label: "ℓ, nodes per network",
             unit: "",
             kind: FieldKind::Integer,
@@ -153,6 +154,7 @@ impl RbfParams {
         num(
             "network.width",
             GROUP,
+            "b",
             "b, node width",
             "",
             Gt(0.0),
@@ -162,6 +164,7 @@ impl RbfParams {
         num(
             "network.center_min",
             GROUP,
+            "a_1",
             "a_1, first centre coordinate",
             "",
             Ge(-100.0),
@@ -171,6 +174,7 @@ impl RbfParams {
         num(
             "network.center_max",
             GROUP,
+            "a_ℓ",
             "a_ℓ, last centre coordinate",
             "",
             Ge(-100.0),

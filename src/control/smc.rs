@@ -132,6 +132,7 @@ impl SmcGains {
         num(
             "smc.lambda",
             GROUP,
+            "λ",
             "λ, sliding-surface gain",
             "",
             Gt(0.0),
@@ -141,16 +142,27 @@ impl SmcGains {
         num(
             "smc.gamma",
             GROUP,
+            "γ",
             "γ, sliding-surface exponent",
             "",
             Gt(0.0),
             Gt(1.0),
             false,
         ),
-        num("smc.A", GROUP, "A, reaching gain", "N·m", Ge(0.0), Ge(1e4), false),
+        num(
+            "smc.A",
+            GROUP,
+            "A",
+            "A, reaching gain",
+            "N·m",
+            Ge(0.0),
+            Ge(1e4),
+            false,
+        ),
         num(
             "smc.h",
             GROUP,
+            "h",
             "h, reaching exponent",
             "",
             Gt(0.0),
@@ -160,6 +172,7 @@ impl SmcGains {
         num(
             "smc.Phi",
             GROUP,
+            "Φ",
             "Φ, weight learning rate",
             "",
             Ge(0.0),
@@ -169,6 +182,7 @@ impl SmcGains {
         num(
             "smc.b_delta",
             GROUP,
+            "b_δ",
             "b_δ, robust gain",
             "N·m",
             Ge(0.0),

@@ -68,6 +68,7 @@ impl Actuator {
         num(
             "actuator.tau_m",
             GROUP,
+            "τ_m",
             "τ_m, force or torque limit",
             EFFORT,
             Gt(0.0),
@@ -77,6 +78,7 @@ impl Actuator {
         FieldSpec {
             path: "actuator.model",
             group: GROUP,
+            symbol: "",
             label: "actuator model",
             unit: "",
             kind: FieldKind::Choice(ActuatorModel::NAMES),

@@ -214,6 +214,7 @@ impl DisturbanceParams {
         FieldSpec {
             path: "disturbance.deterministic",
             group: GROUP,
+            symbol: "τ_det",
             label: "τ_det, deterministic disturbance on",
             unit: "",
             kind: FieldKind::Bool,
@@ -224,6 +225,7 @@ impl DisturbanceParams {
         num(
             "disturbance.v",
             GROUP,
+            "v",
             "v, noise amplitude",
             EFFORT,
             Ge(0.0),
@@ -233,6 +235,7 @@ impl DisturbanceParams {
         num(
             "disturbance.h_w",
             GROUP,
+            "h_w",
             "h_w, noise grid period",
             "s",
             Ge(1e-5),
@@ -242,6 +245,7 @@ impl DisturbanceParams {
         FieldSpec {
             path: "disturbance.seed",
             group: GROUP,
+            symbol: "",
             label: "seed of the noise generator",
             unit: "",
             kind: FieldKind::Integer,

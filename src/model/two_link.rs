@@ -204,6 +204,7 @@ impl TwoLinkArm {
         num(
             "plant.m1",
             GROUP,
+            "m1",
             "m1, mass of link 1",
             "kg",
             Gt(0.0),
@@ -213,6 +214,7 @@ impl TwoLinkArm {
         num(
             "plant.m2",
             GROUP,
+            "m2",
             "m2, mass of link 2",
             "kg",
             Gt(0.0),
@@ -222,6 +224,7 @@ impl TwoLinkArm {
         num(
             "plant.L1",
             GROUP,
+            "L1",
             "L1, length of link 1",
             "m",
             Gt(0.0),
@@ -231,6 +234,7 @@ impl TwoLinkArm {
         num(
             "plant.L2",
             GROUP,
+            "L2",
             "L2, length of link 2 (drawing only)",
             "m",
             Gt(0.0),
@@ -240,6 +244,7 @@ impl TwoLinkArm {
         num(
             "plant.l1",
             GROUP,
+            "l1",
             "l1, joint 1 to centre of mass of link 1",
             "m",
             Gt(0.0),
@@ -249,6 +254,7 @@ impl TwoLinkArm {
         num(
             "plant.l2",
             GROUP,
+            "l2",
             "l2, joint 2 to centre of mass of link 2",
             "m",
             Gt(0.0),
@@ -258,6 +264,7 @@ impl TwoLinkArm {
         num(
             "plant.mu1",
             GROUP,
+            "μ1",
             "μ1, inertia of link 1",
             "kg·m²",
             Gt(0.0),
@@ -267,6 +274,7 @@ impl TwoLinkArm {
         num(
             "plant.mu2",
             GROUP,
+            "μ2",
             "μ2, inertia of link 2",
             "kg·m²",
             Gt(0.0),
@@ -276,6 +284,7 @@ impl TwoLinkArm {
         num(
             "plant.g",
             GROUP,
+            "g",
             "g, gravitational acceleration",
             "m/s²",
             Ge(0.0),

@@ -190,10 +190,11 @@ impl Vessel {
     /// convention of Skjetne et al. (added mass and damping derivatives negative where
     /// they oppose the motion).
     pub const FIELDS: &'static [FieldSpec] = &[
-        num("plant.m", VESSEL, "m, mass", "kg", Gt(0.0), Ge(1e4), false),
+        num("plant.m", VESSEL, "m", "m, mass", "kg", Gt(0.0), Ge(1e4), false),
         num(
             "plant.Iz",
             VESSEL,
+            "I_z",
             "I_z, yaw moment of inertia",
             "kg·m²",
             Gt(0.0),
@@ -203,6 +204,7 @@ impl Vessel {
         num(
             "plant.xg",
             VESSEL,
+            "x_g",
             "x_g, centre of gravity ahead of the origin",
             "m",
             Ge(-10.0),
@@ -212,6 +214,7 @@ impl Vessel {
         num(
             "plant.x_udot",
             VESSEL,
+            "X_u̇",
             "X_u̇, surge added mass",
             "kg",
             Ge(-1e4),
@@ -221,6 +224,7 @@ impl Vessel {
         num(
             "plant.y_vdot",
             VESSEL,
+            "Y_v̇",
             "Y_v̇, sway added mass",
             "kg",
             Ge(-1e4),
@@ -230,6 +234,7 @@ impl Vessel {
         num(
             "plant.y_rdot",
             VESSEL,
+            "Y_ṙ",
             "Y_ṙ = N_v̇, sway-yaw added mass",
             "kg·m",
             Ge(-1e4),
@@ -239,6 +244,7 @@ impl Vessel {
         num(
             "plant.n_rdot",
             VESSEL,
+            "N_ṙ",
             "N_ṙ, yaw added inertia",
             "kg·m²",
             Ge(-1e4),
@@ -248,6 +254,7 @@ impl Vessel {
         num(
             "plant.x_u",
             VESSEL,
+            "X_u",
             "X_u, linear surge damping",
             "kg/s",
             Ge(-1e4),
@@ -257,6 +264,7 @@ impl Vessel {
         num(
             "plant.y_v",
             VESSEL,
+            "Y_v",
             "Y_v, linear sway damping",
             "kg/s",
             Ge(-1e4),
@@ -266,6 +274,7 @@ impl Vessel {
         num(
             "plant.y_r",
             VESSEL,
+            "Y_r",
             "Y_r, sway force from yaw rate",
             "kg·m/s",
             Ge(-1e4),
@@ -275,6 +284,7 @@ impl Vessel {
         num(
             "plant.n_v",
             VESSEL,
+            "N_v",
             "N_v, yaw moment from sway",
             "kg·m/s",
             Ge(-1e4),
@@ -284,6 +294,7 @@ impl Vessel {
         num(
             "plant.n_r",
             VESSEL,
+            "N_r",
             "N_r, linear yaw damping",
             "kg·m²/s",
             Ge(-1e4),
@@ -294,6 +305,7 @@ impl Vessel {
         num(
             "plant.x_uu",
             VESSEL,
+            "X_|u|u",
             "X_|u|u, quadratic surge damping",
             "kg/m",
             Ge(-1e4),
@@ -303,6 +315,7 @@ impl Vessel {
         num(
             "plant.x_uuu",
             VESSEL,
+            "X_uuu",
             "X_uuu, cubic surge damping",
             "kg·s/m²",
             Ge(-1e4),
@@ -312,21 +325,77 @@ impl Vessel {
         num(
             "plant.y_vv",
             VESSEL,
+            "Y_|v|v",
             "Y_|v|v, quadratic sway damping",
             "kg/m",
             Ge(-1e4),
             Ge(0.0),
             false,
         ),
-        num("plant.y_rv", VESSEL, "Y_|r|v", "kg", Ge(-1e4), Ge(1e4), false),
-        num("plant.y_vr", VESSEL, "Y_|v|r", "kg", Ge(-1e4), Ge(1e4), false),
-        num("plant.y_rr", VESSEL, "Y_|r|r", "kg·m", Ge(-1e4), Ge(1e4), false),
-        num("plant.n_vv", VESSEL, "N_|v|v", "kg", Ge(-1e4), Ge(1e4), false),
-        num("plant.n_rv", VESSEL, "N_|r|v", "kg·m", Ge(-1e4), Ge(1e4), false),
-        num("plant.n_vr", VESSEL, "N_|v|r", "kg·m", Ge(-1e4), Ge(1e4), false),
+        num(
+            "plant.y_rv",
+            VESSEL,
+            "Y_|r|v",
+            "Y_|r|v",
+            "kg",
+            Ge(-1e4),
+            Ge(1e4),
+            false,
+        ),
+        num(
+            "plant.y_vr",
+            VESSEL,
+            "Y_|v|r",
+            "Y_|v|r",
+            "kg",
+            Ge(-1e4),
+            Ge(1e4),
+            false,
+        ),
+        num(
+            "plant.y_rr",
+            VESSEL,
+            "Y_|r|r",
+            "Y_|r|r",
+            "kg·m",
+            Ge(-1e4),
+            Ge(1e4),
+            false,
+        ),
+        num(
+            "plant.n_vv",
+            VESSEL,
+            "N_|v|v",
+            "N_|v|v",
+            "kg",
+            Ge(-1e4),
+            Ge(1e4),
+            false,
+        ),
+        num(
+            "plant.n_rv",
+            VESSEL,
+            "N_|r|v",
+            "N_|r|v",
+            "kg·m",
+            Ge(-1e4),
+            Ge(1e4),
+            false,
+        ),
+        num(
+            "plant.n_vr",
+            VESSEL,
+            "N_|v|r",
+            "N_|v|r",
+            "kg·m",
+            Ge(-1e4),
+            Ge(1e4),
+            false,
+        ),
         num(
             "plant.n_rr",
             VESSEL,
+            "N_|r|r",
             "N_|r|r, quadratic yaw damping",
             "kg·m²",
             Ge(-1e4),
@@ -336,6 +405,7 @@ impl Vessel {
         num(
             "plant.path_a",
             PATH,
+            "a",
             "a, half-height of the figure of eight",
             "m",
             Gt(0.0),
@@ -345,6 +415,7 @@ impl Vessel {
         num(
             "plant.path_period",
             PATH,
+            "",
             "period of one figure of eight",
             "s",
             Ge(1.0),

@@ -146,6 +146,7 @@ impl Task {
         num(
             "task.q0",
             TASK,
+            "q(0)",
             "q(0), initial position",
             COORDINATE,
             Ge(-3.2),
@@ -155,6 +156,7 @@ impl Task {
         num(
             "task.dq0",
             TASK,
+            "q̇(0)",
             "q̇(0), initial rate",
             RATE,
             Ge(-100.0),
@@ -164,6 +166,7 @@ impl Task {
         num(
             "task.kappa_c",
             TASK,
+            "κ_c",
             "κ_c, output bound |q| < κ_c",
             COORDINATE,
             Gt(0.0),
@@ -173,6 +176,7 @@ impl Task {
         num(
             "task.kappa_d",
             TASK,
+            "κ_d",
             "κ_d, bound on |q_d|",
             COORDINATE,
             Ge(0.0),
@@ -182,6 +186,7 @@ impl Task {
         num(
             "task.delta",
             TASK,
+            "δ",
             "δ, error-shaping constant",
             "",
             Gt(0.0),
@@ -197,6 +202,7 @@ impl SimParams {
         FieldSpec {
             path: "sim.integrator",
             group: SIM,
+            symbol: "",
             label: "integrator",
             unit: "",
             kind: FieldKind::Choice(Integrator::NAMES),
@@ -207,17 +213,28 @@ impl SimParams {
         num(
             "sim.dt",
             SIM,
+            "dt",
             "dt, integrator step",
             "s",
             Ge(1e-7),
             Ge(0.1),
             false,
         ),
-        num("sim.t_f", SIM, "t_f, horizon", "s", Gt(0.0), Ge(1e5), false),
-        num("sim.out_dt", SIM, "output step", "s", Gt(0.0), Ge(1e3), false),
+        num(
+            "sim.t_f",
+            SIM,
+            "t_f",
+            "t_f, horizon",
+            "s",
+            Gt(0.0),
+            Ge(1e5),
+            false,
+        ),
+        num("sim.out_dt", SIM, "", "output step", "s", Gt(0.0), Ge(1e3), false),
         num(
             "sim.rtol",
             SIM,
+            "",
             "relative tolerance (ros2)",
             "",
             Ge(1e-12),
@@ -227,6 +244,7 @@ impl SimParams {
         num(
             "sim.atol",
             SIM,
+            "",
             "absolute tolerance (ros2)",
             "",
             Ge(1e-15),

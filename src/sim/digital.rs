@@ -76,6 +76,7 @@ impl DigitalParams {
         num(
             "digital.ts",
             GROUP,
+            "T_s",
             "T_s, sampling period (0: continuous time)",
             "s",
             Ge(0.0),
@@ -85,6 +86,7 @@ impl DigitalParams {
         FieldSpec {
             path: "digital.delay",
             group: GROUP,
+            symbol: "",
             label: "computation delay in samples",
             unit: "",
             kind: FieldKind::Integer,
@@ -95,6 +97,7 @@ impl DigitalParams {
         FieldSpec {
             path: "digital.q_counts",
             group: GROUP,
+            symbol: "",
             label: "encoder counts per revolution (0: exact q)",
             unit: "",
             kind: FieldKind::Integer,
@@ -105,6 +108,7 @@ impl DigitalParams {
         FieldSpec {
             path: "digital.dq",
             group: GROUP,
+            symbol: "",
             label: "measured q̇",
             unit: "",
             kind: FieldKind::Choice(RateMeasure::NAMES),
@@ -115,6 +119,7 @@ impl DigitalParams {
         FieldSpec {
             path: "digital.tau_bits",
             group: GROUP,
+            symbol: "",
             label: "torque DAC bits over ±τ_m (0: exact)",
             unit: "",
             kind: FieldKind::Integer,

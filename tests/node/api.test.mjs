@@ -19,6 +19,12 @@ test('fields carry label, unit, range and the paper default', () => {
   assert.ok(groups.has('Digital implementation'));
   assert.deepEqual(fields.find((f) => f.path === 'digital.dq').kind, { choice: ['exact', 'difference'] });
   assert.equal(fields.find((f) => f.path === 'digital.ts').default, 0, 'continuous time by default');
+  // Each field names its own symbol, for short mentions ("pin 1: k = 16").
+  const symbol = (list, path) => list.find((f) => f.path === path).symbol;
+  assert.equal(symbol(fields, 'direct.k'), 'k');
+  assert.equal(symbol(fields, 'task.kappa_c'), 'κ_c');
+  assert.equal(symbol(fields, 'digital.delay'), '', 'a field without a symbol');
+  assert.equal(symbol(wasm.fields('vessel'), 'plant.y_rdot'), 'Y_ṙ', 'not the label up to its first comma');
 });
 
 test('plants, their fields and the metric rows of a run come from the module', () => {

@@ -8,10 +8,11 @@ import { $ } from './dom.js';
 import { fieldText } from './controls.js';
 import { MAX_PINS, getPath } from './state.js';
 
-/** The short name of a field in a pin's label: its symbol ("k" of "k, direct
- *  gain"), or its path where two fields share the symbol. */
+/** The short name of a field in a pin's label: its symbol as the catalog gives it
+ *  ("k" for "k, direct gain"), its label for a field without one, or its path
+ *  where two fields share the name. */
 function shortNames(fields) {
-  const symbol = (f) => f.label.split(', ')[0];
+  const symbol = (f) => f.symbol || f.label;
   const count = new Map();
   for (const f of fields) count.set(symbol(f), (count.get(symbol(f)) ?? 0) + 1);
   return new Map(fields.map((f) => [f.path, count.get(symbol(f)) > 1 ? f.path : symbol(f)]));
