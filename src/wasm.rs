@@ -90,6 +90,15 @@ fn read_scheme(name: &str) -> Result<Scheme, JsError> {
     })
 }
 
+/// The chart colours called `name`: light when None.
+fn read_theme(name: Option<&str>) -> Result<plot::Theme, JsError> {
+    match name {
+        None => Ok(plot::Theme::LIGHT),
+        Some(name) => plot::Theme::from_name(name)
+            .ok_or_else(|| JsError::new(&format!("theme: unknown theme {name:?}; choose light or dark"))),
+    }
+}
+
 fn hex(scheme: Scheme) -> String {
     let c = plot::color(scheme);
     format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
@@ -319,9 +328,11 @@ pub fn rate_study(scenario: JsValue, scheme: &str, from: f64, to: f64) -> Result
 
 /// The report of a rate study's `lines` (rateStudy's, of any schemes): the chart
 /// as SVG, rates.csv and the summary, as `els rates` writes them; `effort` names the
-/// first degree of freedom's generalised force ("τ1").
+/// first degree of freedom's generalised force ("τ1"); the chart is drawn in the
+/// colours of `theme` ("light", the default and the CLI's, or "dark").
 #[wasm_bindgen(js_name = rateReport)]
-pub fn rate_report(lines: JsValue, effort: &str) -> Result<JsValue, JsError> {
+pub fn rate_report(lines: JsValue, effort: &str, theme: Option<String>) -> Result<JsValue, JsError> {
+    let theme = read_theme(theme.as_deref())?;
     #[derive(Serialize)]
     struct Report {
         svg: String,
@@ -331,7 +342,7 @@ pub fn rate_report(lines: JsValue, effort: &str) -> Result<JsValue, JsError> {
     let lines: Vec<crate::rates::RateLine> =
         serde_wasm_bindgen::from_value(lines).map_err(|e| JsError::new(&format!("rate lines: {e}")))?;
     to_js(&Report {
-        svg: plot::rates_svg(&lines, effort).map_err(|e| JsError::new(&e))?,
+        svg: plot::rates_svg(&lines, effort, &theme).map_err(|e| JsError::new(&e))?,
         csv: crate::rates::rates_csv(&lines),
         summary: crate::rates::summary(&lines),
     })
@@ -731,12 +742,7 @@ impl Charts {
         scale: JsValue,
         theme: Option<String>,
     ) -> Result<Chart, JsError> {
-        let theme = match theme.as_deref() {
-            None => plot::Theme::LIGHT,
-            Some(name) => plot::Theme::from_name(name).ok_or_else(|| {
-                JsError::new(&format!("theme: unknown theme {name:?}; choose light or dark"))
-            })?,
-        };
+        let theme = read_theme(theme.as_deref())?;
         if !(100..=4000).contains(&width) || !(80..=4000).contains(&height) {
             return Err(JsError::new(
                 "chart size: width must be 100-4000 and height 80-4000 pixels",

@@ -1106,7 +1106,10 @@ fn execute(command: Command) -> Result<(), String> {
             let summary = els_playground::rates::summary(&lines);
             write(&out.join("summary.txt"), &summary)?;
             let effort = scenario.plant.dof_names()[0].effort;
-            write(&out.join("rates.svg"), &plot::rates_svg(&lines, effort)?)?;
+            write(
+                &out.join("rates.svg"),
+                &plot::rates_svg(&lines, effort, &plot::Theme::LIGHT)?,
+            )?;
             print!("{summary}");
             println!(
                 "simulated {} runs ({} rates, {} to {} Hz) in {:.1} s wall time on {} threads; wrote {}",

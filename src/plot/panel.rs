@@ -409,7 +409,8 @@ fn tick(v: f64, span: f64) -> String {
     }
 }
 
-fn text_style(size: f64, color: RGBColor) -> TextStyle<'static> {
+/// Sans-serif text of plotters size `size` in `color`.
+pub(super) fn text_style(size: f64, color: RGBColor) -> TextStyle<'static> {
     ("sans-serif", size).into_font().color(&color)
 }
 

@@ -1,12 +1,14 @@
 //! The rate-study chart: IAE and chattering of each scheme against the sampling
 //! rate (log-log), its continuous-time value as a dashed line of the same colour.
-//! Runs that stopped before the horizon are left out of the curves.
+//! Runs that stopped before the horizon are left out of the curves. Drawn in the
+//! colours of a `Theme`: light for the CLI's file, the page's own under a dark
+//! colour scheme.
 
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use super::panel::{draw_head, LegendEntry, Mark, Theme};
+use super::panel::{draw_head, text_style, LegendEntry, Mark, Theme};
 use super::{color, DrawResult};
 use crate::rates::RateLine;
 use crate::sim::Status;
@@ -19,13 +21,15 @@ struct Quantity {
 }
 
 /// Draws the chart of `lines` (a rate study, continuous-time runs at rate 0) into
-/// `root`: IAE e1,1 above, chattering of the first effort below.
+/// `root` in the colours of `theme`: IAE e1,1 above, chattering of the first
+/// effort below.
 pub fn draw_rates<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     lines: &[RateLine],
     effort: &str,
+    theme: &Theme,
 ) -> DrawResult<DB> {
-    root.fill(&WHITE)?;
+    root.fill(&theme.background)?;
     let quantities = [
         Quantity {
             title: "IAE of e1,1 against the sampling rate (dashed: continuous time)".into(),
@@ -71,7 +75,7 @@ pub fn draw_rates<DB: DrawingBackend>(
                 mark: Mark::Solid,
             })
             .collect();
-        let (head, _) = draw_head(area, &q.title, &legend, &Theme::LIGHT)?;
+        let (head, _) = draw_head(area, &q.title, &legend, theme)?;
         let (_, body) = area.split_vertically(head);
         let mut chart = ChartBuilder::on(&body)
             .margin(8)
@@ -84,11 +88,15 @@ pub fn draw_rates<DB: DrawingBackend>(
             .configure_mesh()
             .x_desc("sampling rate [Hz]")
             .y_desc(q.y_label.as_str())
-            .label_style(("sans-serif", 16.0))
-            .axis_desc_style(("sans-serif", 16.0))
+            .label_style(text_style(16.0, theme.text))
+            .axis_desc_style(text_style(16.0, theme.text))
             .x_label_formatter(&|v| format!("{v:.0}"))
             .y_label_formatter(&|v| format!("{v:.1e}"))
-            .light_line_style(RGBColor(238, 238, 238))
+            .axis_style(theme.text)
+            // The text colour at a fifth of its strength: on the light theme
+            // plotters' own default (black at 0.2).
+            .bold_line_style(theme.text.mix(0.2))
+            .light_line_style(theme.fine_grid)
             .draw()?;
         for &scheme in &schemes {
             let c = color(scheme);
@@ -119,14 +127,71 @@ pub fn draw_rates<DB: DrawingBackend>(
     Ok(())
 }
 
-/// The rate-study chart as an SVG document.
-pub fn rates_svg(lines: &[RateLine], effort: &str) -> Result<String, String> {
+/// The rate-study chart as an SVG document in the colours of `theme` (the CLI
+/// draws `Theme::LIGHT`).
+pub fn rates_svg(lines: &[RateLine], effort: &str, theme: &Theme) -> Result<String, String> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (900, 640)).into_drawing_area();
-        draw_rates(&root, lines, effort).map_err(|e| format!("drawing the rate study: {e}"))?;
+        draw_rates(&root, lines, effort, theme).map_err(|e| format!("drawing the rate study: {e}"))?;
         root.present()
             .map_err(|e| format!("drawing the rate study: {e}"))?;
     }
     Ok(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scheme::Scheme;
+
+    fn lines() -> Vec<RateLine> {
+        [0.0, 100.0, 1000.0]
+            .iter()
+            .enumerate()
+            .map(|(k, &rate)| RateLine {
+                scheme: Scheme::Smc,
+                rate,
+                status: Status::Ok,
+                t_end: 1.0,
+                iae: vec![0.1 / (k + 1) as f64, 0.2],
+                miac: vec![1.0, 1.0],
+                chattering: vec![50.0 / (k + 1) as f64, 5.0],
+            })
+            .collect()
+    }
+
+    /// The colours an SVG paints with: its fill and stroke values.
+    fn paints(svg: &str) -> Vec<String> {
+        ["fill=\"", "stroke=\""]
+            .iter()
+            .flat_map(|key| svg.split(key).skip(1).map(|rest| rest[..7].to_uppercase()))
+            .collect()
+    }
+
+    #[test]
+    fn the_dark_theme_paints_a_dark_background_light_text_and_no_white() {
+        let dark = rates_svg(&lines(), "τ1", &Theme::DARK).unwrap();
+        let light = rates_svg(&lines(), "τ1", &Theme::LIGHT).unwrap();
+        let hex = |c: RGBColor| format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2);
+        let dark_paints = paints(&dark);
+        assert!(
+            dark_paints.contains(&hex(Theme::DARK.background)),
+            "dark background"
+        );
+        assert!(
+            dark_paints.contains(&hex(Theme::DARK.text)),
+            "light text and axes"
+        );
+        assert!(!dark_paints.contains(&"#FFFFFF".to_string()), "nothing white");
+        assert!(!dark_paints.contains(&"#000000".to_string()), "nothing black");
+        let light_paints = paints(&light);
+        assert!(
+            light_paints.contains(&"#FFFFFF".to_string()) && light_paints.contains(&"#000000".to_string())
+        );
+        assert!(!light_paints.contains(&hex(Theme::DARK.background)));
+        // The curves keep their scheme's colour on both.
+        let smc = hex(color(Scheme::Smc));
+        assert!(dark_paints.contains(&smc) && light_paints.contains(&smc));
+    }
 }

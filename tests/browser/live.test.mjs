@@ -214,6 +214,22 @@ describe('live page', () => {
     const csv = readFileSync(await (await download).path(), 'utf8').trim().split('\n');
     assert.equal(csv[0].split(',').slice(0, 4).join(','), 'scheme,rate_hz,ts,status');
     assert.equal(csv.length, 1 + 2 * 9, 'continuous time and 100 Hz to 20 kHz, per scheme');
+    // The chart takes the page's colour scheme, and is drawn again when it changes:
+    // its corner pixel once it shows the wanted scheme.
+    const corner = (dark) => page.waitForFunction((dark) => {
+      const img = document.querySelector('.rate-chart');
+      if (!img?.complete || !img.naturalWidth) return null;
+      const c = document.createElement('canvas');
+      [c.width, c.height] = [img.naturalWidth, img.naturalHeight];
+      const ctx = c.getContext('2d');
+      ctx.drawImage(img, 0, 0);
+      const pixel = [...ctx.getImageData(3, 3, 1, 1).data.slice(0, 3)];
+      return (pixel[0] < 128) === dark ? pixel : null;
+    }, dark, { timeout: 10_000 }).then((h) => h.jsonValue());
+    assert.deepEqual(await corner(false), [255, 255, 255], 'light by default');
+    await page.emulateMedia({ colorScheme: 'dark' });
+    assert.deepEqual(await corner(true), [32, 34, 38], 'the dark theme\'s background');
+    await page.emulateMedia({ colorScheme: 'light' });
     assert.deepEqual(page.errors, []);
     await page.close();
   });

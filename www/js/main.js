@@ -74,7 +74,8 @@ class App {
       hover: (t) => { if (!this.playing) this.moveCursor(Math.min(t, this.tEnd)); },
       window: (from, to) => this.setWindow(from, to),
       reset: () => this.setWindow(null),
-      theme: () => this.draw(),
+      // The charts and the rate study take the new colour scheme.
+      theme: () => { this.draw(); this.showRateReport(); },
       scale: (signal, scale) => {
         const fallback = this.catalog.get(this.plant.name).scales.get(signal);
         if (scale === fallback) delete this.state.scales[signal];

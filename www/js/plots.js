@@ -319,4 +319,4 @@ export class Plots {
   }
 }
 
-export { download };
+export { DARK, download };

@@ -4,7 +4,7 @@
 // CSV are the module's, as `els rates` writes them. A change on the page cancels it.
 import { rateReport } from '../pkg/els_playground.js';
 import { $ } from './dom.js';
-import { download } from './plots.js';
+import { DARK, download } from './plots.js';
 
 const FROM_HZ = 100;
 const TO_HZ = 20_000;
@@ -23,8 +23,8 @@ export const rates = {
       return;
     }
     const state = $('rate-state');
-    const result = $('rate-result');
-    result.replaceChildren();
+    $('rate-result').replaceChildren();
+    this.rateRun = null;
     $('rate-section').dataset.state = 'running';
     state.textContent = `Running ${schemes.join(', ')} at every rate from ${FROM_HZ} Hz to ${TO_HZ / 1000} kHz…`;
     const lines = new Map();
@@ -48,11 +48,24 @@ export const rates = {
       $('rate-section').dataset.state = 'failed';
       return;
     }
-    const report = rateReport(all, this.plant.dofs[0].effort);
+    this.rateRun = { lines: all, failures, effort: this.plant.dofs[0].effort };
+    this.showRateReport();
+    state.textContent = `Done: ${all.length} runs.`;
+    $('rate-section').dataset.state = 'done';
+  },
+
+  /** Draws the last rate study's chart, summary and downloads in the page's colour
+   *  scheme; again when the scheme changes. */
+  showRateReport() {
+    if (!this.rateRun) return;
+    const { lines, failures, effort } = this.rateRun;
+    const report = rateReport(lines, effort, DARK.matches ? 'dark' : 'light');
     const blob = new Blob([report.svg], { type: 'image/svg+xml' });
+    if (this.rateUrl) URL.revokeObjectURL(this.rateUrl);
+    this.rateUrl = URL.createObjectURL(blob);
     const img = document.createElement('img');
     img.alt = 'IAE of e1,1 and chattering of the first torque against the sampling rate, per scheme, with the continuous-time values dashed';
-    img.src = URL.createObjectURL(blob);
+    img.src = this.rateUrl;
     img.className = 'rate-chart';
     const summary = document.createElement('pre');
     summary.className = 'rate-summary';
@@ -65,8 +78,6 @@ export const rates = {
     svg.type = 'button';
     svg.textContent = 'rates.svg';
     svg.addEventListener('click', () => download(blob, 'rates.svg'));
-    result.append(img, summary, csv, ' ', svg);
-    state.textContent = `Done: ${all.length} runs.`;
-    $('rate-section').dataset.state = 'done';
+    $('rate-result').replaceChildren(img, summary, csv, ' ', svg);
   },
 };
