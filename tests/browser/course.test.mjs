@@ -270,4 +270,34 @@ describe('course-ready page', () => {
     assert.deepEqual(page.errors, []);
     await page.close();
   });
+
+  test('the vessel view fades and crosses out a stopped run, as the arm view does', async () => {
+    const page = await openPage(env.context, `${env.base}#preset=vessel-at-rest&schemes=direct,smc&sim.t_f=3`);
+    assert.match(await page.locator('#statuses li[data-scheme=direct]').innerText(), /stopped at 1\.33 s/);
+    assert.match(await page.locator('#statuses li[data-scheme=smc]').innerText(), /ran the 3 s/);
+    // The strongest alpha among the pixels of each scheme's colour on the canvas
+    // (cleared to transparent, so a faded hull keeps its colour at a lower alpha).
+    const strongest = () => page.locator('#arm-canvas').evaluate((canvas) => {
+      const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+      const colours = { direct: [0, 114, 178], smc: [0, 158, 115] };
+      const out = { direct: 0, smc: 0 };
+      for (let p = 0; p < data.length; p += 4) {
+        for (const [name, [r, g, b]] of Object.entries(colours)) {
+          if (Math.abs(data[p] - r) < 12 && Math.abs(data[p + 1] - g) < 12 && Math.abs(data[p + 2] - b) < 12) out[name] = Math.max(out[name], data[p + 3]);
+        }
+      }
+      return out;
+    });
+    // At 0.9 s (the hulls start together, SMC's on top) both are drawn in full.
+    await page.locator('#scrubber').fill('300');
+    assert.deepEqual(await strongest(), { direct: 255, smc: 255 }, 'before the stop both hulls are drawn in full');
+    await page.locator('#scrubber').fill('1000');
+    const end = await strongest();
+    assert.equal(end.smc, 255, 'the running scheme in full');
+    assert.ok(end.direct > 0 && end.direct < 180, `the stopped hull faded (alpha ${end.direct})`);
+    assert.match(await page.locator('#arm-legend [data-scheme=direct]').innerText(), /Direct \(30\) \(stopped at 1\.328 s, ×\)/);
+    await page.locator('#arm-section').screenshot({ path: join(artifacts, 'vessel-stopped.png') });
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
 });

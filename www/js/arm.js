@@ -29,6 +29,25 @@ export function clearSquare(canvas, ctx) {
   return size;
 }
 
+/** Crosses out the point [x, y] in `color`: the mark of a run that has stopped. */
+export function crossOut(ctx, [x, y], color) {
+  ctx.strokeStyle = color;
+  ctx.lineWidth = 2.5;
+  ctx.setLineDash([]);
+  ctx.beginPath();
+  ctx.moveTo(x - 7, y - 7);
+  ctx.lineTo(x + 7, y + 7);
+  ctx.moveTo(x + 7, y - 7);
+  ctx.lineTo(x - 7, y + 7);
+  ctx.stroke();
+}
+
+/** Whether a run whose samples are at the times `ts`, shown at its sample `k` for
+ *  the time `t`, has stopped before `t`: it is then drawn faded and crossed out. */
+export function stoppedAt(ts, k, t) {
+  return k === ts.length - 1 && t > ts[k];
+}
+
 export class Arm {
   constructor(canvas) {
     this.canvas = canvas;
@@ -75,16 +94,6 @@ export class Arm {
         ctx.fill();
       }
     };
-    const cross = ([x, y], color) => {
-      ctx.strokeStyle = color;
-      ctx.lineWidth = 2.5;
-      ctx.beginPath();
-      ctx.moveTo(x - 7, y - 7);
-      ctx.lineTo(x + 7, y + 7);
-      ctx.moveTo(x + 7, y - 7);
-      ctx.lineTo(x - 7, y + 7);
-      ctx.stroke();
-    };
     // The desired pose from the run that lasted longest, so that it keeps moving
     // after a scheme stops early.
     const longest = runs.reduce((a, b) => (!a || b.columns.t.length > a.columns.t.length ? b : a), null);
@@ -94,10 +103,10 @@ export class Arm {
       if (k < 0) continue;
       const points = pose(c.q1[k], c.q2[k]);
       // A run that stopped before `t` is drawn faded where it stopped, with a cross.
-      const stopped = k === c.t.length - 1 && t > c.t[k];
+      const stopped = stoppedAt(c.t, k, t);
       ctx.globalAlpha = stopped ? 0.4 : 1;
       line(points, run.color, 3, []);
-      if (stopped) cross(points[2], run.color);
+      if (stopped) crossOut(ctx, points[2], run.color);
       ctx.globalAlpha = 1;
     }
     if (longest) {

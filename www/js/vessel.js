@@ -1,7 +1,8 @@
 // The surface vessel seen from above at the cursor time: the figure of eight it
-// follows, one hull per scheme in its colour, the desired pose dashed. North (x) is
+// follows, one hull per scheme in its colour (faded and crossed out once its run
+// has stopped, as the arm view marks it), the desired pose dashed. North (x) is
 // up and east (y) to the right, so a heading ψ points sin ψ to the right and cos ψ up.
-import { clearSquare, sampleAt } from './arm.js';
+import { clearSquare, crossOut, sampleAt, stoppedAt } from './arm.js';
 
 export class VesselView {
   constructor(canvas) {
@@ -62,7 +63,12 @@ export class VesselView {
       const r = run.columns;
       const k = sampleAt(r.t, t);
       if (k < 0) continue;
+      // A run that stopped before `t` is drawn faded where it stopped, with a cross.
+      const stopped = stoppedAt(r.t, k, t);
+      ctx.globalAlpha = stopped ? 0.4 : 1;
       hull(r.q1[k], r.q2[k], r.q3[k], run.color, false);
+      if (stopped) crossOut(ctx, toPx(r.q1[k], r.q2[k]), run.color);
+      ctx.globalAlpha = 1;
     }
   }
 }
