@@ -443,6 +443,11 @@ pub struct Chart {
     pub bottom: i32,
     /// The legend strip: [left, top, right, bottom].
     pub legend: Vec<i32>,
+    /// Each legend entry as drawn: [{ label, about, left, top, right, bottom }],
+    /// `about` saying what the entry means (a scheme's description, what the
+    /// reference, a pin or the note on bounds off the axis is), the box in SVG
+    /// pixels around its swatch and text.
+    pub entries: JsValue,
     pub t0: f64,
     pub t1: f64,
 }
@@ -777,6 +782,28 @@ impl Charts {
             root.present().map_err(|e| JsError::new(&e.to_string()))?;
             area
         };
+        #[derive(Serialize)]
+        struct Entry<'a> {
+            label: &'a str,
+            about: &'a str,
+            left: i32,
+            top: i32,
+            right: i32,
+            bottom: i32,
+        }
+        let entries: Vec<Entry> = area
+            .entries
+            .iter()
+            .map(|e| Entry {
+                label: &e.label,
+                about: &e.about,
+                left: e.rect.left,
+                top: e.rect.top,
+                right: e.rect.right,
+                bottom: e.rect.bottom,
+            })
+            .collect();
+        let entries = to_js(&entries)?;
         let legend = area.legend;
         Ok(Chart {
             svg,
@@ -787,6 +814,7 @@ impl Charts {
             top: area.plot.top,
             bottom: area.plot.bottom,
             legend: vec![legend.left, legend.top, legend.right, legend.bottom],
+            entries,
             t0: area.t_range.0,
             t1: area.t_range.1,
         })

@@ -9,7 +9,8 @@ mod rates;
 
 pub use heatmap::{draw_map, map_svg};
 pub use panel::{
-    decimate, draw_panel, draw_panels, Line, Mark, Panel, PlotArea, Rect, Scale, Theme, YAxis, REFERENCE,
+    decimate, draw_panel, draw_panels, LegendSpot, Line, Mark, Panel, PlotArea, Rect, Scale, Theme, YAxis,
+    REFERENCE,
 };
 pub use rates::{draw_rates, rates_svg};
 
@@ -126,6 +127,7 @@ impl Signal {
                 .filter(|c| !only_nussbaum || c.scheme.has_nussbaum())
                 .map(|c| Line {
                     label: c.pin.map_or_else(|| c.scheme.label().into(), String::from),
+                    about: c.pin.map_or_else(|| c.scheme.description().into(), pinned_about),
                     name: c.pin.map_or_else(
                         || c.scheme.label().into(),
                         |pin| format!("{}, {pin}", c.scheme.label()),
@@ -150,6 +152,11 @@ impl Signal {
                 if let Some(c) = longest {
                     let reference = Line {
                         label: format!("{}_d", d.symbol),
+                        about: format!(
+                            "The reference {s}_d: where {} should be at each time, the desired trajectory the schemes make {s} follow.",
+                            d.name,
+                            s = d.symbol
+                        ),
                         name: format!("{}_d", d.symbol),
                         color: REFERENCE,
                         dashed: false,
@@ -222,6 +229,11 @@ impl Signal {
             },
         }
     }
+}
+
+/// What the legend entry of a pin labelled `pin` means.
+fn pinned_about(pin: &str) -> String {
+    format!("{pin}: runs kept with Pin these runs, drawn dashed in each scheme's colour; the label says how their scenario differs from the current one.")
 }
 
 /// `text` with its first letter in upper case.

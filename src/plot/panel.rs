@@ -125,6 +125,9 @@ pub fn decimate(t: &[f64], y: &[f64], t_range: (f64, f64), width: usize) -> Vec<
 pub struct Line<'a> {
     /// The legend entry it belongs to: its scheme, or the pin's label.
     pub label: String,
+    /// What that legend entry means, for a reader who asks (the scheme's
+    /// description, what the reference or a pin is).
+    pub about: String,
     /// What a value read off it is called: the label, with the scheme for a pin.
     pub name: String,
     pub color: RGBColor,
@@ -249,6 +252,18 @@ pub struct LegendEntry {
     pub mark: Mark,
 }
 
+/// A legend entry as drawn: its text, what it means, and where it lies in
+/// backend pixels (swatch and text), so that a page can explain it in place.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LegendSpot {
+    pub label: String,
+    pub about: String,
+    pub rect: Rect,
+}
+
+/// What the note on bounds off the axis means.
+const OFF_SCALE_ABOUT: &str = "The bounds lie outside this axis, which is fitted to the curves: the grey arrows at the plot's right edge point to them. Show bounds puts them on the axis.";
+
 impl Panel<'_> {
     fn finite_values(&self) -> impl Iterator<Item = f64> + '_ {
         let bounds = match self.scale {
@@ -295,17 +310,27 @@ impl Panel<'_> {
     /// The legend: one entry per label, in the lines' order; a pinned run's entry
     /// is dashed and neutral, since its curves take each scheme's colour.
     pub fn legend(&self) -> Vec<LegendEntry> {
-        let mut out: Vec<LegendEntry> = Vec::new();
-        for line in &self.lines {
-            if out.iter().all(|e| e.label != line.label) {
-                out.push(LegendEntry {
-                    label: line.label.clone(),
-                    color: if line.dashed { PIN_LEGEND } else { line.color },
-                    mark: if line.dashed { Mark::Dashed } else { Mark::Solid },
-                });
-            }
-        }
-        out
+        self.legend_lines()
+            .map(|line| LegendEntry {
+                label: line.label.clone(),
+                color: if line.dashed { PIN_LEGEND } else { line.color },
+                mark: if line.dashed { Mark::Dashed } else { Mark::Solid },
+            })
+            .collect()
+    }
+
+    /// What each entry of [`Panel::legend`] means, in the same order.
+    pub fn legend_about(&self) -> Vec<String> {
+        self.legend_lines().map(|line| line.about.clone()).collect()
+    }
+
+    /// The first line of each legend label, in the lines' order.
+    fn legend_lines(&self) -> impl Iterator<Item = &Line<'_>> + '_ {
+        self.lines
+            .iter()
+            .enumerate()
+            .filter(|&(k, line)| self.lines[..k].iter().all(|l| l.label != line.label))
+            .map(|(_, line)| line)
     }
 
     /// A text alternative for the panel over `t_range`: per line, its value at the
@@ -372,11 +397,13 @@ pub struct Rect {
 }
 
 /// Where a panel's parts landed, in backend pixels: x from `plot.left` to
-/// `plot.right` covers the time window `t_range`; the legend lies in `legend`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// `plot.right` covers the time window `t_range`; the legend lies in `legend`, each
+/// of its entries in its `entries` spot.
+#[derive(Clone, Debug, PartialEq)]
 pub struct PlotArea {
     pub plot: Rect,
     pub legend: Rect,
+    pub entries: Vec<LegendSpot>,
     pub t_range: (f64, f64),
 }
 
@@ -415,16 +442,17 @@ pub(super) fn text_style(size: f64, color: RGBColor) -> TextStyle<'static> {
 }
 
 /// Places legend items in rows across `width` pixels from `x0`: each item's x and
-/// row, the number of rows, and the right end of the widest row.
+/// row, the number of rows, the right end of the widest row, and each item's width.
 fn layout_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     items: &[String],
     x0: i32,
     width: i32,
-) -> (Vec<(i32, i32)>, i32, i32) {
+) -> (Vec<(i32, i32)>, i32, i32, Vec<i32>) {
     let style = text_style(TEXT_SIZE, BLACK);
     let (mut x, mut row, mut right) = (x0, 0, x0);
     let mut places = Vec::with_capacity(items.len());
+    let mut widths = Vec::with_capacity(items.len());
     for label in items {
         let text = area
             .estimate_text_size(label, &style)
@@ -436,10 +464,11 @@ fn layout_legend<DB: DrawingBackend>(
             row += 1;
         }
         places.push((x, row));
+        widths.push(item);
         right = right.max(x + item);
         x += item + 16;
     }
-    (places, if items.is_empty() { 0 } else { row + 1 }, right)
+    (places, if items.is_empty() { 0 } else { row + 1 }, right, widths)
 }
 
 /// Draws `title` centred at the top of `area` and the `legend` in rows below it:
@@ -450,11 +479,22 @@ pub fn draw_head<DB: DrawingBackend>(
     legend: &[LegendEntry],
     theme: &Theme,
 ) -> Result<(i32, Rect), DrawingAreaErrorKind<DB::ErrorType>> {
+    draw_head_entries(area, title, legend, theme).map(|(height, rect, _)| (height, rect))
+}
+
+/// [`draw_head`], with where each legend entry lies (swatch and text, one row
+/// high), in backend pixels.
+fn draw_head_entries<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    legend: &[LegendEntry],
+    theme: &Theme,
+) -> Result<(i32, Rect, Vec<Rect>), DrawingAreaErrorKind<DB::ErrorType>> {
     let (width, _) = area.dim_in_pixel();
     let (base_x, base_y) = area.get_base_pixel();
     let labels: Vec<String> = legend.iter().map(|e| e.label.clone()).collect();
     let legend_x = MARGIN + Y_LABEL_AREA;
-    let (places, rows, legend_right) =
+    let (places, rows, legend_right, widths) =
         layout_legend(area, &labels, legend_x, width as i32 - legend_x - MARGIN);
     let title_height = 24;
     let legend_top = MARGIN + title_height;
@@ -502,7 +542,17 @@ pub fn draw_head<DB: DrawingBackend>(
         right: base_x + legend_right,
         bottom: base_y + legend_top + rows * LEGEND_ROW,
     };
-    Ok((legend_top + rows * LEGEND_ROW + 4, rect))
+    let entries = places
+        .iter()
+        .zip(&widths)
+        .map(|(&(x, row), &w)| Rect {
+            left: base_x + x,
+            top: base_y + legend_top + row * LEGEND_ROW,
+            right: base_x + x + w,
+            bottom: base_y + legend_top + (row + 1) * LEGEND_ROW,
+        })
+        .collect();
+    Ok((legend_top + rows * LEGEND_ROW + 4, rect, entries))
 }
 
 /// Draws `panel` into `area` over the time window `t_range`, on the given y axis
@@ -518,6 +568,7 @@ pub fn draw_panel<DB: DrawingBackend>(
     let (base_x, base_y) = area.get_base_pixel();
 
     let mut legend = panel.legend();
+    let mut about = panel.legend_about();
     let off_scale: Vec<f64> = panel
         .bounds
         .iter()
@@ -538,8 +589,19 @@ pub fn draw_panel<DB: DrawingBackend>(
             color: BOUND,
             mark: Mark::Arrows,
         });
+        about.push(OFF_SCALE_ABOUT.into());
     }
-    let (head, legend_rect) = draw_head(area, &panel.title, &legend, theme)?;
+    let (head, legend_rect, spots) = draw_head_entries(area, &panel.title, &legend, theme)?;
+    let entries = legend
+        .iter()
+        .zip(about)
+        .zip(spots)
+        .map(|((entry, about), rect)| LegendSpot {
+            label: entry.label.clone(),
+            about,
+            rect,
+        })
+        .collect();
     let (_, body) = area.split_vertically(head);
     let y_label = if axis.symlog {
         format!("{}, as sgn·log10(1+|·|)", panel.y_label)
@@ -608,6 +670,7 @@ pub fn draw_panel<DB: DrawingBackend>(
             bottom: ys.end,
         },
         legend: legend_rect,
+        entries,
         t_range,
     })
 }
@@ -679,6 +742,7 @@ mod tests {
         let y = [1.0, 2.0, f64::NAN, 4.0];
         let line = Line {
             label: "x".into(),
+            about: String::new(),
             name: "x".into(),
             color: BLACK,
             dashed: false,
@@ -702,6 +766,7 @@ mod tests {
             y_label: "y".into(),
             lines: vec![Line {
                 label: "A".into(),
+                about: String::new(),
                 name: "A".into(),
                 color: BLACK,
                 dashed: false,
@@ -733,6 +798,7 @@ mod tests {
             y_label: "e".into(),
             lines: vec![Line {
                 label: "x".into(),
+                about: String::new(),
                 name: "x".into(),
                 color: BLACK,
                 dashed: false,

@@ -300,4 +300,62 @@ describe('course-ready page', () => {
     assert.deepEqual(page.errors, []);
     await page.close();
   });
+
+  test('each legend entry explains itself on hover, keyboard focus and tap, from a hotspot over its text in the chart', async () => {
+    const page = await openPage(env.context, env.base);
+    const figure = page.locator('figure.plot[data-signal=tracking1]');
+    await page.waitForFunction(() => document.querySelector('figure.plot[data-signal=tracking1]')?.dataset.ready === '1');
+    const spot = (label) => figure.locator(`.legend-spot[data-label="${label}"]`);
+    assert.deepEqual(await figure.locator('.legend-spot').evaluateAll((bs) => bs.map((b) => b.dataset.label)), ['q1_d', 'Direct (30)', 'Indirect (41)', 'SMC [20]']);
+    // Each hotspot lies over its entry's text as the SVG draws it, and is named by it.
+    const download = page.waitForEvent('download');
+    await figure.locator('figcaption button', { hasText: 'SVG' }).click();
+    const svg = readFileSync(await (await download).path(), 'utf8');
+    const misplaced = await figure.evaluate((fig, svg) => {
+      const img = fig.querySelector('img');
+      const box = img.getBoundingClientRect();
+      const s = box.width / img.naturalWidth;
+      const texts = [...new DOMParser().parseFromString(svg, 'image/svg+xml').querySelectorAll('text')];
+      return [...fig.querySelectorAll('.legend-spot')].flatMap((b) => {
+        const text = texts.find((t) => t.textContent.trim() === b.dataset.label);
+        const r = b.getBoundingClientRect();
+        const x = box.left + (Number(text.getAttribute('x')) + 4) * s;
+        const y = box.top + Number(text.getAttribute('y')) * s;
+        const inside = x >= r.left && x <= r.right && y >= r.top && y <= r.bottom && r.width >= 24 && r.height >= 24;
+        return inside && b.textContent === b.dataset.label ? [] : [`${b.dataset.label}: ${[r.left, r.top, r.width, r.height].map(Math.round)} and its text at ${Math.round(x)},${Math.round(y)}`];
+      });
+    }, svg);
+    assert.deepEqual(misplaced, []);
+    const tip = async (label) => page.locator(`#${await spot(label).getAttribute('aria-describedby')}`);
+    const direct = await tip('Direct (30)');
+    assert.equal(await direct.isVisible(), false);
+    // Hover.
+    await spot('Direct (30)').hover();
+    assert.equal(await direct.isVisible(), true);
+    assert.match(await direct.innerText(), /^Direct \(30\): The paper's direct neuroadaptive law, eqs\. \(30\)-\(33\)/);
+    await page.mouse.move(5, 5);
+    assert.equal(await direct.isVisible(), false);
+    // Keyboard focus, from one entry to the next.
+    await spot('q1_d').focus();
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.activeElement.dataset.label), 'Direct (30)');
+    assert.equal(await direct.isVisible(), true);
+    assert.match(await (await tip('q1_d')).textContent(), /reference q1_d: where joint 1 should be/);
+    await page.keyboard.press('Escape');
+    // A tap (a click) opens it and keeps it open away from the pointer; a second closes it.
+    const smc = await tip('SMC [20]');
+    await spot('SMC [20]').click();
+    await page.mouse.move(5, 5);
+    assert.equal(await smc.isVisible(), true);
+    assert.match(await smc.innerText(), /sliding/);
+    await spot('SMC [20]').click();
+    await page.mouse.move(5, 5);
+    assert.equal(await smc.isVisible(), false);
+    // The note on bounds off the axis says what it is; a click on an entry is no drag.
+    const note = page.locator('figure.plot[data-signal=error1] .legend-spot', { hasText: 'off scale' });
+    assert.match(await page.locator(`#${await note.getAttribute('aria-describedby')}`).textContent(), /arrows at the plot's right edge.*Show bounds/);
+    assert.equal(await page.evaluate(() => location.hash.includes('window=')), false);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
 });

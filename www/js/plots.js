@@ -11,6 +11,8 @@ const DARK = window.matchMedia('(prefers-color-scheme: dark)');
 const TABLE_ROWS = 21;
 /** A drag shorter than this (in CSS pixels) is a tap or a click, not a window. */
 const DRAG = 6;
+/** Least height of a legend entry's hotspot, in chart pixels: a finger's target. */
+const SPOT_HEIGHT = 26;
 
 function download(blob, name) {
   const a = document.createElement('a');
@@ -69,6 +71,8 @@ export class Plots {
     DARK.addEventListener('change', () => this.on.theme());
     this.items = [];
     this.urls = [];
+    // Ids of the legend explanations, unique on the page.
+    this.tips = 0;
   }
 
   clear() {
@@ -148,7 +152,7 @@ export class Plots {
     const readout = document.createElement('div');
     readout.className = 'readout';
     readout.hidden = true;
-    frame.append(img, cursor, selection, readout);
+    frame.append(img, cursor, selection, readout, ...this.legendSpots(chart, width));
     const caption = document.createElement('figcaption');
     caption.append(this.dataTable(signal, only, window, name));
     if (bounded) {
@@ -170,6 +174,53 @@ export class Plots {
     const item = { signal, only, img, cursor, selection, readout, area, width };
     this.items.push(item);
     this.listen(frame, item);
+  }
+
+  /** Focusable hotspots over the legend entries drawn in the SVG: each names its
+   *  entry and explains it (a scheme's law, the reference, a pin, bounds off the
+   *  axis) on hover, keyboard focus and tap, as the scheme toggles do. Placed in
+   *  percent of the chart, so they stay on their entries when the image scales. */
+  legendSpots(chart, width) {
+    const out = [];
+    for (const entry of chart.entries) {
+      const id = `legend-tip-${++this.tips}`;
+      const spot = document.createElement('button');
+      spot.type = 'button';
+      spot.className = 'legend-spot';
+      const middle = (entry.top + entry.bottom) / 2;
+      const height = Math.max(SPOT_HEIGHT, entry.bottom - entry.top);
+      Object.assign(spot.style, {
+        left: `${(entry.left / width) * 100}%`,
+        width: `${(Math.max(SPOT_HEIGHT, entry.right - entry.left) / width) * 100}%`,
+        top: `${((middle - height / 2) / HEIGHT) * 100}%`,
+        height: `${(height / HEIGHT) * 100}%`,
+      });
+      const name = document.createElement('span');
+      name.className = 'sr-only';
+      name.textContent = entry.label;
+      spot.append(name);
+      spot.dataset.label = entry.label;
+      spot.setAttribute('aria-describedby', id);
+      const tip = document.createElement('span');
+      tip.className = 'legend-tip';
+      tip.id = id;
+      tip.setAttribute('role', 'tooltip');
+      const title = document.createElement('strong');
+      title.textContent = `${entry.label}: `;
+      tip.append(title, entry.about);
+      // Below the entry, kept inside the chart on the right.
+      tip.style.left = `min(${(entry.left / width) * 100}%, calc(100% - var(--tip-width) - 4px))`;
+      tip.style.top = `${((middle + height / 2) / HEIGHT) * 100}%`;
+      // A tap (or a click) opens and closes it; Escape or leaving closes it.
+      spot.addEventListener('click', () => spot.classList.toggle('open'));
+      spot.addEventListener('blur', () => spot.classList.remove('open'));
+      spot.addEventListener('keydown', (e) => { if (e.key === 'Escape') spot.classList.remove('open'); });
+      // Not a reading of the curves, the start of a drag across the chart, nor a
+      // double click's reset.
+      for (const type of ['pointerdown', 'pointermove', 'dblclick']) spot.addEventListener(type, (e) => e.stopPropagation());
+      out.push(spot, tip);
+    }
+    return out;
   }
 
   /** A "Data" toggle that shows the chart's curves as a table of TABLE_ROWS rows
