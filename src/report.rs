@@ -299,3 +299,533 @@ pub fn comparison_table(runs: &[Run]) -> String {
     }
     out
 }
+
+/// A number for a sentence: three significant digits, in exponent form below
+/// 1e-3 and from 1e5 ("1.2e-5").
+pub fn brief(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && (v.abs() < 1e-3 || v.abs() >= 1e5) {
+        format!("{v:.1e}")
+    } else {
+        sig3(v)
+    }
+}
+
+/// `v` with its unit, if any.
+fn with_unit(v: f64, unit: &str) -> String {
+    if unit.is_empty() {
+        brief(v)
+    } else {
+        format!("{} {unit}", brief(v))
+    }
+}
+
+/// A share of 0..1 as a percentage for a sentence.
+fn percent(share: f64) -> String {
+    let p = share * 100.0;
+    if p == 0.0 {
+        "0 %".into()
+    } else if p < 1.0 {
+        "under 1 %".into()
+    } else {
+        format!("{p:.0} %")
+    }
+}
+
+/// "a", "a and b", "a, b and c".
+fn listed(items: &[String]) -> String {
+    match items {
+        [] => String::new(),
+        [one] => one.clone(),
+        [rest @ .., last] => format!("{} and {last}", rest.join(", ")),
+    }
+}
+
+/// What the "what to look for" lines know of a finished run beyond its trace: how
+/// it ended, and the whole run's chattering per degree of freedom with the
+/// integrator step it was measured on (the trace holds the output grid only).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunEnd {
+    pub status: crate::sim::Status,
+    /// (1/t_end) Σ |Δτ_i| over the integrator's steps, as in the metrics.
+    pub chattering: Vec<f64>,
+    /// The integrator's step in s.
+    pub step: f64,
+}
+
+impl RunEnd {
+    pub fn of(run: &Run) -> RunEnd {
+        RunEnd {
+            status: run.status,
+            chattering: run.metrics.chattering.clone(),
+            step: run.stats.dt,
+        }
+    }
+}
+
+/// An adaptive signal this large (in absolute value) has run away.
+const RUNAWAY: f64 = 1e6;
+
+/// A torque that changes by this many times its limit per second on average
+/// chatters.
+const CHATTER_PER_LIMIT: f64 = 20.0;
+
+/// One scheme's curve of a chart as the "what to look for" line reads it: the
+/// samples inside the time window, and how its run ended if it stopped.
+struct Seen<'a> {
+    label: &'static str,
+    scheme: crate::scheme::Scheme,
+    t: &'a [f64],
+    y: &'a [f64],
+    /// The reference (tracking) or the error (for the gap to it), same samples.
+    other: &'a [f64],
+    stop: Option<crate::sim::Status>,
+    end: Option<&'a RunEnd>,
+}
+
+impl Seen<'_> {
+    fn values(&self) -> impl Iterator<Item = f64> + '_ {
+        self.y.iter().copied().filter(|v| v.is_finite())
+    }
+
+    fn has_data(&self) -> bool {
+        self.values().next().is_some()
+    }
+
+    fn max_abs(&self) -> f64 {
+        self.values().fold(0.0, |m, v| m.max(v.abs()))
+    }
+
+    fn range(&self) -> (f64, f64) {
+        self.values()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            })
+    }
+
+    fn first(&self) -> f64 {
+        self.values().next().unwrap_or(0.0)
+    }
+
+    fn last(&self) -> f64 {
+        self.values().last().unwrap_or(0.0)
+    }
+
+    /// The largest |value| of `of` (the curve's or the other column) from `from` on.
+    fn tail_max_abs(&self, of: &[f64], from: f64) -> Option<f64> {
+        self.t
+            .iter()
+            .zip(of)
+            .filter(|&(&t, v)| t >= from && v.is_finite())
+            .map(|(_, v)| v.abs())
+            .reduce(f64::max)
+    }
+
+    /// Σ |Δy| per second over the samples in the window: the variation the chart
+    /// can show.
+    fn sampled_variation(&self) -> f64 {
+        let span = match (self.t.first(), self.t.last()) {
+            (Some(a), Some(b)) if b > a => b - a,
+            _ => return 0.0,
+        };
+        let total: f64 = self
+            .y
+            .windows(2)
+            .map(|w| (w[1] - w[0]).abs())
+            .filter(|v| v.is_finite())
+            .sum();
+        total / span
+    }
+
+    /// Whether the curve moves by at most 5 % of its range over the window from
+    /// `from` on: it has levelled off.
+    fn settled(&self, from: f64) -> bool {
+        let (lo, hi) = self.range();
+        let tail: Vec<f64> = self
+            .t
+            .iter()
+            .zip(self.y)
+            .filter(|&(&t, v)| t >= from && v.is_finite())
+            .map(|(_, &v)| v)
+            .collect();
+        let (a, b) = tail
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            });
+        tail.is_empty() || b - a <= 0.05 * (hi - lo)
+    }
+}
+
+/// The samples of `t` and `y` inside `range`.
+fn inside<'a>(t: &'a [f64], y: &'a [f64], range: (f64, f64)) -> (&'a [f64], &'a [f64]) {
+    let n = t.len().min(y.len());
+    let a = t[..n].partition_point(|&x| x < range.0);
+    let b = t[..n].partition_point(|&x| x <= range.1).max(a);
+    (&t[a..b], &y[a..b])
+}
+
+/// How often `y` changes sign, zeros skipped.
+fn sign_changes(y: &[f64]) -> usize {
+    let signs: Vec<bool> = y
+        .iter()
+        .filter(|v| v.is_finite() && **v != 0.0)
+        .map(|v| *v > 0.0)
+        .collect();
+    signs.windows(2).filter(|w| w[0] != w[1]).count()
+}
+
+/// "What to look for" under the chart of `signal` drawn for `curves` (pinned
+/// curves are left out) over `t_range`, in plain words from the runs' own numbers:
+/// the output against its bound and how closely it follows the reference, the
+/// error's room below its bound and its size at the end, the torque against its
+/// limit and whether it chatters, how the adaptive signals move and settle, and
+/// which runs stopped, when and why (`ends` of the finished runs). One or two
+/// sentences, and one per stopped run; empty without curves.
+pub fn look_for(
+    signal: crate::plot::Signal,
+    scenario: &crate::scenario::Scenario,
+    curves: &[crate::plot::Curves],
+    ends: &[(crate::scheme::Scheme, RunEnd)],
+    t_range: (f64, f64),
+) -> String {
+    use crate::plot::Signal;
+    use crate::scheme::Scheme;
+    use crate::sim::Status;
+
+    let dofs = scenario.plant.dof_names();
+    let current: Vec<_> = curves.iter().filter(|c| c.pin.is_none()).collect();
+    let adaptive = matches!(signal, Signal::Estimate | Signal::Zeta | Signal::NZeta);
+    let shown: Vec<_> = current
+        .iter()
+        .filter(|c| !adaptive || c.scheme.has_nussbaum())
+        .collect();
+    if current.is_empty() {
+        return String::new();
+    }
+    if shown.is_empty() {
+        let names: Vec<String> = current.iter().map(|c| c.scheme.label().to_string()).collect();
+        return format!(
+            "Only the neuroadaptive laws learn Θ̂ or θ̂ and have ζ and N(ζ): {} has none of them (the size of its learned weights, ‖Ŵ‖, is in the metrics table).",
+            listed(&names)
+        );
+    }
+    let (t0, t1) = t_range;
+    let tail_from = t0 + 0.75 * (t1 - t0);
+    let tail = format!("In the last quarter of the window (from {} s)", brief(tail_from));
+    let seen: Vec<Seen> = shown
+        .iter()
+        .map(|c| {
+            let trace = c.trace;
+            let (y, other): (&[f64], &[f64]) = match signal {
+                Signal::Tracking(i) => (&trace.q[i], &trace.e1[i]),
+                Signal::Error(i) => (&trace.e1[i], &[]),
+                Signal::Torque(i) => (&trace.tau[i], &[]),
+                Signal::Estimate => (&trace.theta_hat, &[]),
+                Signal::Zeta => (&trace.zeta, &[]),
+                Signal::NZeta => (&trace.n_zeta, &[]),
+            };
+            let (t, y) = inside(&trace.t, y, t_range);
+            let start = t
+                .first()
+                .map_or(0, |&first| trace.t.partition_point(|&x| x < first));
+            let other = other.get(start..start + t.len()).unwrap_or(&[]);
+            let end = ends.iter().find(|(s, _)| *s == c.scheme).map(|(_, e)| e);
+            Seen {
+                label: c.scheme.label(),
+                scheme: c.scheme,
+                t,
+                y,
+                other,
+                stop: end.map(|e| e.status).filter(|st| *st != Status::Ok),
+                end,
+            }
+        })
+        .collect();
+    let with_data: Vec<&Seen> = seen.iter().filter(|s| s.has_data()).collect();
+    // The runs that go on to the end of the window (or are still running).
+    let going: Vec<&Seen> = with_data
+        .iter()
+        .copied()
+        .filter(|s| s.stop.and_then(|st| st.stop_time()).is_none_or(|t| t > t1))
+        .collect();
+    let mut out: Vec<String> = Vec::new();
+    if with_data.is_empty() {
+        out.push("No curve has samples in this time window.".into());
+    }
+    match signal {
+        _ if with_data.is_empty() => {}
+        Signal::Tracking(i) => {
+            let d = &dofs[i];
+            let kc = scenario.task.kappa_c[i];
+            let bound = format!("±κ_c = ±{}", with_unit(kc, d.unit));
+            let leaving: Vec<&&Seen> = with_data.iter().filter(|s| s.max_abs() >= kc).collect();
+            if leaving.is_empty() {
+                let closest = with_data
+                    .iter()
+                    .max_by(|a, b| a.max_abs().total_cmp(&b.max_abs()))
+                    .expect("with data");
+                let room = with_unit(kc - closest.max_abs(), d.unit);
+                out.push(if with_data.len() == 1 {
+                    format!(
+                        "{} stays inside {bound}, {room} from it at its closest.",
+                        closest.label
+                    )
+                } else {
+                    format!(
+                        "Every curve stays inside {bound}; {} comes closest, {room} from it.",
+                        closest.label
+                    )
+                });
+            } else {
+                let names: Vec<String> = leaving.iter().map(|s| s.label.to_string()).collect();
+                let over = leaving.iter().map(|s| s.max_abs() - kc).fold(0.0, f64::max);
+                out.push(format!(
+                    "{} {} {bound}, by up to {}{}",
+                    listed(&names),
+                    if leaving.len() == 1 { "leaves" } else { "leave" },
+                    with_unit(over, d.unit),
+                    if leaving.len() < with_data.len() {
+                        "; the others stay inside."
+                    } else {
+                        "."
+                    }
+                ));
+            }
+            let gaps: Vec<(&str, f64)> = going
+                .iter()
+                .filter_map(|s| s.tail_max_abs(s.other, tail_from).map(|g| (s.label, g)))
+                .collect();
+            match &gaps[..] {
+                [] => {}
+                [(label, g)] => out.push(format!(
+                    "{tail} {label} stays within {} of {}_d.",
+                    with_unit(*g, d.unit),
+                    d.symbol
+                )),
+                _ => {
+                    let items: Vec<String> = gaps
+                        .iter()
+                        .map(|(label, g)| format!("{} for {label}", with_unit(*g, d.unit)))
+                        .collect();
+                    out.push(format!(
+                        "{tail} the gap to {}_d stays below {}.",
+                        d.symbol,
+                        listed(&items)
+                    ));
+                }
+            }
+        }
+        Signal::Error(i) => {
+            let d = &dofs[i];
+            let kappa = scenario.task.kappa()[i];
+            let sym = format!("|e1,{}|", d.index);
+            let items: Vec<String> = with_data
+                .iter()
+                .map(|s| format!("{} {}", s.label, with_unit(s.max_abs(), d.unit)))
+                .collect();
+            let past: Vec<String> = with_data
+                .iter()
+                .filter(|s| s.max_abs() >= kappa)
+                .map(|s| s.label.to_string())
+                .collect();
+            let room = with_data
+                .iter()
+                .map(|s| kappa - s.max_abs())
+                .fold(f64::INFINITY, f64::min);
+            let verdict = if past.is_empty() && with_data.len() == 1 {
+                format!("inside, {} below κ at its closest", with_unit(room, d.unit))
+            } else if past.is_empty() {
+                format!("all inside, at least {} below κ", with_unit(room, d.unit))
+            } else {
+                format!(
+                    "{} {} past κ, as no output constraint holds {} back",
+                    listed(&past),
+                    if past.len() == 1 { "goes" } else { "go" },
+                    if past.len() == 1 { "it" } else { "them" }
+                )
+            };
+            out.push(format!(
+                "Bound κ = {}. Largest {sym}: {} ({verdict}).",
+                with_unit(kappa, d.unit),
+                listed(&items)
+            ));
+            let ends: Vec<(&str, f64)> = going
+                .iter()
+                .filter_map(|s| s.tail_max_abs(s.y, tail_from).map(|e| (s.label, e)))
+                .collect();
+            match &ends[..] {
+                [] => {}
+                [(label, e)] => out.push(format!(
+                    "{tail} {label}'s {sym} stays below {}.",
+                    with_unit(*e, d.unit)
+                )),
+                _ => {
+                    let items: Vec<String> = ends
+                        .iter()
+                        .map(|(label, e)| format!("{} for {label}", with_unit(*e, d.unit)))
+                        .collect();
+                    out.push(format!("{tail} {sym} stays below {}.", listed(&items)));
+                }
+            }
+        }
+        Signal::Torque(i) => {
+            let d = &dofs[i];
+            let tau_m = scenario.actuator.tau_m[i];
+            let unit = d.effort_unit;
+            let mut items: Vec<String> = Vec::new();
+            let mut briefly: Vec<String> = Vec::new();
+            for s in &with_data {
+                let n = s.values().count().max(1);
+                let at_limit = s.values().filter(|v| v.abs() >= 0.999 * tau_m).count() as f64 / n as f64;
+                if at_limit >= 0.01 {
+                    items.push(format!(
+                        "{} is at a limit {} of the time",
+                        s.label,
+                        percent(at_limit)
+                    ));
+                } else if at_limit > 0.0 {
+                    briefly.push(s.label.to_string());
+                } else {
+                    items.push(format!("{} peaks at {}", s.label, with_unit(s.max_abs(), unit)));
+                }
+            }
+            if !briefly.is_empty() {
+                let verb = if briefly.len() == 1 { "touches" } else { "touch" };
+                items.push(format!("{} {verb} a limit only briefly", listed(&briefly)));
+            }
+            out.push(format!(
+                "Limits ±τ_m = ±{}: {}.",
+                with_unit(tau_m, unit),
+                listed(&items)
+            ));
+            // Chattering from the whole run's steps, which the chart's samples
+            // cannot show when the torque switches between them.
+            let rates: Vec<(&Seen, f64, f64)> = with_data
+                .iter()
+                .filter_map(|s| {
+                    s.end
+                        .map(|e| (*s, e.chattering.get(i).copied().unwrap_or(0.0), e.step))
+                })
+                .collect();
+            let chattering: Vec<&(&Seen, f64, f64)> = rates
+                .iter()
+                .filter(|(_, c, _)| *c >= CHATTER_PER_LIMIT * tau_m)
+                .collect();
+            // Whether every chattering torque varies ten times more at the steps
+            // than between the chart's samples, all on one step.
+            let faster = chattering
+                .iter()
+                .all(|(s, c, _)| *c >= 10.0 * s.sampled_variation());
+            let step = chattering.first().map(|(_, _, step)| *step);
+            let switching = match step {
+                Some(step) if faster && chattering.iter().all(|(_, _, h)| *h == step) => format!(
+                    ", switching at the integrator's step of {} s, faster than the chart's samples show",
+                    brief(step)
+                ),
+                _ => String::new(),
+            };
+            match &chattering[..] {
+                [] => {}
+                [(s, c, _)] => out.push(format!(
+                    "{}'s {} chatters: over its run it changes by {}/s on average{switching}.",
+                    s.label,
+                    d.effort,
+                    with_unit(*c, unit)
+                )),
+                many => {
+                    let names: Vec<String> = many.iter().map(|(s, _, _)| s.label.to_string()).collect();
+                    let values: Vec<String> = many.iter().map(|(_, c, _)| brief(*c)).collect();
+                    out.push(format!(
+                        "{} chatters for {}: over their runs it changes by {} {unit}/s on average{switching}.",
+                        d.effort,
+                        listed(&names),
+                        listed(&values)
+                    ));
+                }
+            }
+            if chattering.is_empty() && !rates.is_empty() {
+                let most = rates.iter().map(|(_, c, _)| *c).fold(0.0, f64::max);
+                out.push(format!(
+                    "No chattering: over the runs the torque changes by at most {}/s on average.",
+                    with_unit(most, unit)
+                ));
+            }
+        }
+        Signal::Estimate | Signal::Zeta | Signal::NZeta => {
+            let symbol = |s: Scheme| match signal {
+                Signal::Zeta => "ζ",
+                Signal::NZeta => "N(ζ)",
+                _ if matches!(s, Scheme::Direct | Scheme::Damwooc) => "Θ̂",
+                _ => "θ̂",
+            };
+            let items: Vec<String> = with_data
+                .iter()
+                .map(|s| {
+                    let (lo, hi) = s.range();
+                    let (first, last) = (s.first(), s.last());
+                    let extreme = if signal == Signal::NZeta {
+                        match sign_changes(s.y) {
+                            0 => " (no change of sign)".to_string(),
+                            1 => " (one change of sign)".to_string(),
+                            n => format!(" ({n} changes of sign)"),
+                        }
+                    } else if hi > first.max(last) + 0.05 * (hi - lo) {
+                        format!(" (highest {})", brief(hi))
+                    } else if lo < first.min(last) - 0.05 * (hi - lo) {
+                        format!(" (lowest {})", brief(lo))
+                    } else {
+                        String::new()
+                    };
+                    let runs_away = if s.max_abs() >= RUNAWAY {
+                        ", running away"
+                    } else {
+                        ""
+                    };
+                    format!(
+                        "{}'s {} from {} to {}{extreme}{runs_away}",
+                        s.label,
+                        symbol(s.scheme),
+                        brief(first),
+                        brief(last)
+                    )
+                })
+                .collect();
+            let lead = match signal {
+                Signal::NZeta => format!(
+                    "N(ζ) = {} scales the torque and sets its sign: ",
+                    scenario.nussbaum.function.formula()
+                ),
+                _ => "Over the window ".into(),
+            };
+            out.push(format!("{lead}{}.", listed(&items)));
+            let (settled, moving): (Vec<&&Seen>, Vec<&&Seen>) =
+                going.iter().partition(|s| s.settled(tail_from));
+            let names =
+                |list: &[&&Seen]| listed(&list.iter().map(|s| s.label.to_string()).collect::<Vec<_>>());
+            let rule = "under 5 % of its range in the last quarter";
+            match (settled.len(), moving.len()) {
+                (0, 0) => {}
+                (1, 0) => out.push(format!("{} levels off by the end ({rule}).", names(&settled))),
+                (_, 0) => out.push(format!("Each levels off by the end ({rule}).")),
+                (0, _) => out.push(format!(
+                    "{} still {} at the end.",
+                    names(&moving),
+                    if moving.len() == 1 { "changes" } else { "change" }
+                )),
+                _ => out.push(format!(
+                    "{} {} off by the end ({rule}); {} still {}.",
+                    names(&settled),
+                    if settled.len() == 1 { "levels" } else { "level" },
+                    names(&moving),
+                    if moving.len() == 1 { "changes" } else { "change" }
+                )),
+            }
+        }
+    }
+    for s in &seen {
+        if let Some(stop) = s.stop.filter(|st| st.stop_time().is_some_and(|t| t <= t1)) {
+            out.push(format!("{} {}.", s.label, stop.plain(dofs, 0.0)));
+        }
+    }
+    out.join(" ")
+}

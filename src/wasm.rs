@@ -11,10 +11,10 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::plot::{self, Curves, Scale, Signal};
-use crate::report::Summary;
+use crate::report::{RunEnd, Summary};
 use crate::scenario::{PlantModel, Scenario, ScenarioError};
 use crate::scheme::Scheme;
-use crate::sim::{simulate_watched, Run, Trace, Watch};
+use crate::sim::{simulate_watched, Run, Status, Trace, Watch};
 
 /// Installs the panic hook, once, when the module starts.
 #[wasm_bindgen(start)]
@@ -466,7 +466,55 @@ struct Pin {
 pub struct Charts {
     scenario: Scenario,
     traces: Vec<(Scheme, Trace)>,
+    /// How the finished current runs ended (a run still in progress has none).
+    ends: Vec<(Scheme, RunEnd)>,
     pins: Vec<Pin>,
+}
+
+/// How a run ended, from its metrics object (`RunResult.metrics()`: `status`,
+/// `stop_t`, `stop_joint`, `chattering` and `stats.dt`); None when undefined (a
+/// run still in progress).
+fn read_end(metrics: &JsValue) -> Result<Option<RunEnd>, JsError> {
+    #[derive(serde::Deserialize)]
+    struct Step {
+        dt: f64,
+    }
+    #[derive(serde::Deserialize)]
+    struct Ended {
+        status: String,
+        stop_t: Option<f64>,
+        stop_joint: Option<usize>,
+        chattering: Vec<f64>,
+        stats: Step,
+    }
+    if metrics.is_undefined() || metrics.is_null() {
+        return Ok(None);
+    }
+    let e: Ended = serde_wasm_bindgen::from_value(metrics.clone())
+        .map_err(|e| JsError::new(&format!("metrics: {e}")))?;
+    let t = || {
+        e.stop_t
+            .ok_or_else(|| JsError::new(&format!("metrics: a {} run needs stop_t", e.status)))
+    };
+    let status = match e.status.as_str() {
+        "ok" => Status::Ok,
+        "barrier" => Status::Barrier {
+            t: t()?,
+            joint: e.stop_joint.unwrap_or(0),
+        },
+        "diverged" => Status::Diverged { t: t()? },
+        "step_budget" => Status::StepBudget { t: t()? },
+        other => {
+            return Err(JsError::new(&format!(
+                "metrics: unknown status {other:?}; expected ok, barrier, diverged or step_budget"
+            )))
+        }
+    };
+    Ok(Some(RunEnd {
+        status,
+        chattering: e.chattering,
+        step: e.stats.dt,
+    }))
 }
 
 fn read_range(value: &JsValue, name: &str) -> Result<Option<Vec<f64>>, JsError> {
@@ -515,6 +563,7 @@ impl Charts {
         Ok(Charts {
             scenario: read_scenario(scenario)?,
             traces: Vec::new(),
+            ends: Vec::new(),
             pins: Vec::new(),
         })
     }
@@ -529,16 +578,23 @@ impl Charts {
         }
         self.scenario = scenario;
         self.traces.clear();
+        self.ends.clear();
         Ok(())
     }
 
     /// Adds or replaces the run of `scheme` from an object of trace columns (as
-    /// `RunResult.columns()` gives them).
+    /// `RunResult.columns()` gives them) and, once it has finished, its `metrics`
+    /// (as `RunResult.metrics()` gives them: how it ended); undefined while it runs.
     #[wasm_bindgen(js_name = setRun)]
-    pub fn set_run(&mut self, scheme: &str, columns: &JsValue) -> Result<(), JsError> {
+    pub fn set_run(&mut self, scheme: &str, columns: &JsValue, metrics: JsValue) -> Result<(), JsError> {
         let scheme = read_scheme(scheme)?;
         let trace = read_trace(scheme, columns)?;
+        let end = read_end(&metrics)?;
         put(&mut self.traces, scheme, trace);
+        self.ends.retain(|(s, _)| *s != scheme);
+        if let Some(end) = end {
+            self.ends.push((scheme, end));
+        }
         Ok(())
     }
 
@@ -653,6 +709,25 @@ impl Charts {
     pub fn describe(&self, signal: &str, schemes: JsValue, t_range: JsValue) -> Result<String, JsError> {
         let (panel, t_range) = self.panel_over(signal, &schemes, &t_range)?;
         Ok(panel.describe(t_range))
+    }
+
+    /// What to look for in the chart of `signal` for `schemes` (all when undefined)
+    /// over `t_range` (the whole run when undefined): one or two sentences in plain
+    /// words from the runs' own numbers, and which runs stopped, when and why.
+    #[wasm_bindgen(js_name = lookFor)]
+    pub fn look_for(&self, signal: &str, schemes: JsValue, t_range: JsValue) -> Result<String, JsError> {
+        let curves = self.curves(&schemes)?;
+        let signal = self.signal(signal)?;
+        let current: Vec<Curves> = curves.iter().copied().filter(|c| c.pin.is_none()).collect();
+        let t_range = read_range(&t_range, "t_range")?
+            .map_or_else(|| plot::time_window(&self.scenario, &current), |v| (v[0], v[1]));
+        Ok(crate::report::look_for(
+            signal,
+            &self.scenario,
+            &curves,
+            &self.ends,
+            t_range,
+        ))
     }
 
     /// The curves of the chart of `signal` as a table of `rows` rows evenly spread over

@@ -123,8 +123,17 @@ fn presets_and_charts() {
     );
     let run = run_scheme(short(), "direct", None, None, None).unwrap();
     let mut charts = Charts::new(short()).unwrap();
-    charts.set_run("direct", &run.columns().unwrap()).unwrap();
+    charts
+        .set_run("direct", &run.columns().unwrap(), run.metrics().unwrap())
+        .unwrap();
     assert_eq!(charts.csv("direct").unwrap(), run.csv());
+    let look = charts
+        .look_for("error1", JsValue::UNDEFINED, JsValue::UNDEFINED)
+        .unwrap();
+    assert!(
+        look.starts_with("Bound κ = 1.22 rad. Largest |e1,1|: Direct (30) 0.2 rad"),
+        "{look}"
+    );
     let range = charts
         .y_range("tracking1", JsValue::UNDEFINED, JsValue::UNDEFINED)
         .unwrap();
@@ -171,7 +180,9 @@ fn presets_and_charts() {
     );
     assert!(charts.csv("smc").is_err());
     assert!(
-        charts.set_run("direct", &Object::new()).is_err(),
+        charts
+            .set_run("direct", &Object::new(), JsValue::UNDEFINED)
+            .is_err(),
         "columns missing"
     );
 }

@@ -358,4 +358,57 @@ describe('course-ready page', () => {
     assert.deepEqual(page.errors, []);
     await page.close();
   });
+
+  test('under each chart a line says what to look for, from the run\'s own numbers, after each run and over the time window', async () => {
+    const page = await openPage(env.context, `${env.base}#preset=kappa-c&sim.t_f=8`);
+    const look = (signal, scheme) => page.locator(`figure.plot[data-signal=${signal}]${scheme ? `[data-scheme=${scheme}]` : ''} .look`).innerText();
+    const lines = await page.locator('figure.plot .look').allInnerTexts();
+    assert.equal(lines.length, 9);
+    for (const l of lines) assert.match(l, /^What to look for: \S/);
+    assert.match(await look('error1'), /^What to look for: Bound κ = 1\.22 rad\. Largest \|e1,1\|: Direct \(30\) 0\.2 rad, Indirect \(41\) 0\.2 rad and SMC \[20\] 0\.2 rad \(all inside, at least 1\.02 rad below κ\)\. In the last quarter of the window \(from 6 s\) \|e1,1\| stays below [\d.e-]+ rad for Direct \(30\), [\d.e-]+ rad for Indirect \(41\) and [\d.e-]+ rad for SMC \[20\]\.$/);
+    assert.match(await look('torque1'), /SMC \[20\]'s τ1 chatters: over its run it changes by \d+ N·m\/s on average, switching at the integrator's step of 2\.5e-5 s, faster than the chart's samples show\./);
+    assert.match(await look('tracking2'), /Every curve stays inside ±κ_c = ±1\.22 rad; .* the gap to q2_d stays below/);
+    assert.match(await look('theta'), /^What to look for: Over the window Direct \(30\)'s Θ̂ from 0 to [\d.]+/);
+    // The SMC's end error, read off the trace it exports.
+    const download = page.waitForEvent('download');
+    await page.locator('[data-export="csv-smc"]').click();
+    const [head, ...rows] = readFileSync(await (await download).path(), 'utf8').trim().split('\n');
+    const [ti, ei] = ['t', 'e1_1'].map((c) => head.split(',').indexOf(c));
+    const end = Math.max(...rows.map((r) => r.split(',').map(Number)).filter((r) => r[ti] >= 6).map((r) => Math.abs(r[ei])));
+    const said = Number((await look('error1')).match(/([\d.e-]+) rad for SMC \[20\]\.$/)[1]);
+    assert.ok(Math.abs(said - end) <= 0.01 * end, `SMC's end error ${said} against the trace's ${end}`);
+    // A new run, then a time window: the line follows.
+    const before = await look('error1');
+    let n = await runs(page);
+    await setField(page, 'direct.k', '40');
+    await finished(page, n);
+    assert.notEqual(await look('error1'), before);
+    await page.locator('#t-from').fill('0');
+    await page.locator('#t-to').fill('2');
+    await page.locator('#t-to').press('Enter');
+    await page.waitForFunction(() => /from 1\.5 s/.test(document.querySelector('figure.plot[data-signal=error1] .look').textContent));
+    // Side by side: each chart's line speaks of its own scheme.
+    await page.locator('input[name=view][value=side]').check();
+    assert.match(await look('error1', 'smc'), /^What to look for: Bound κ = 1\.22 rad\. Largest \|e1,1\|: SMC \[20\] [\d.]+ rad \(inside/);
+    assert.doesNotMatch(await look('error1', 'smc'), /Direct/);
+    // A stopped run is named, with when and why.
+    n = await runs(page);
+    await page.locator('#preset').selectOption('paper-printed');
+    await finished(page, n);
+    assert.match(await look('error1', 'direct'), /Direct \(30\) stopped at 0\.\d+ s: joint \d reached its error bound\.$/);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('the vessel\'s lines name its own degrees of freedom and units', async () => {
+    const page = await openPage(env.context, `${env.base}#preset=vessel-figure-eight&schemes=direct,indirect&sim.t_f=4`);
+    const look = (signal) => page.locator(`figure.plot[data-signal=${signal}] .look`).innerText();
+    assert.match(await look('tracking3'), /^What to look for: Every curve stays inside ±κ_c = ±3 rad; .* the gap to ψ_d stays below [\d.e-]+ rad for Direct \(30\) and [\d.e-]+ rad for Indirect \(41\)\.$/);
+    assert.match(await look('error1'), /Bound κ = 0\.5 m\. Largest \|e1,x\|: /);
+    assert.match(await look('torque1'), /^What to look for: Limits ±τ_m = ±5 N: /);
+    assert.match(await look('torque3'), /Limits ±τ_m = ±2\.5 N·m: /);
+    await page.screenshot({ path: join(artifacts, 'vessel-look-for.png'), fullPage: true });
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
 });

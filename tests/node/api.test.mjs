@@ -97,3 +97,29 @@ test('hostile values give a JS Error naming the field, and the module stays usab
   assert.equal(ok.metrics().status, 'ok');
   ok.free();
 });
+
+test('the charts say what to look for, naming a stopped run once its metrics say how it ended', () => {
+  const printed = wasm.presets().find((p) => p.name === 'paper-printed').scenario;
+  const scenario = { ...printed, sim: { ...printed.sim, t_f: 0.5 } };
+  const charts = new wasm.Charts(scenario);
+  const results = Object.fromEntries(['direct', 'smc'].map((name) => {
+    const run = wasm.runScheme(scenario, name);
+    const out = { columns: run.columns(), metrics: run.metrics() };
+    run.free();
+    return [name, out];
+  }));
+  assert.equal(results.direct.metrics.status, 'barrier');
+  // While the runs have no metrics (still in progress), nothing is said of a stop.
+  for (const [name, r] of Object.entries(results)) charts.setRun(name, r.columns);
+  const running = charts.lookFor('error1');
+  assert.match(running, /^Bound κ = 0\.22 rad\. Largest \|e1,1\|: Direct \(30\) [\d.]+ rad and SMC \[20\] 0\.2 rad/);
+  assert.doesNotMatch(running, /stopped/);
+  for (const [name, r] of Object.entries(results)) charts.setRun(name, r.columns, r.metrics);
+  const done = charts.lookFor('error1');
+  assert.ok(done.endsWith(`Direct (30) ${results.direct.metrics.plain}.`), done);
+  assert.match(charts.lookFor('error1', ['smc']), /^Bound κ = 0\.22 rad\. Largest \|e1,1\|: SMC \[20\] 0\.2 rad \(inside/);
+  assert.match(charts.lookFor('theta', ['smc']), /^Only the neuroadaptive laws/);
+  assert.notEqual(charts.lookFor('error1', undefined, [0, 0.1]), done, 'another window, other numbers');
+  assert.throws(() => charts.setRun('smc', results.smc.columns, { status: 'melted' }), /metrics: /);
+  charts.free();
+});

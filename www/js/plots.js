@@ -3,7 +3,8 @@
 // Hovering or touching a chart reads every curve's value at that time off the
 // module; a drag selects a time window, a double click returns to the whole run;
 // each chart with bounds can fit its curves or show the bounds. Titles come with
-// the chart from the module, the same text the SVG shows.
+// the chart from the module, the same text the SVG shows; so does the line under
+// each chart saying what to look for, and what each legend entry means.
 
 const HEIGHT = 270;
 const DARK = window.matchMedia('(prefers-color-scheme: dark)');
@@ -113,13 +114,14 @@ export class Plots {
           continue;
         }
         const alt = charts.describe(signal, only, window ?? undefined);
-        this.add({ signal, scheme, only, window, chart, width, alt, bounded: bounded.has(signal) });
+        const look = charts.lookFor(signal, only, window ?? undefined);
+        this.add({ signal, scheme, only, window, chart, width, alt, look, bounded: bounded.has(signal) });
         chart.free();
       }
     }
   }
 
-  add({ signal, scheme, only, window, chart, width, alt, bounded }) {
+  add({ signal, scheme, only, window, chart, width, alt, look, bounded }) {
     const blob = new Blob([chart.svg], { type: 'image/svg+xml' });
     const url = URL.createObjectURL(blob);
     this.urls.push(url);
@@ -168,7 +170,14 @@ export class Plots {
       button('SVG', `SVG: download ${name} as SVG`, () => download(blob, `${file}.svg`)),
       button('PNG', `PNG: download ${name} as PNG`, () => downloadPng(blob, width, HEIGHT, `${file}.png`).catch((e) => this.on.error(`PNG export: ${e.message}`))),
     );
-    figure.append(frame, caption);
+    // What to look for, in words from the run's own numbers (over the time window).
+    const hint = document.createElement('p');
+    hint.className = 'look';
+    const lead = document.createElement('strong');
+    lead.textContent = 'What to look for: ';
+    hint.append(lead, look);
+    hint.hidden = !look;
+    figure.append(frame, hint, caption);
     this.container.append(figure);
     const area = { left: chart.left, right: chart.right, top: chart.top, bottom: chart.bottom, t0: chart.t0, t1: chart.t1 };
     const item = { signal, only, img, cursor, selection, readout, area, width };

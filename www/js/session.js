@@ -165,7 +165,8 @@ export const session = {
   accept(scheme, data) {
     this.partial?.delete(scheme);
     this.results.set(scheme, data);
-    this.charts.setRun(scheme, data.columns);
+    // With its metrics: the charts' "what to look for" lines say how it ended.
+    this.charts.setRun(scheme, data.columns, data.metrics);
     const m = data.metrics;
     // The module words the status ("ran the 40 s", or when and why it stopped).
     this.statusOf(scheme, m.plain, m.status);
