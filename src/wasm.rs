@@ -15,10 +15,10 @@ use std::rc::Rc;
 
 use crate::ensemble::{BandGrid, BandSeries, BandTrace, Bands};
 use crate::plot::{self, Curves, Scale, Signal};
-use crate::report::Summary;
+use crate::report::{RunEnd, Summary};
 use crate::scenario::{PlantModel, Scenario, ScenarioError};
 use crate::scheme::Scheme;
-use crate::sim::{simulate_watched, Run, Trace, Watch};
+use crate::sim::{simulate_watched, Run, Status, Trace, Watch};
 
 /// Installs the panic hook, once, when the module starts.
 #[wasm_bindgen(start)]
@@ -92,6 +92,15 @@ fn read_scheme(name: &str) -> Result<Scheme, JsError> {
             "scheme: unknown scheme {name:?}; choose from direct, indirect, smc, damwooc, iamwooc"
         ))
     })
+}
+
+/// The chart colours called `name`: light when None.
+fn read_theme(name: Option<&str>) -> Result<plot::Theme, JsError> {
+    match name {
+        None => Ok(plot::Theme::LIGHT),
+        Some(name) => plot::Theme::from_name(name)
+            .ok_or_else(|| JsError::new(&format!("theme: unknown theme {name:?}; choose light or dark"))),
+    }
 }
 
 fn hex(scheme: Scheme) -> String {
@@ -323,9 +332,11 @@ pub fn rate_study(scenario: JsValue, scheme: &str, from: f64, to: f64) -> Result
 
 /// The report of a rate study's `lines` (rateStudy's, of any schemes): the chart
 /// as SVG, rates.csv and the summary, as `els rates` writes them; `effort` names the
-/// first degree of freedom's generalised force ("τ1").
+/// first degree of freedom's generalised force ("τ1"); the chart is drawn in the
+/// colours of `theme` ("light", the default and the CLI's, or "dark").
 #[wasm_bindgen(js_name = rateReport)]
-pub fn rate_report(lines: JsValue, effort: &str) -> Result<JsValue, JsError> {
+pub fn rate_report(lines: JsValue, effort: &str, theme: Option<String>) -> Result<JsValue, JsError> {
+    let theme = read_theme(theme.as_deref())?;
     #[derive(Serialize)]
     struct Report {
         svg: String,
@@ -335,7 +346,7 @@ pub fn rate_report(lines: JsValue, effort: &str) -> Result<JsValue, JsError> {
     let lines: Vec<crate::rates::RateLine> =
         serde_wasm_bindgen::from_value(lines).map_err(|e| JsError::new(&format!("rate lines: {e}")))?;
     to_js(&Report {
-        svg: plot::rates_svg(&lines, effort).map_err(|e| JsError::new(&e))?,
+        svg: plot::rates_svg(&lines, effort, &theme).map_err(|e| JsError::new(&e))?,
         csv: crate::rates::rates_csv(&lines),
         summary: crate::rates::summary(&lines),
     })
@@ -362,9 +373,20 @@ impl RunResult {
         to_js(&crate::report::metric_rows(std::slice::from_ref(&self.run)))
     }
 
-    /// The metrics summary, as one entry of the CLI's metrics.json.
+    /// The metrics summary, as one entry of the CLI's metrics.json, with `plain`
+    /// beside it: the status in plain words ("ran the 40 s", "stopped at 0.11 s:
+    /// joint 2 reached its error bound"), which the page and the embed API show.
     pub fn metrics(&self) -> Result<JsValue, JsError> {
-        to_js(&Summary::of(&self.run))
+        #[derive(Serialize)]
+        struct WithPlain<'a> {
+            #[serde(flatten)]
+            summary: Summary<'a>,
+            plain: String,
+        }
+        to_js(&WithPlain {
+            summary: Summary::of(&self.run),
+            plain: self.run.status.plain(self.run.dofs, self.run.t_end()),
+        })
     }
 
     /// Names of the trace columns, in CSV order.
@@ -425,6 +447,11 @@ pub struct Chart {
     pub bottom: i32,
     /// The legend strip: [left, top, right, bottom].
     pub legend: Vec<i32>,
+    /// Each legend entry as drawn: [{ label, about, left, top, right, bottom }],
+    /// `about` saying what the entry means (a scheme's description, what the
+    /// reference, a pin or the note on bounds off the axis is), the box in SVG
+    /// pixels around its swatch and text.
+    pub entries: JsValue,
     pub t0: f64,
     pub t1: f64,
 }
@@ -443,6 +470,8 @@ struct Pin {
 pub struct Charts {
     scenario: Scenario,
     traces: Vec<(Scheme, Trace)>,
+    /// How the finished current runs ended (a run still in progress has none).
+    ends: Vec<(Scheme, RunEnd)>,
     pins: Vec<Pin>,
     /// The bands of an ensemble of the current scenario, per scheme.
     bands: Vec<(Scheme, Bands)>,
@@ -481,6 +510,10 @@ impl View<'_> {
                 plot::Band {
                     label: format!("{label}: median, 50 and 90 % of {} runs", b.runs),
                     name: format!("{label}, median of {} runs", b.runs),
+                    about: format!(
+                        "{label} over the {} runs of the ensemble: at each time, the dotted median, the darker band holding the middle 50 % of the runs and the lighter one the middle 90 % (5 to 95 %).",
+                        b.runs
+                    ),
                     color: plot::color(b.scheme),
                     t: &b.series.t,
                     outer: (p5, p95),
@@ -491,6 +524,52 @@ impl View<'_> {
             .collect();
         panel
     }
+}
+
+/// How a run ended, from its metrics object (`RunResult.metrics()`: `status`,
+/// `stop_t`, `stop_joint`, `chattering` and `stats.dt`); None when undefined (a
+/// run still in progress).
+fn read_end(metrics: &JsValue) -> Result<Option<RunEnd>, JsError> {
+    #[derive(serde::Deserialize)]
+    struct Step {
+        dt: f64,
+    }
+    #[derive(serde::Deserialize)]
+    struct Ended {
+        status: String,
+        stop_t: Option<f64>,
+        stop_joint: Option<usize>,
+        chattering: Vec<f64>,
+        stats: Step,
+    }
+    if metrics.is_undefined() || metrics.is_null() {
+        return Ok(None);
+    }
+    let e: Ended = serde_wasm_bindgen::from_value(metrics.clone())
+        .map_err(|e| JsError::new(&format!("metrics: {e}")))?;
+    let t = || {
+        e.stop_t
+            .ok_or_else(|| JsError::new(&format!("metrics: a {} run needs stop_t", e.status)))
+    };
+    let status = match e.status.as_str() {
+        "ok" => Status::Ok,
+        "barrier" => Status::Barrier {
+            t: t()?,
+            joint: e.stop_joint.unwrap_or(0),
+        },
+        "diverged" => Status::Diverged { t: t()? },
+        "step_budget" => Status::StepBudget { t: t()? },
+        other => {
+            return Err(JsError::new(&format!(
+                "metrics: unknown status {other:?}; expected ok, barrier, diverged or step_budget"
+            )))
+        }
+    };
+    Ok(Some(RunEnd {
+        status,
+        chattering: e.chattering,
+        step: e.stats.dt,
+    }))
 }
 
 fn read_range(value: &JsValue, name: &str) -> Result<Option<Vec<f64>>, JsError> {
@@ -522,15 +601,6 @@ fn put(traces: &mut Vec<(Scheme, Trace)>, scheme: Scheme, trace: Trace) {
     traces.sort_by_key(|(s, _)| Scheme::ALL.iter().position(|x| x == s));
 }
 
-/// A chart theme by name: "light" (the default) or "dark".
-fn read_theme(name: Option<&str>) -> Result<plot::Theme, JsError> {
-    match name {
-        None => Ok(plot::Theme::LIGHT),
-        Some(name) => plot::Theme::from_name(name)
-            .ok_or_else(|| JsError::new(&format!("theme: unknown theme {name:?}; choose light or dark"))),
-    }
-}
-
 fn read_scale(value: &JsValue, signal: Signal) -> Result<Scale, JsError> {
     match value.as_string() {
         None if value.is_undefined() || value.is_null() => Ok(signal.default_scale()),
@@ -548,6 +618,7 @@ impl Charts {
         Ok(Charts {
             scenario: read_scenario(scenario)?,
             traces: Vec::new(),
+            ends: Vec::new(),
             pins: Vec::new(),
             bands: Vec::new(),
             band_series: RefCell::new(Vec::new()),
@@ -568,6 +639,7 @@ impl Charts {
         }
         self.scenario = scenario;
         self.traces.clear();
+        self.ends.clear();
         Ok(())
     }
 
@@ -651,12 +723,18 @@ impl Charts {
     }
 
     /// Adds or replaces the run of `scheme` from an object of trace columns (as
-    /// `RunResult.columns()` gives them).
+    /// `RunResult.columns()` gives them) and, once it has finished, its `metrics`
+    /// (as `RunResult.metrics()` gives them: how it ended); undefined while it runs.
     #[wasm_bindgen(js_name = setRun)]
-    pub fn set_run(&mut self, scheme: &str, columns: &JsValue) -> Result<(), JsError> {
+    pub fn set_run(&mut self, scheme: &str, columns: &JsValue, metrics: JsValue) -> Result<(), JsError> {
         let scheme = read_scheme(scheme)?;
         let trace = read_trace(scheme, columns)?;
+        let end = read_end(&metrics)?;
         put(&mut self.traces, scheme, trace);
+        self.ends.retain(|(s, _)| *s != scheme);
+        if let Some(end) = end {
+            self.ends.push((scheme, end));
+        }
         Ok(())
     }
 
@@ -787,6 +865,25 @@ impl Charts {
         Ok(view.panel(&self.scenario).describe(t_range))
     }
 
+    /// What to look for in the chart of `signal` for `schemes` (all when undefined)
+    /// over `t_range` (the whole run when undefined): one or two sentences in plain
+    /// words from the runs' own numbers, and which runs stopped, when and why.
+    #[wasm_bindgen(js_name = lookFor)]
+    pub fn look_for(&self, signal: &str, schemes: JsValue, t_range: JsValue) -> Result<String, JsError> {
+        let curves = self.curves(&schemes)?;
+        let signal = self.signal(signal)?;
+        let current: Vec<Curves> = curves.iter().copied().filter(|c| c.pin.is_none()).collect();
+        let t_range = read_range(&t_range, "t_range")?
+            .map_or_else(|| plot::time_window(&self.scenario, &current), |v| (v[0], v[1]));
+        Ok(crate::report::look_for(
+            signal,
+            &self.scenario,
+            &curves,
+            &self.ends,
+            t_range,
+        ))
+    }
+
     /// The curves of the chart of `signal` as a table of `rows` rows evenly spread over
     /// `t_range` (the whole run when undefined), each curve read at its sample nearest
     /// the row's time: { columns: [t, curve names…], rows: [[t, value or null…]] }.
@@ -912,6 +1009,28 @@ impl Charts {
             root.present().map_err(|e| JsError::new(&e.to_string()))?;
             area
         };
+        #[derive(Serialize)]
+        struct Entry<'a> {
+            label: &'a str,
+            about: &'a str,
+            left: i32,
+            top: i32,
+            right: i32,
+            bottom: i32,
+        }
+        let entries: Vec<Entry> = area
+            .entries
+            .iter()
+            .map(|e| Entry {
+                label: &e.label,
+                about: &e.about,
+                left: e.rect.left,
+                top: e.rect.top,
+                right: e.rect.right,
+                bottom: e.rect.bottom,
+            })
+            .collect();
+        let entries = to_js(&entries)?;
         let legend = area.legend;
         Ok(Chart {
             svg,
@@ -922,6 +1041,7 @@ impl Charts {
             top: area.plot.top,
             bottom: area.plot.bottom,
             legend: vec![legend.left, legend.top, legend.right, legend.bottom],
+            entries,
             t0: area.t_range.0,
             t1: area.t_range.1,
         })

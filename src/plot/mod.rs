@@ -9,8 +9,8 @@ mod rates;
 
 pub use heatmap::{describe_map, draw_map, map_svg, MapArea, MapMark, MARK_SYNTAX, NOT_ALLOWED};
 pub use panel::{
-    decimate, draw_panel, draw_panels, Band, Line, Mark, Panel, PlotArea, Rect, Scale, Theme, YAxis,
-    REFERENCE,
+    decimate, draw_panel, draw_panels, Band, LegendSpot, Line, Mark, Panel, PlotArea, Rect, Scale, Theme,
+    YAxis, REFERENCE,
 };
 pub use rates::{draw_rates, rates_svg};
 
@@ -138,6 +138,7 @@ impl Signal {
                 .filter(|c| !only_nussbaum || c.scheme.has_nussbaum())
                 .map(|c| Line {
                     label: c.pin.map_or_else(|| c.scheme.label().into(), String::from),
+                    about: c.pin.map_or_else(|| c.scheme.description().into(), pinned_about),
                     name: c.pin.map_or_else(
                         || c.scheme.label().into(),
                         |pin| format!("{}, {pin}", c.scheme.label()),
@@ -162,6 +163,11 @@ impl Signal {
                 if let Some(c) = longest {
                     let reference = Line {
                         label: format!("{}_d", d.symbol),
+                        about: format!(
+                            "The reference {s}_d: where {} should be at each time, the desired trajectory the schemes make {s} follow.",
+                            d.name,
+                            s = d.symbol
+                        ),
                         name: format!("{}_d", d.symbol),
                         color: REFERENCE,
                         dashed: false,
@@ -240,6 +246,11 @@ impl Signal {
             },
         }
     }
+}
+
+/// What the legend entry of a pin labelled `pin` means.
+fn pinned_about(pin: &str) -> String {
+    format!("{pin}: runs kept with Pin these runs, drawn dashed in each scheme's colour; the label says how their scenario differs from the current one.")
 }
 
 /// `text` with its first letter in upper case.

@@ -270,4 +270,145 @@ describe('course-ready page', () => {
     assert.deepEqual(page.errors, []);
     await page.close();
   });
+
+  test('the vessel view fades and crosses out a stopped run, as the arm view does', async () => {
+    const page = await openPage(env.context, `${env.base}#preset=vessel-at-rest&schemes=direct,smc&sim.t_f=3`);
+    assert.match(await page.locator('#statuses li[data-scheme=direct]').innerText(), /stopped at 1\.33 s/);
+    assert.match(await page.locator('#statuses li[data-scheme=smc]').innerText(), /ran the 3 s/);
+    // The strongest alpha among the pixels of each scheme's colour on the canvas
+    // (cleared to transparent, so a faded hull keeps its colour at a lower alpha).
+    const strongest = () => page.locator('#arm-canvas').evaluate((canvas) => {
+      const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+      const colours = { direct: [0, 114, 178], smc: [0, 158, 115] };
+      const out = { direct: 0, smc: 0 };
+      for (let p = 0; p < data.length; p += 4) {
+        for (const [name, [r, g, b]] of Object.entries(colours)) {
+          if (Math.abs(data[p] - r) < 12 && Math.abs(data[p + 1] - g) < 12 && Math.abs(data[p + 2] - b) < 12) out[name] = Math.max(out[name], data[p + 3]);
+        }
+      }
+      return out;
+    });
+    // At 0.9 s (the hulls start together, SMC's on top) both are drawn in full.
+    await page.locator('#scrubber').fill('300');
+    assert.deepEqual(await strongest(), { direct: 255, smc: 255 }, 'before the stop both hulls are drawn in full');
+    await page.locator('#scrubber').fill('1000');
+    const end = await strongest();
+    assert.equal(end.smc, 255, 'the running scheme in full');
+    assert.ok(end.direct > 0 && end.direct < 180, `the stopped hull faded (alpha ${end.direct})`);
+    assert.match(await page.locator('#arm-legend [data-scheme=direct]').innerText(), /Direct \(30\) \(stopped at 1\.328 s, ×\)/);
+    await page.locator('#arm-section').screenshot({ path: join(artifacts, 'vessel-stopped.png') });
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('each legend entry explains itself on hover, keyboard focus and tap, from a hotspot over its text in the chart', async () => {
+    const page = await openPage(env.context, env.base);
+    const figure = page.locator('figure.plot[data-signal=tracking1]');
+    await page.waitForFunction(() => document.querySelector('figure.plot[data-signal=tracking1]')?.dataset.ready === '1');
+    const spot = (label) => figure.locator(`.legend-spot[data-label="${label}"]`);
+    assert.deepEqual(await figure.locator('.legend-spot').evaluateAll((bs) => bs.map((b) => b.dataset.label)), ['q1_d', 'Direct (30)', 'Indirect (41)', 'SMC [20]']);
+    // Each hotspot lies over its entry's text as the SVG draws it, and is named by it.
+    const download = page.waitForEvent('download');
+    await figure.locator('figcaption button', { hasText: 'SVG' }).click();
+    const svg = readFileSync(await (await download).path(), 'utf8');
+    const misplaced = await figure.evaluate((fig, svg) => {
+      const img = fig.querySelector('img');
+      const box = img.getBoundingClientRect();
+      const s = box.width / img.naturalWidth;
+      const texts = [...new DOMParser().parseFromString(svg, 'image/svg+xml').querySelectorAll('text')];
+      return [...fig.querySelectorAll('.legend-spot')].flatMap((b) => {
+        const text = texts.find((t) => t.textContent.trim() === b.dataset.label);
+        const r = b.getBoundingClientRect();
+        const x = box.left + (Number(text.getAttribute('x')) + 4) * s;
+        const y = box.top + Number(text.getAttribute('y')) * s;
+        const inside = x >= r.left && x <= r.right && y >= r.top && y <= r.bottom && r.width >= 24 && r.height >= 24;
+        return inside && b.textContent === b.dataset.label ? [] : [`${b.dataset.label}: ${[r.left, r.top, r.width, r.height].map(Math.round)} and its text at ${Math.round(x)},${Math.round(y)}`];
+      });
+    }, svg);
+    assert.deepEqual(misplaced, []);
+    const tip = async (label) => page.locator(`#${await spot(label).getAttribute('aria-describedby')}`);
+    const direct = await tip('Direct (30)');
+    assert.equal(await direct.isVisible(), false);
+    // Hover.
+    await spot('Direct (30)').hover();
+    assert.equal(await direct.isVisible(), true);
+    assert.match(await direct.innerText(), /^Direct \(30\): The paper's direct neuroadaptive law, eqs\. \(30\)-\(33\)/);
+    await page.mouse.move(5, 5);
+    assert.equal(await direct.isVisible(), false);
+    // Keyboard focus, from one entry to the next.
+    await spot('q1_d').focus();
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.activeElement.dataset.label), 'Direct (30)');
+    assert.equal(await direct.isVisible(), true);
+    assert.match(await (await tip('q1_d')).textContent(), /reference q1_d: where joint 1 should be/);
+    await page.keyboard.press('Escape');
+    // A tap (a click) opens it and keeps it open away from the pointer; a second closes it.
+    const smc = await tip('SMC [20]');
+    await spot('SMC [20]').click();
+    await page.mouse.move(5, 5);
+    assert.equal(await smc.isVisible(), true);
+    assert.match(await smc.innerText(), /sliding/);
+    await spot('SMC [20]').click();
+    await page.mouse.move(5, 5);
+    assert.equal(await smc.isVisible(), false);
+    // The note on bounds off the axis says what it is; a click on an entry is no drag.
+    const note = page.locator('figure.plot[data-signal=error1] .legend-spot', { hasText: 'off scale' });
+    assert.match(await page.locator(`#${await note.getAttribute('aria-describedby')}`).textContent(), /arrows at the plot's right edge.*Show bounds/);
+    assert.equal(await page.evaluate(() => location.hash.includes('window=')), false);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('under each chart a line says what to look for, from the run\'s own numbers, after each run and over the time window', async () => {
+    const page = await openPage(env.context, `${env.base}#preset=kappa-c&sim.t_f=8`);
+    const look = (signal, scheme) => page.locator(`figure.plot[data-signal=${signal}]${scheme ? `[data-scheme=${scheme}]` : ''} .look`).innerText();
+    const lines = await page.locator('figure.plot .look').allInnerTexts();
+    assert.equal(lines.length, 9);
+    for (const l of lines) assert.match(l, /^What to look for: \S/);
+    assert.match(await look('error1'), /^What to look for: Bound κ = 1\.22 rad\. Largest \|e1,1\|: Direct \(30\) 0\.2 rad, Indirect \(41\) 0\.2 rad and SMC \[20\] 0\.2 rad \(all inside, at least 1\.02 rad below κ\)\. In the last quarter of the window \(from 6 s\) \|e1,1\| stays below [\d.e-]+ rad for Direct \(30\), [\d.e-]+ rad for Indirect \(41\) and [\d.e-]+ rad for SMC \[20\]\.$/);
+    assert.match(await look('torque1'), /SMC \[20\]'s τ1 chatters: over its run it changes by \d+ N·m\/s on average, switching at the integrator's step of 2\.5e-5 s, faster than the chart's samples show\./);
+    assert.match(await look('tracking2'), /Every curve stays inside ±κ_c = ±1\.22 rad; .* the gap to q2_d stays below/);
+    assert.match(await look('theta'), /^What to look for: Over the window Direct \(30\)'s Θ̂ from 0 to [\d.]+/);
+    // The SMC's end error, read off the trace it exports.
+    const download = page.waitForEvent('download');
+    await page.locator('[data-export="csv-smc"]').click();
+    const [head, ...rows] = readFileSync(await (await download).path(), 'utf8').trim().split('\n');
+    const [ti, ei] = ['t', 'e1_1'].map((c) => head.split(',').indexOf(c));
+    const end = Math.max(...rows.map((r) => r.split(',').map(Number)).filter((r) => r[ti] >= 6).map((r) => Math.abs(r[ei])));
+    const said = Number((await look('error1')).match(/([\d.e-]+) rad for SMC \[20\]\.$/)[1]);
+    assert.ok(Math.abs(said - end) <= 0.01 * end, `SMC's end error ${said} against the trace's ${end}`);
+    // A new run, then a time window: the line follows.
+    const before = await look('error1');
+    let n = await runs(page);
+    await setField(page, 'direct.k', '40');
+    await finished(page, n);
+    assert.notEqual(await look('error1'), before);
+    await page.locator('#t-from').fill('0');
+    await page.locator('#t-to').fill('2');
+    await page.locator('#t-to').press('Enter');
+    await page.waitForFunction(() => /from 1\.5 s/.test(document.querySelector('figure.plot[data-signal=error1] .look').textContent));
+    // Side by side: each chart's line speaks of its own scheme.
+    await page.locator('input[name=view][value=side]').check();
+    assert.match(await look('error1', 'smc'), /^What to look for: Bound κ = 1\.22 rad\. Largest \|e1,1\|: SMC \[20\] [\d.]+ rad \(inside/);
+    assert.doesNotMatch(await look('error1', 'smc'), /Direct/);
+    // A stopped run is named, with when and why.
+    n = await runs(page);
+    await page.locator('#preset').selectOption('paper-printed');
+    await finished(page, n);
+    assert.match(await look('error1', 'direct'), /Direct \(30\) stopped at 0\.\d+ s: joint \d reached its error bound\.$/);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('the vessel\'s lines name its own degrees of freedom and units', async () => {
+    const page = await openPage(env.context, `${env.base}#preset=vessel-figure-eight&schemes=direct,indirect&sim.t_f=4`);
+    const look = (signal) => page.locator(`figure.plot[data-signal=${signal}] .look`).innerText();
+    assert.match(await look('tracking3'), /^What to look for: Every curve stays inside ±κ_c = ±3 rad; .* the gap to ψ_d stays below [\d.e-]+ rad for Direct \(30\) and [\d.e-]+ rad for Indirect \(41\)\.$/);
+    assert.match(await look('error1'), /Bound κ = 0\.5 m\. Largest \|e1,x\|: /);
+    assert.match(await look('torque1'), /^What to look for: Limits ±τ_m = ±5 N: /);
+    assert.match(await look('torque3'), /Limits ±τ_m = ±2\.5 N·m: /);
+    await page.screenshot({ path: join(artifacts, 'vessel-look-for.png'), fullPage: true });
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
 });

@@ -176,9 +176,11 @@ export const session = {
   accept(scheme, data) {
     this.partial?.delete(scheme);
     this.results.set(scheme, data);
-    this.charts.setRun(scheme, data.columns);
+    // With its metrics: the charts' "what to look for" lines say how it ended.
+    this.charts.setRun(scheme, data.columns, data.metrics);
     const m = data.metrics;
-    this.statusOf(scheme, this.plainStatus(m), m.status);
+    // The module words the status ("ran the 40 s", or when and why it stopped).
+    this.statusOf(scheme, m.plain, m.status);
   },
 
   /** Draws the curves as far as the runs have got on the next frame: the first
@@ -192,19 +194,6 @@ export const session = {
       if (text !== this.announced) $('announce').textContent = text;
       this.announced = text;
     }, ANNOUNCE_MS);
-  },
-
-  /** A run's outcome in plain words: "ran the 40 s", or when and why it stopped. */
-  plainStatus(m) {
-    const seconds = (t) => `${Number(t.toPrecision(3))} s`;
-    if (m.status === 'ok') return `ran the ${seconds(m.t_end)}`;
-    const at = `stopped at ${seconds(m.stop_t ?? m.t_end)}`;
-    if (m.status === 'barrier') {
-      const dof = this.plant.dofs[(m.stop_joint ?? 1) - 1]?.name ?? 'a degree of freedom';
-      return `${at}: ${dof} reached its error bound`;
-    }
-    if (m.status === 'diverged') return `${at}: the simulation blew up (a value became infinite)`;
-    return `${at}: the integrator could not keep its accuracy`;
   },
 
   scheduleDraw() {
