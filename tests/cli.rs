@@ -685,6 +685,10 @@ fn sweep_refuses_bad_flags_naming_them() {
             "--shard 1/3: N = 3 is more than the 2 cells",
         ),
         (
+            vec!["--vary", "e0/kappa=0:11:3"],
+            "--vary e0/kappa=0:11:3: e0/kappa = 11 is outside its range: must be ≥ 0 and ≤ 10 (a fraction of the bound κ)",
+        ),
+        (
             vec!["--vary", "plant.m1=1:2:2", "--mark", "1.5"],
             "--mark 1.5: no '=' (write NAME=X for a map over one field, NAME=X,Y over two)",
         ),
@@ -897,6 +901,34 @@ fn a_sweep_keeps_the_cells_that_are_not_allowed_and_says_why() {
     );
     let svg = std::fs::read_to_string(dir.join("heatmap.svg")).unwrap();
     assert!(svg.contains("not allowed: not a valid scenario"));
+    // The derived axis: the printed initial error scaled to half its bound, and
+    // past it (refused for the constrained law).
+    let out = els(&[
+        "sweep",
+        "--tf",
+        "0.1",
+        "--vary",
+        "e0/kappa=0.5:1.3:2",
+        "--scheme",
+        "direct",
+        "--metric",
+        "status",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let grid = std::fs::read_to_string(dir.join("grid.csv")).unwrap();
+    let lines: Vec<&str> = grid.lines().collect();
+    assert_eq!(lines[0], "e0/kappa,ran,t_end");
+    assert!(lines[1].starts_with("0.5,") && lines[1] != "0.5,,", "{grid}");
+    assert_eq!(lines[2], "1.3,,");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("the first, at e0/kappa = 1.3: task.q0[0] = 0.286"),
+        "{stderr}"
+    );
+    let svg = std::fs::read_to_string(dir.join("heatmap.svg")).unwrap();
+    assert!(svg.contains("e0/kappa: initial error / its bound κ (largest over the DOFs)"));
 }
 
 /// Sends SIGINT to a child process, as Ctrl-C in its terminal does.

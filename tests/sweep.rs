@@ -3,7 +3,7 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use els_playground::sweep::{Axis, Metric, NotAllowed, PerDof, Refusal, Sweep, SweepError};
+use els_playground::sweep::{Axis, AxisKind, Metric, NotAllowed, PerDof, Refusal, Sweep, SweepError};
 use els_playground::{simulate, Scenario, Scheme};
 
 fn base() -> Scenario {
@@ -339,4 +339,96 @@ fn maps_draw_in_either_theme_with_the_marks_that_fit_them() {
         .collect();
     let svg = map_svg(&sweep, &plain, Scheme::Direct, &Theme::LIGHT, &[]).unwrap();
     assert!(!svg.contains("not allowed") && !svg.contains("#808080"));
+}
+
+#[test]
+fn an_error_fraction_axis_sets_q0_so_that_the_largest_error_is_that_share_of_its_bound() {
+    // The printed scenario: κ_d = 1, e1(0) = q0 - q_d(0) = [0.2, 0.1].
+    let mut printed = Scenario::default();
+    printed.sim.dt = 0.001;
+    printed.sim.t_f = 0.3;
+    let f = Axis::parse("e0/kappa=0.1:1.1:6", &printed).unwrap();
+    assert_eq!(
+        (f.path.as_str(), f.field.path, f.index, f.kind),
+        ("e0/kappa", "task.q0", None, AxisKind::ErrorFraction)
+    );
+    assert_eq!(
+        f.label(),
+        "e0/kappa: initial error / its bound κ (largest over the DOFs)"
+    );
+    assert_eq!(axis("task.delta=0.1:1:3").label(), "task.delta");
+    let kappa_c = Axis::parse("task.kappa_c=1.1:1.5:3", &printed).unwrap();
+    let sweep = Sweep::new(printed.clone(), vec![kappa_c, f], Metric::Status, 1).unwrap();
+    for c in 0..sweep.len() {
+        let [kc, f] = sweep.point(c)[..] else {
+            unreachable!()
+        };
+        let s = match sweep.scenario(c) {
+            Ok(s) => s,
+            Err(e) => panic!("cell {c}: {e}"),
+        };
+        let kappa = kc - 1.0;
+        let e = s.initial_error();
+        // The base's direction (joint 2 at half joint 1), the largest ratio f.
+        assert!((e[0] - f * kappa).abs() <= 1e-15, "cell {c}: {e:?}");
+        assert!((e[1] - 0.5 * f * kappa).abs() <= 1e-15, "cell {c}: {e:?}");
+        // Nothing else differs from the base but κ_c.
+        let mut expected = printed.clone();
+        expected.task.kappa_c = vec![kc, kc];
+        expected.task.q0 = s.task.q0.clone();
+        assert_eq!(s, expected);
+        // A constrained law may start from f < 1 only; the others from any f.
+        let refused = sweep.check(c, Scheme::Direct).err().map(|r| r.why);
+        let expected = (f >= 1.0).then_some(NotAllowed::InitialError);
+        assert_eq!(refused, expected, "cell {c}: f = {f}");
+        assert!(sweep.check(c, Scheme::Damwooc).is_ok());
+    }
+    // At κ_c = 1.22 and f = 0.2/0.22 the cell is the printed scenario, to rounding.
+    let printed_f = 0.2 / (1.22 - 1.0);
+    let one = Sweep::new(
+        printed.clone(),
+        vec![
+            Axis::parse("task.kappa_c=1.22:1.3:2", &printed).unwrap(),
+            Axis::parse(&format!("e0/kappa={printed_f}:1:2"), &printed).unwrap(),
+        ],
+        Metric::Status,
+        1,
+    )
+    .unwrap();
+    let q0 = one.scenario(0).unwrap().task.q0;
+    assert!(
+        (q0[0] - 0.2).abs() < 1e-15 && (q0[1] - 1.1).abs() < 1e-15,
+        "{q0:?}"
+    );
+}
+
+#[test]
+fn bad_error_fraction_axes_say_why() {
+    let mut at_reference = base();
+    at_reference.task.q0 = vec![0.0, 1.0];
+    for (spec, s, why) in [
+        (
+            "e0/kappa=-0.1:0.5:3",
+            base(),
+            "e0/kappa = -0.1 is outside its range: must be ≥ 0 and ≤ 10",
+        ),
+        ("e0/kappa=0:11:3", base(), "e0/kappa = 11 is outside its range"),
+        ("e0/kappa=0:0.5:1", base(), "N = 1 must be a whole number"),
+        ("e0/kappa=0:0.5:3:log", base(), "log spacing needs FROM > 0"),
+        (
+            "e0/kappa=0.1:0.5:3",
+            at_reference,
+            "e0/kappa scales the scenario's initial error q0 - q_d(0), which is zero",
+        ),
+    ] {
+        let e = Axis::parse(spec, &s).unwrap_err();
+        assert!(e.contains(why), "{spec}: {e}");
+    }
+    let twice = Sweep::new(
+        base(),
+        vec![axis("e0/kappa=0.1:0.5:3"), axis("task.q0[1]=0:1:3")],
+        Metric::Status,
+        1,
+    );
+    assert!(matches!(twice, Err(SweepError::Axes(e)) if e == "e0/kappa and task.q0[1] set the same value"));
 }

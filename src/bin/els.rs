@@ -128,6 +128,10 @@ enum Command {
         /// A field to vary (once or twice): PATH=FROM:TO:N, or PATH=FROM:TO:N:log for
         /// log spacing; PATH as `els scenario` prints it, one element of a per-DOF
         /// field as task.q0[0] (without an index every element); N from 2 to 256.
+        /// PATH e0/kappa (FROM, TO from 0 to 10) sets q0 instead so that the initial
+        /// error, in the scenario's direction, is that fraction of its bound κ in its
+        /// largest DOF: q0 = q_d(0) + (f / r) e, e the scenario's q0 - q_d(0), r =
+        /// max_i |e_i| / κ_i with the cell's κ = κ_c - κ_d.
         /// Example: --vary actuator.tau_m[0]=5:40:32 --vary task.delta=0.05:2:32:log.
         #[arg(long = "vary", value_name = "PATH=FROM:TO:N[:log]", required = true)]
         vary: Vec<String>,

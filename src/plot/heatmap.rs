@@ -270,7 +270,7 @@ pub fn draw_map<DB: DrawingBackend>(
             .build_cartesian_2d(xe[0]..xe[xe.len() - 1], y0..y1)?;
         chart
             .configure_mesh()
-            .x_desc(x.path.as_str())
+            .x_desc(x.label())
             .y_desc(sweep.metric.describe(sweep.seeds))
             .label_style(style(TEXT))
             .axis_desc_style(style(TEXT))
@@ -344,8 +344,8 @@ pub fn draw_map<DB: DrawingBackend>(
     chart
         .configure_mesh()
         .disable_mesh()
-        .x_desc(x.path.as_str())
-        .y_desc(y.path.as_str())
+        .x_desc(x.label())
+        .y_desc(y.label())
         .label_style(style(TEXT))
         .axis_desc_style(style(TEXT))
         .x_label_formatter(&|p| label(x, *p))
@@ -426,10 +426,10 @@ fn draw_mark_label<DB: DrawingBackend>(
 ) -> DrawResult<DB> {
     let area = chart.plotting_area();
     let font = ("sans-serif", TEXT).into_font().color(&theme.text);
+    // The native build's estimate runs wide of the text as browsers set it.
     let (w, h) = area
         .estimate_text_size(name, &font)
-        // With room to spare: the native build only estimates text widths.
-        .map_or((0, 16), |(w, h)| ((f64::from(w) * 1.15) as i32, h as i32));
+        .map_or((0, 16), |(w, h)| (w as i32, h as i32));
     let (w, h) = (w + 6, h + 4);
     let gap = 10;
     let x0 = if left + gap + w > right { -gap - w } else { gap };

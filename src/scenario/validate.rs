@@ -224,6 +224,12 @@ impl Scenario {
         self.plant.accept(Start)
     }
 
+    /// The initial error e1(0) = q0 - q_d(0).
+    pub fn initial_error(&self) -> Vec<f64> {
+        let qd0 = self.reference_start();
+        self.task.q0.iter().zip(&qd0).map(|(q, d)| q - d).collect()
+    }
+
     /// Checks Assumption 3 / Lemma 7 for a constrained scheme: |e1,i(0)| < κ_i.
     pub fn validate_initial_error(&self, scheme_name: &str) -> Result<(), ScenarioError> {
         let qd0 = self.reference_start();
