@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Reruns every command of docs/reproduction.md: the printed tables go to
 # out/study/<name>.txt (with the traces and metrics beside them), the figures to
-# docs/figures/. About four minutes on two cores.
+# docs/figures/. 11.6 minutes of CPU time: about six minutes on two idle cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --bin els
-els=target/release/els
+els=${CARGO_TARGET_DIR:-target}/release/els
 out=out/study
 mkdir -p "$out" docs/figures
 run() { local name=$1; shift; echo "== $name: els $*"; "$els" "$@" | tee "$out/$name.txt"; }
@@ -138,4 +138,23 @@ for dt in 5e-4 2.5e-4; do
 done
 # 7. Plant uncertainty.
 run kappa-c-plant20 ensemble --config scenarios/kappa-c.json --seeds 20 --perturb plant=20% --out "$out/kappa-c-plant20"
+
+# 8. Where the constrained laws run: stop time over κ_c and the initial error as a
+# fraction of its bound (e0/kappa, rows k/22 so that the printed 20/22 and
+# gentle-start's 5/22 are cells), on gentle-start's integrator, 10 s, seed 1.
+for scheme in direct indirect; do
+  run "map-$scheme" sweep --config scenarios/gentle-start.json --vary task.kappa_c=1.02:2.22:25 \
+    --vary e0/kappa=0.045454545454545456:0.9545454545454546:21 --scheme "$scheme" --metric stop_time \
+    --mark paper-printed=1.22,0.9090909090909091 --mark gentle-start=1.22,0.22727272727272727 \
+    --mark "kappa-c (κ = 1.22)=2.22,0.16393442622950818" --out "$out/map-$scheme"
+  calc "map-$scheme-read" -F, 'NR > 1 && $3 != "" {
+      f = sprintf("%.4f", $2); if (!(f in n)) row[++rows] = f; n[f]++
+      if ($3 == 1) ran[f]++; else { stopped++; if ($4 < 0.25) early++; if ($1 + 0 > last[f]) last[f] = $1 + 0 }
+      if ($1 == "1.22") col = col sprintf(" %.4f %s;", $2, $3 == 1 ? "ran" : sprintf("stopped at %.4g s", $4)) }
+    END { for (i = 1; i <= rows; i++) { f = row[i]
+        printf "e0/kappa = %s: %2d of %d ran the horizon; largest κ_c that stopped: %s\n", f, ran[f], n[f], (f in last) ? last[f] : "none" }
+      printf "stopped %d cells, %d of them within 0.25 s\nκ_c = 1.22:%s\n", stopped, early, col }' \
+    "$out/map-$scheme/grid.csv"
+  cp "$out/map-$scheme/heatmap.svg" "docs/figures/map-$scheme.svg"
+done
 echo "study outputs in $out, figures in docs/figures"
