@@ -506,9 +506,39 @@ impl Sweep {
         self.scenario_at(&self.point(c))
     }
 
-    /// The scenario at the axis values `point`, validated: the fields set first,
-    /// then an `e0/kappa` axis's q0 from the bounds they leave.
+    /// The scenario at the axis values `point`, validated.
     fn scenario_at(&self, point: &[f64]) -> Result<Scenario, ScenarioError> {
+        let s = self.unchecked_at(point)?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// The fields cell `c` sets, each whole (every element of a per-DOF field) as
+    /// its cell's scenario holds it, in axis order: what loading the cell into a
+    /// view changes. The scenario need not be valid.
+    pub fn fields_of(&self, c: usize) -> Result<Vec<(&'static str, serde_json::Value)>, ScenarioError> {
+        let tree =
+            serde_json::to_value(self.unchecked_at(&self.point(c))?).expect("a scenario always serialises");
+        let mut out: Vec<(&'static str, serde_json::Value)> = Vec::new();
+        for axis in &self.axes {
+            let path = match axis.kind {
+                AxisKind::Field => axis.field.path,
+                AxisKind::ErrorFraction => "task.q0",
+            };
+            if out.iter().all(|(p, _)| *p != path) {
+                let value = tree
+                    .pointer(&format!("/{}", path.replace('.', "/")))
+                    .cloned()
+                    .unwrap_or_default();
+                out.push((path, value));
+            }
+        }
+        Ok(out)
+    }
+
+    /// The scenario at the axis values `point`, not validated: the fields set
+    /// first, then an `e0/kappa` axis's q0 from the bounds they leave.
+    fn unchecked_at(&self, point: &[f64]) -> Result<Scenario, ScenarioError> {
         let mut tree = serde_json::to_value(&self.base).expect("a scenario always serialises");
         for (axis, &v) in self.axes.iter().zip(point) {
             if axis.kind != AxisKind::Field {
@@ -538,7 +568,6 @@ impl Sweep {
                 }
             }
         }
-        s.validate()?;
         Ok(s)
     }
 

@@ -1296,6 +1296,33 @@ pub fn map_cell(scenario: JsValue, definition: JsValue, c: u32) -> Result<JsValu
     Ok(to_js(&cell)?)
 }
 
+/// The fields cell `c` of a map sets, as [{ path, value }] with per-DOF fields
+/// whole (an `e0/kappa` axis sets task.q0): what loading the cell into the view
+/// changes. A cell that is not allowed has its fields too.
+#[wasm_bindgen(js_name = mapCellFields)]
+pub fn map_cell_fields(scenario: JsValue, definition: JsValue, c: u32) -> Result<JsValue, JsValue> {
+    #[derive(Serialize)]
+    struct Set {
+        path: &'static str,
+        value: serde_json::Value,
+    }
+    let scenario = read_scenario(scenario)?;
+    let (sweep, _) = read_map(&scenario, definition)?;
+    if c as usize >= sweep.len() {
+        return Err(part_error(
+            "map",
+            &format!("cell {c} of a map of {} cells", sweep.len()),
+        ));
+    }
+    let fields = sweep.fields_of(c as usize).map_err(scenario_error)?;
+    Ok(to_js(
+        &fields
+            .into_iter()
+            .map(|(path, value)| Set { path, value })
+            .collect::<Vec<_>>(),
+    )?)
+}
+
 /// A map's cell as JS sees it (NaN numbers go as null).
 #[derive(Serialize, serde::Deserialize)]
 struct MapCell {

@@ -5,7 +5,7 @@
 // picture appears at once and sharpens. The chart, grid.csv and the words are the
 // module's, as `els sweep` writes them; hovering a cell reads it, clicking it loads
 // its scenario into the main view (Back returns).
-import { checkMap, mapSvg } from '../pkg/els_playground.js';
+import { checkMap, mapSvg, mapCellFields } from '../pkg/els_playground.js';
 import { $ } from './dom.js';
 import { download } from './plots.js';
 import { readNumber, writeDefinition, readDefinition, button } from './explorer.js';
@@ -51,6 +51,8 @@ export const maps = {
       const select = $(`map-${axis}-field`);
       select.replaceChildren();
       if (axis === 'y') select.add(new Option('none (a line over the first field)', ''));
+      // Derived: q0 set so that the largest initial error is this share of its bound.
+      select.add(new Option('initial error as a share of its bound (e0/kappa)', 'e0/kappa'));
       for (const f of numeric) {
         if (!f.per_joint) {
           select.add(new Option(f.label, f.path));
@@ -95,6 +97,13 @@ export const maps = {
   defaultAxisRange(axis) {
     const choice = $(`map-${axis}-field`).value;
     if (!choice) return;
+    if (choice === 'e0/kappa') {
+      Object.assign($(`map-${axis}-from`), { value: '0.05' });
+      Object.assign($(`map-${axis}-to`), { value: '0.95' });
+      $(`map-${axis}-n`).value = '16';
+      $(`map-${axis}-log`).checked = false;
+      return;
+    }
     const value = this.currentValue(choice);
     const positive = value > 0;
     const round = (v) => String(Number(v.toPrecision(3)));
@@ -369,20 +378,10 @@ export const maps = {
       $('map-readout').textContent = 'This map is of another plant: switch the plant back to load its cells.';
       return;
     }
-    const ny = map.info.shape[1];
-    const preset = this.presets.find((p) => p.name === map.base.preset);
     const overrides = { ...map.base.overrides };
-    map.info.axes.forEach((axis, k) => {
-      const value = axis.values[k === 0 ? Math.floor(c / ny) : c % ny];
-      const [, path, index] = axis.path.match(/^([^[]+)(?:\[(\d+)\])?$/);
-      const spec = this.fieldByPath.get(path);
-      if (!spec.per_joint) {
-        overrides[path] = String(value);
-        return;
-      }
-      const current = (overrides[path] ?? fieldText(spec, getPath(preset.scenario, path))).split(',');
-      overrides[path] = current.map((v, i) => (index === undefined || Number(index) === i ? String(value) : v)).join(',');
-    });
+    for (const { path, value } of mapCellFields(map.scenario, map.definition, c)) {
+      overrides[path] = fieldText(this.fieldByPath.get(path), value);
+    }
     this.state.preset = map.base.preset;
     this.state.overrides = overrides;
     this.pushNextUrl = true;
