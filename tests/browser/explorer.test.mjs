@@ -214,6 +214,31 @@ describe('map view', () => {
     await again.close();
   });
 
+  test('a map over one field, the initial error\'s share of its bound, loads q0 from a cell', async () => {
+    const page = await openPage(context, `${base}#preset=gentle-start&schemes=direct&sim.t_f=1`);
+    await page.selectOption('#map-x-field', 'e0/kappa');
+    assert.equal(await page.locator('#map-x-from').inputValue(), '0.05');
+    await page.fill('#map-x-from', '0.1');
+    await page.fill('#map-x-to', '0.9');
+    await page.fill('#map-x-n', '3');
+    await page.selectOption('#map-y-field', '');
+    await page.click('#map-run');
+    await settled(page, 'map-section');
+    assert.match(await page.locator('#map-state').innerText(), /^Done: 3 cells/);
+    const { x: xs } = JSON.parse(await page.locator('#map-image').getAttribute('data-edges'));
+    assert.equal(xs.length, 4, 'one edge more than cells');
+    const box = await page.locator('#map-image').boundingBox();
+    const scale = box.width / (await page.locator('#map-image').evaluate((img) => img.width));
+    const before = await runs(page);
+    await page.mouse.click(box.x + scale * (xs[2] + xs[3]) / 2, box.y + box.height / 2);
+    await finished(page, before);
+    // gentle-start's initial error is (0.05, 0.025) rad against κ = 0.22: at 0.9 of it, q0 = 0.198 on joint 1.
+    const q0 = await page.locator('.field[data-path="task.q0"] input').first().inputValue();
+    assert.ok(Math.abs(Number(q0) - 0.198) < 1e-9, q0);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
   test('a bad map definition names the field', async () => {
     const page = await openPage(context, `${base}#preset=kappa-c&schemes=direct`);
     await defineMap(page, ['direct.k', '4', '64', '300', true], ['task.delta[0]', '0.1', '1', '4', false]);
