@@ -63,7 +63,8 @@ async function explorer(context, base) {
   page = await openPage(context, `${base}#preset=gentle-start&schemes=direct&map=vary%3Dtask.q0%5B0%5D%3D0.0125%3A0.2%3A32%3Alog%3Bvary%3Ddirect.k%3D4%3A64%3A32%3Alog%3Bscheme%3Ddirect%3Bmetric%3Dstatus%3Bseeds%3D1`);
   await page.waitForFunction(() => document.getElementById('map-section').dataset.state === 'done', null, { timeout: 900_000 });
   const map = await page.evaluate(() => window.__elsMap);
-  console.log(`  32 × 32 status map of direct on gentle-start (10 s): first cell drawn ${map.firstCell.toFixed(0)} ms, first full coarse picture (16 cells) ${map.firstPicture.toFixed(0)} ms (goal ≤ 1000 ms: ${map.firstPicture <= 1000 ? 'met' : 'missed'}), all 1024 cells ${(map.ms / 1000).toFixed(1)} s`);
+  const [first, second] = map.pictures;
+  console.log(`  32 × 32 status map of direct on gentle-start (10 s): first cell drawn ${map.firstCell.toFixed(0)} ms; first full picture (${first.cells} cells) ${first.ms.toFixed(0)} ms (goal ≤ 1000 ms: ${first.ms <= 1000 ? 'met' : 'missed'}), the next (${second.cells} cells) ${second.ms.toFixed(0)} ms; all 1024 cells ${(map.ms / 1000).toFixed(1)} s`);
   await page.close();
 }
 

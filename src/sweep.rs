@@ -713,8 +713,9 @@ impl Sweep {
 
 /// The cells of an `nx` × `ny` grid (cell i·ny + j, as [`Sweep::point`] counts) in
 /// the order a map fills in best: every s-th point of each axis first, s the largest
-/// power of two that leaves at least four points on the longer axis, then the new
-/// cells of every s/2-th point, and so on down to every cell.
+/// power of two that leaves at least two points on the longer axis, then the new
+/// cells of every s/2-th point, and so on down to every cell. Each of these lattices
+/// is a full picture of the map ([`levels`] counts them).
 pub fn coarse_to_fine(nx: usize, ny: usize) -> Vec<usize> {
     let mut step = coarsest_step(nx, ny);
     let mut taken = vec![false; nx * ny];
@@ -739,16 +740,24 @@ pub fn coarse_to_fine(nx: usize, ny: usize) -> Vec<usize> {
 /// Every how many points of each axis the first picture of [`coarse_to_fine`] takes.
 fn coarsest_step(nx: usize, ny: usize) -> usize {
     let mut step = 1;
-    while step * 2 * 4 <= nx.max(ny) {
+    while step * 2 * 2 <= nx.max(ny) {
         step *= 2;
     }
     step
 }
 
-/// How many cells the first, coarsest picture of [`coarse_to_fine`] has.
-pub fn coarse_cells(nx: usize, ny: usize) -> usize {
-    let step = coarsest_step(nx, ny);
-    nx.div_ceil(step) * ny.div_ceil(step)
+/// How many of [`coarse_to_fine`]'s cells make each of its pictures, coarsest
+/// first: the last is every cell.
+pub fn levels(nx: usize, ny: usize) -> Vec<usize> {
+    let mut step = coarsest_step(nx, ny);
+    let mut out = Vec::new();
+    loop {
+        out.push(nx.div_ceil(step) * ny.div_ceil(step));
+        if step == 1 {
+            return out;
+        }
+        step /= 2;
+    }
 }
 
 /// The finished cell that stands for cell `c` of an `nx` × `ny` grid while the map
@@ -774,23 +783,23 @@ mod tests {
     #[test]
     fn a_map_fills_coarse_cells_first_and_every_cell_once() {
         let order = coarse_to_fine(32, 32);
-        // A 4 × 4 lattice first, then 8 × 8, 16 × 16, 32 × 32.
-        assert_eq!(&order[..4], &[0, 8, 16, 24]);
-        assert_eq!(coarse_cells(32, 32), 16);
-        assert_eq!(coarse_cells(9, 1), 5);
-        assert_eq!(order[4], 8 * 32);
+        // A 2 × 2 lattice first, then 4 × 4, 8 × 8, 16 × 16, 32 × 32.
+        assert_eq!(levels(32, 32), vec![4, 16, 64, 256, 1024]);
+        assert_eq!(&order[..4], &[0, 16, 16 * 32, 16 * 32 + 16]);
+        assert_eq!(order[4], 8);
         let mut sorted = order.clone();
         sorted.sort_unstable();
         assert_eq!(sorted, (0..1024).collect::<Vec<_>>());
-        assert!(order[..16]
-            .iter()
-            .all(|&c| (c / 32) % 8 == 0 && (c % 32) % 8 == 0));
-        assert!(order[16..64]
-            .iter()
-            .all(|&c| (c / 32) % 4 == 0 && (c % 32) % 4 == 0));
+        for (level, step) in [(16, 8), (64, 4), (256, 2)] {
+            assert!(order[..level]
+                .iter()
+                .all(|&c| (c / 32) % step == 0 && (c % 32) % step == 0));
+        }
         // One axis, and grids too small to coarsen.
-        assert_eq!(coarse_to_fine(9, 1)[..3], [0, 2, 4]);
+        assert_eq!(coarse_to_fine(9, 1)[..3], [0, 4, 8]);
+        assert_eq!(levels(9, 1), vec![3, 5, 9]);
         assert_eq!(coarse_to_fine(3, 2), vec![0, 1, 2, 3, 4, 5]);
+        assert_eq!(levels(3, 2), vec![6]);
     }
 
     #[test]

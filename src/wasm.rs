@@ -1223,7 +1223,8 @@ fn read_map(scenario: &Scenario, definition: JsValue) -> Result<(crate::sweep::S
 
 /// Checks a map `definition` ({ vary: ["task.q0[0]=0:0.2:32", …], scheme, metric,
 /// seeds }) of `scenario`: { cells, shape: [nx, ny], order (the cells
-/// coarse to fine), coarse (how many of them make the first picture), axes: [{
+/// coarse to fine), levels (how many of them make each full picture, coarsest
+/// first), axes: [{
 /// path, log, values }], metric }, or an `Error` whose
 /// `field` names the part refused (`map.vary1`, `map.metric`, `map.seeds`, …).
 #[wasm_bindgen(js_name = checkMap)]
@@ -1239,8 +1240,8 @@ pub fn check_map(scenario: JsValue, definition: JsValue) -> Result<JsValue, JsVa
         cells: usize,
         shape: [usize; 2],
         order: Vec<usize>,
-        /// The cells of the first, coarsest picture (the first ones of `order`).
-        coarse: usize,
+        /// How many of `order`'s cells make each full picture, coarsest first.
+        levels: Vec<usize>,
         axes: Vec<AxisInfo>,
         metric: String,
     }
@@ -1252,7 +1253,7 @@ pub fn check_map(scenario: JsValue, definition: JsValue) -> Result<JsValue, JsVa
         cells: sweep.len(),
         shape: [nx, ny],
         order: crate::sweep::coarse_to_fine(nx, ny),
-        coarse: crate::sweep::coarse_cells(nx, ny),
+        levels: crate::sweep::levels(nx, ny),
         axes: sweep
             .axes
             .iter()

@@ -1,6 +1,6 @@
 // The map view: one scheme over a grid of one or two numeric fields, each cell run
 // in the explorer's worker pool and coloured by the chosen outcome. Cells run
-// coarse to fine (every 8th point of each axis first, then every 4th, …) and a cell
+// coarse to fine (two points of each axis first, then four, eight, …) and a cell
 // not yet run is drawn with the value of the finished cell that stands for it, so a
 // picture appears at once and sharpens. The chart, grid.csv and the words are the
 // module's, as `els sweep` writes them; hovering a cell reads it, clicking it loads
@@ -174,6 +174,7 @@ export const maps = {
       info,
       base: { plant: this.plant.name, preset: this.state.preset, overrides: { ...this.state.overrides } },
       cells: new Map(),
+      pictures: [],
       failures: [],
       started: performance.now(),
     };
@@ -194,7 +195,7 @@ export const maps = {
     $('map-stop').disabled = true;
     bar.hidden = true;
     map.ms = performance.now() - map.started;
-    window.__elsMap = { cells: map.cells.size, ms: map.ms, firstCell: map.firstCell ?? null, firstPicture: map.firstPicture ?? null };
+    window.__elsMap = { cells: map.cells.size, ms: map.ms, firstCell: map.firstCell ?? null, pictures: map.pictures };
     const seconds = (map.ms / 1000).toFixed(1);
     const refused = [...map.cells.values()].filter((c) => c.not_allowed).length;
     const notAllowed = refused ? `; ${refused} cell(s) are not allowed (hatched grey: hover one for why)` : '';
@@ -212,16 +213,17 @@ export const maps = {
     const done = map.cells.size + map.failures.length;
     $('map-progress').value = done / map.info.cells;
     const now = performance.now();
-    // The first full coarse picture is drawn the moment its last cell arrives.
-    const first = map.firstPicture === undefined && done >= map.info.coarse;
+    // Each full picture (a lattice of coarse_to_fine) is drawn the moment its last
+    // cell arrives.
+    const picture = map.info.levels.includes(done);
     const wait = Math.max(REDRAW_MS, 4 * (map.drawCost ?? 0));
-    if (first || done === 1 || now - (map.drawn ?? 0) >= wait || done === map.info.cells) {
+    if (picture || done === 1 || now - (map.drawn ?? 0) >= wait) {
       $('map-state').textContent = `${done} of ${map.info.cells} cells…`;
       this.drawMap();
       map.drawn = performance.now();
       map.drawCost = map.drawn - now;
       if (done === 1) map.firstCell = map.drawn - map.started;
-      if (first) map.firstPicture = map.drawn - map.started;
+      if (picture) map.pictures.push({ cells: done, ms: map.drawn - map.started });
     }
   },
 
