@@ -22,6 +22,7 @@ pub mod scenario;
 pub mod scheme;
 pub mod sim;
 pub mod sweep;
+pub mod text;
 
 pub use scenario::{Scenario, ScenarioError};
 pub use scheme::Scheme;

@@ -8,10 +8,10 @@ use std::fmt::Write;
 
 use serde::{Deserialize, Serialize};
 
-use crate::report::num;
 use crate::scenario::Scenario;
 use crate::scheme::Scheme;
 use crate::sim::{Run, Status};
+use crate::text::num;
 
 /// The sampling rates in Hz of the 1-2-5 series from `from` to `to` whose
 /// sampling periods `base` can take (a whole multiple of its dt, or dividing it).

@@ -5,6 +5,7 @@ use serde::Serialize;
 
 use crate::scheme::PaperMetrics;
 use crate::sim::{Metrics, Run, Stats};
+use crate::text::{brief, listed, num, opt, percent, with_unit};
 
 /// One scheme's entry of metrics.json.
 #[derive(Clone, Debug, Serialize)]
@@ -55,36 +56,6 @@ pub fn metrics_json(runs: &[Run]) -> String {
         })
         .collect();
     serde_json::to_string_pretty(&map).expect("a map always serialises")
-}
-
-/// A number as every table prints it: four decimals, or three significant digits
-/// in exponent form outside [1e-3, 1e4).
-pub fn num(v: f64) -> String {
-    if v == 0.0 {
-        "0".into()
-    } else if v.abs() >= 1e4 || v.abs() < 1e-3 {
-        format!("{v:.3e}")
-    } else {
-        format!("{v:.4}")
-    }
-}
-
-/// A number rounded to three significant digits and written as briefly as it
-/// reads (0.11, 40, 1230, 0.000123): what sentences for students show.
-pub fn sig3(v: f64) -> String {
-    if v == 0.0 {
-        return "0".into();
-    }
-    if !v.is_finite() {
-        return format!("{v}");
-    }
-    // Through the exponent form, which rounds to the digits asked for.
-    let rounded: f64 = format!("{v:.2e}").parse().unwrap_or(v);
-    format!("{rounded}")
-}
-
-fn opt(v: Option<f64>) -> String {
-    v.map_or_else(|| "-".into(), num)
 }
 
 /// One cell of the metrics table: our text, the numbers it shows (unrounded, for
@@ -300,46 +271,6 @@ pub fn comparison_table(runs: &[Run]) -> String {
     out
 }
 
-/// A number for a sentence: three significant digits, in exponent form below
-/// 1e-3 and from 1e5 ("1.2e-5").
-pub fn brief(v: f64) -> String {
-    if v != 0.0 && v.is_finite() && (v.abs() < 1e-3 || v.abs() >= 1e5) {
-        format!("{v:.1e}")
-    } else {
-        sig3(v)
-    }
-}
-
-/// `v` with its unit, if any.
-fn with_unit(v: f64, unit: &str) -> String {
-    if unit.is_empty() {
-        brief(v)
-    } else {
-        format!("{} {unit}", brief(v))
-    }
-}
-
-/// A share of 0..1 as a percentage for a sentence.
-fn percent(share: f64) -> String {
-    let p = share * 100.0;
-    if p == 0.0 {
-        "0 %".into()
-    } else if p < 1.0 {
-        "under 1 %".into()
-    } else {
-        format!("{p:.0} %")
-    }
-}
-
-/// "a", "a and b", "a, b and c".
-fn listed(items: &[String]) -> String {
-    match items {
-        [] => String::new(),
-        [one] => one.clone(),
-        [rest @ .., last] => format!("{} and {last}", rest.join(", ")),
-    }
-}
-
 /// What the "what to look for" lines know of a finished run beyond its trace: how
 /// it ended, and the whole run's chattering per degree of freedom with the
 /// integrator step it was measured on (the trace holds the output grid only).
@@ -482,14 +413,14 @@ fn sign_changes(y: &[f64]) -> usize {
 /// which runs stopped, when and why (`ends` of the finished runs). One or two
 /// sentences, and one per stopped run; empty without curves.
 pub fn look_for(
-    signal: crate::plot::Signal,
+    signal: crate::sim::Signal,
     scenario: &crate::scenario::Scenario,
-    curves: &[crate::plot::Curves],
+    curves: &[crate::sim::Curves],
     ends: &[(crate::scheme::Scheme, RunEnd)],
     t_range: (f64, f64),
 ) -> String {
-    use crate::plot::Signal;
     use crate::scheme::Scheme;
+    use crate::sim::Signal;
     use crate::sim::Status;
 
     let dofs = scenario.plant.dof_names();

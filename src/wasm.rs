@@ -14,11 +14,12 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use crate::ensemble::{BandGrid, BandSeries, BandTrace, Bands};
-use crate::plot::{self, Curves, Scale, Signal};
+use crate::plot::{self, Scale};
 use crate::report::{RunEnd, Summary};
 use crate::scenario::{PlantModel, Scenario, ScenarioError};
 use crate::scheme::Scheme;
 use crate::sim::{simulate_watched, Run, Status, Trace, Watch};
+use crate::sim::{Curves, Signal};
 
 /// Installs the panic hook, once, when the module starts.
 #[wasm_bindgen(start)]
@@ -500,7 +501,7 @@ impl View<'_> {
     }
 
     fn panel(&self, scenario: &Scenario) -> plot::Panel<'_> {
-        let mut panel = self.signal.panel(scenario, &self.curves);
+        let mut panel = plot::signal_panel(self.signal, scenario, &self.curves);
         panel.bands = self
             .bands
             .iter()
@@ -603,7 +604,7 @@ fn put(traces: &mut Vec<(Scheme, Trace)>, scheme: Scheme, trace: Trace) {
 
 fn read_scale(value: &JsValue, signal: Signal) -> Result<Scale, JsError> {
     match value.as_string() {
-        None if value.is_undefined() || value.is_null() => Ok(signal.default_scale()),
+        None if value.is_undefined() || value.is_null() => Ok(plot::default_scale(signal)),
         Some(name) => Scale::from_name(&name)
             .ok_or_else(|| JsError::new(&format!("scale: unknown scale {name:?}; choose fit or bounds"))),
         None => Err(JsError::new("scale: expected \"fit\" or \"bounds\"")),
@@ -783,11 +784,11 @@ impl Charts {
         let list: Vec<SignalInfo> = Signal::all(self.scenario.dofs())
             .into_iter()
             .map(|s| {
-                let panel = s.panel(&self.scenario, &[]);
+                let panel = plot::signal_panel(s, &self.scenario, &[]);
                 SignalInfo {
                     name: s.name(),
                     title: panel.title,
-                    scale: s.default_scale().name(),
+                    scale: plot::default_scale(s).name(),
                     bounded: !panel.bounds.is_empty(),
                 }
             })

@@ -3,8 +3,9 @@
 //! and a time window, with stopped runs named with when and why they stopped.
 #![cfg(not(target_arch = "wasm32"))]
 
-use els_playground::plot::{Curves, Signal};
-use els_playground::report::{brief, look_for, RunEnd};
+use els_playground::report::{look_for, RunEnd};
+use els_playground::sim::{Curves, Signal};
+use els_playground::text::brief;
 use els_playground::{simulate, Run, Scenario, Scheme};
 
 fn preset(name: &str, t_f: f64) -> Scenario {

@@ -9,10 +9,10 @@
 use std::fmt::Write;
 
 use crate::catalog::Dof;
-use crate::report::num;
 use crate::scenario::Scenario;
 use crate::scheme::Scheme;
 use crate::sim::{Metrics, Run, Status};
+use crate::text::num;
 
 pub mod bands;
 pub mod perturb;

@@ -463,7 +463,7 @@ fn draw_mark_label<DB: DrawingBackend>(
 /// order) of `sweep`'s cells: how many finished, how many ran to the end, stopped
 /// or were not allowed, and where the metric was lowest and highest.
 pub fn describe_map(sweep: &Sweep, scheme: Scheme, finished: &[Cell]) -> String {
-    let num = crate::report::num;
+    let num = crate::text::num;
     let paths: Vec<&str> = sweep.axes.iter().map(|a| a.path.as_str()).collect();
     let mut out = format!(
         "{}: {} over {}. {} of {} cells finished",

@@ -19,7 +19,8 @@ use plotters::prelude::*;
 
 use crate::scenario::Scenario;
 use crate::scheme::Scheme;
-use crate::sim::{Run, Trace};
+use crate::sim::{Curves, Run, Signal, Trace};
+use crate::text::capitalised;
 
 /// A drawing error of backend `DB`.
 pub type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
@@ -37,228 +38,140 @@ pub fn color(scheme: Scheme) -> RGBColor {
     }
 }
 
-/// One scheme's trace, as the charts read it: the current run, or a pinned one
-/// (drawn dashed, under the pin's label).
-#[derive(Clone, Copy, Debug)]
-pub struct Curves<'a> {
-    pub scheme: Scheme,
-    pub trace: &'a Trace,
-    pub pin: Option<&'a str>,
-}
-
-impl<'a> Curves<'a> {
-    /// The curves of every run.
-    pub fn of(runs: &'a [Run]) -> Vec<Curves<'a>> {
-        runs.iter()
-            .map(|r| Curves {
-                scheme: r.scheme,
-                trace: &r.trace,
-                pin: None,
-            })
-            .collect()
+/// How the chart of `signal` is scaled unless the reader chooses: the tracking
+/// charts show the output bounds, every other chart fits its curves.
+pub fn default_scale(signal: Signal) -> Scale {
+    match signal {
+        Signal::Tracking(_) => Scale::Bounds,
+        _ => Scale::Fit,
     }
 }
 
-/// A signal one panel shows, for every scheme given. Joints count from 0.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Signal {
-    /// q_i against q_d,i with ±κ_c,i.
-    Tracking(usize),
-    /// e1,i with ±κ_i.
-    Error(usize),
-    /// Applied τ_i with ±τ_m,i.
-    Torque(usize),
-    /// Θ̂ / θ̂ of the neuroadaptive schemes.
-    Estimate,
-    /// ζ.
-    Zeta,
-    /// N(ζ).
-    NZeta,
-}
-
-impl Signal {
-    /// Every signal of a plant with `dofs` degrees of freedom, in the page's order:
-    /// tracking, error and torque per degree of freedom, then the adaptive signals.
-    pub fn all(dofs: usize) -> Vec<Signal> {
-        let per_dof = [Signal::Tracking, Signal::Error, Signal::Torque];
-        per_dof
+/// The panel of `signal` for `curves`.
+pub fn signal_panel<'a>(signal: Signal, scenario: &Scenario, curves: &[Curves<'a>]) -> Panel<'a> {
+    let task = &scenario.task;
+    let kappa = task.kappa();
+    let dofs = scenario.plant.dof_names();
+    // A digital controller holds its torque between samples.
+    let held = matches!(signal, Signal::Torque(_)) && scenario.digital.ts > 0.0;
+    let lines = |pick: &dyn Fn(&'a Trace) -> &'a [f64], only_nussbaum: bool| -> Vec<Line<'a>> {
+        curves
             .iter()
-            .flat_map(|make| (0..dofs).map(make))
-            .chain([Signal::Estimate, Signal::Zeta, Signal::NZeta])
+            .filter(|c| !only_nussbaum || c.scheme.has_nussbaum())
+            .map(|c| Line {
+                label: c.pin.map_or_else(|| c.scheme.label().into(), String::from),
+                about: c.pin.map_or_else(|| c.scheme.description().into(), pinned_about),
+                name: c.pin.map_or_else(
+                    || c.scheme.label().into(),
+                    |pin| format!("{}, {pin}", c.scheme.label()),
+                ),
+                color: color(c.scheme),
+                dashed: c.pin.is_some(),
+                steps: held,
+                t: &c.trace.t,
+                y: pick(c.trace),
+            })
+            .filter(|l| !l.y.is_empty())
             .collect()
-    }
-
-    /// The name used by the page and in URLs (`tracking1`, `error2`, `theta`, …).
-    pub fn name(self) -> String {
-        match self {
-            Signal::Tracking(i) => format!("tracking{}", i + 1),
-            Signal::Error(i) => format!("error{}", i + 1),
-            Signal::Torque(i) => format!("torque{}", i + 1),
-            Signal::Estimate => "theta".into(),
-            Signal::Zeta => "zeta".into(),
-            Signal::NZeta => "nzeta".into(),
-        }
-    }
-
-    /// The band signal an ensemble keeps of this signal (`q1`, `e1_2`, `tau1`), if
-    /// it keeps one.
-    pub fn band_name(self) -> Option<String> {
-        match self {
-            Signal::Tracking(i) => Some(format!("q{}", i + 1)),
-            Signal::Error(i) => Some(format!("e1_{}", i + 1)),
-            Signal::Torque(i) => Some(format!("tau{}", i + 1)),
-            _ => None,
-        }
-    }
-
-    /// The signal called `name` for a plant with `dofs` degrees of freedom.
-    pub fn from_name(name: &str, dofs: usize) -> Option<Signal> {
-        Signal::all(dofs).into_iter().find(|s| s.name() == name)
-    }
-
-    /// How the signal's chart is scaled unless the reader chooses: the tracking
-    /// charts show the output bounds, every other chart fits its curves.
-    pub fn default_scale(self) -> Scale {
-        match self {
-            Signal::Tracking(_) => Scale::Bounds,
-            _ => Scale::Fit,
-        }
-    }
-
-    /// The panel of this signal for `curves`.
-    pub fn panel<'a>(self, scenario: &Scenario, curves: &[Curves<'a>]) -> Panel<'a> {
-        let task = &scenario.task;
-        let kappa = task.kappa();
-        let dofs = scenario.plant.dof_names();
-        // A digital controller holds its torque between samples.
-        let held = matches!(self, Signal::Torque(_)) && scenario.digital.ts > 0.0;
-        let lines = |pick: &dyn Fn(&'a Trace) -> &'a [f64], only_nussbaum: bool| -> Vec<Line<'a>> {
-            curves
+    };
+    match signal {
+        Signal::Tracking(i) => {
+            let d = &dofs[i];
+            let mut l = lines(&|t| &t.q[i], false);
+            let longest = curves
                 .iter()
-                .filter(|c| !only_nussbaum || c.scheme.has_nussbaum())
-                .map(|c| Line {
-                    label: c.pin.map_or_else(|| c.scheme.label().into(), String::from),
-                    about: c.pin.map_or_else(|| c.scheme.description().into(), pinned_about),
-                    name: c.pin.map_or_else(
-                        || c.scheme.label().into(),
-                        |pin| format!("{}, {pin}", c.scheme.label()),
+                .filter(|c| c.pin.is_none())
+                .max_by_key(|c| c.trace.len());
+            if let Some(c) = longest {
+                let reference = Line {
+                    label: format!("{}_d", d.symbol),
+                    about: format!(
+                        "The reference {s}_d: where {} should be at each time, the desired trajectory the schemes make {s} follow.",
+                        d.name,
+                        s = d.symbol
                     ),
-                    color: color(c.scheme),
-                    dashed: c.pin.is_some(),
-                    steps: held,
+                    name: format!("{}_d", d.symbol),
+                    color: REFERENCE,
+                    dashed: false,
+                    steps: false,
                     t: &c.trace.t,
-                    y: pick(c.trace),
-                })
-                .filter(|l| !l.y.is_empty())
-                .collect()
-        };
-        match self {
-            Signal::Tracking(i) => {
-                let d = &dofs[i];
-                let mut l = lines(&|t| &t.q[i], false);
-                let longest = curves
-                    .iter()
-                    .filter(|c| c.pin.is_none())
-                    .max_by_key(|c| c.trace.len());
-                if let Some(c) = longest {
-                    let reference = Line {
-                        label: format!("{}_d", d.symbol),
-                        about: format!(
-                            "The reference {s}_d: where {} should be at each time, the desired trajectory the schemes make {s} follow.",
-                            d.name,
-                            s = d.symbol
-                        ),
-                        name: format!("{}_d", d.symbol),
-                        color: REFERENCE,
-                        dashed: false,
-                        steps: false,
-                        t: &c.trace.t,
-                        y: &c.trace.qd[i],
-                    };
-                    l.insert(0, reference);
-                }
-                Panel {
-                    title: format!(
-                        "{}: {} and {}_d, bounds ±κ_c = ±{}",
-                        capitalised(d.name),
-                        d.symbol,
-                        d.symbol,
-                        task.kappa_c[i]
-                    ),
-                    y_label: format!("{} [{}]", d.symbol, d.unit),
-                    lines: l,
-                    bounds: vec![task.kappa_c[i], -task.kappa_c[i]],
-                    scale: self.default_scale(),
-                    bands: Vec::new(),
-                }
+                    y: &c.trace.qd[i],
+                };
+                l.insert(0, reference);
             }
-            Signal::Error(i) => {
-                let d = &dofs[i];
-                Panel {
-                    title: format!(
-                        "Tracking error e1,{} of {}, bounds ±κ = ±{:.3}",
-                        d.index, d.name, kappa[i]
-                    ),
-                    y_label: format!("e1,{} [{}]", d.index, d.unit),
-                    lines: lines(&|t| &t.e1[i], false),
-                    bounds: vec![kappa[i], -kappa[i]],
-                    scale: self.default_scale(),
-                    bands: Vec::new(),
-                }
+            Panel {
+                title: format!(
+                    "{}: {} and {}_d, bounds ±κ_c = ±{}",
+                    capitalised(d.name),
+                    d.symbol,
+                    d.symbol,
+                    task.kappa_c[i]
+                ),
+                y_label: format!("{} [{}]", d.symbol, d.unit),
+                lines: l,
+                bounds: vec![task.kappa_c[i], -task.kappa_c[i]],
+                scale: default_scale(signal),
+                bands: Vec::new(),
             }
-            Signal::Torque(i) => {
-                let d = &dofs[i];
-                Panel {
-                    title: format!(
-                        "Applied {} on {}, limits ±τ_m = ±{}",
-                        d.effort, d.name, scenario.actuator.tau_m[i]
-                    ),
-                    y_label: format!("{} [{}]", d.effort, d.effort_unit),
-                    lines: lines(&|t| &t.tau[i], false),
-                    bounds: vec![scenario.actuator.tau_m[i], -scenario.actuator.tau_m[i]],
-                    scale: self.default_scale(),
-                    bands: Vec::new(),
-                }
-            }
-            Signal::Estimate => Panel {
-                title: "Virtual-parameter estimate Θ̂ (direct) / θ̂ (indirect)".into(),
-                y_label: "Θ̂, θ̂".into(),
-                lines: lines(&|t| &t.theta_hat, true),
-                bounds: vec![],
-                scale: self.default_scale(),
-                bands: Vec::new(),
-            },
-            Signal::Zeta => Panel {
-                title: "Nussbaum variable ζ".into(),
-                y_label: "ζ".into(),
-                lines: lines(&|t| &t.zeta, true),
-                bounds: vec![],
-                scale: self.default_scale(),
-                bands: Vec::new(),
-            },
-            Signal::NZeta => Panel {
-                title: format!("Nussbaum gain N(ζ) = {}", scenario.nussbaum.function.formula()),
-                y_label: "N(ζ)".into(),
-                lines: lines(&|t| &t.n_zeta, true),
-                bounds: vec![],
-                scale: self.default_scale(),
-                bands: Vec::new(),
-            },
         }
+        Signal::Error(i) => {
+            let d = &dofs[i];
+            Panel {
+                title: format!(
+                    "Tracking error e1,{} of {}, bounds ±κ = ±{:.3}",
+                    d.index, d.name, kappa[i]
+                ),
+                y_label: format!("e1,{} [{}]", d.index, d.unit),
+                lines: lines(&|t| &t.e1[i], false),
+                bounds: vec![kappa[i], -kappa[i]],
+                scale: default_scale(signal),
+                bands: Vec::new(),
+            }
+        }
+        Signal::Torque(i) => {
+            let d = &dofs[i];
+            Panel {
+                title: format!(
+                    "Applied {} on {}, limits ±τ_m = ±{}",
+                    d.effort, d.name, scenario.actuator.tau_m[i]
+                ),
+                y_label: format!("{} [{}]", d.effort, d.effort_unit),
+                lines: lines(&|t| &t.tau[i], false),
+                bounds: vec![scenario.actuator.tau_m[i], -scenario.actuator.tau_m[i]],
+                scale: default_scale(signal),
+                bands: Vec::new(),
+            }
+        }
+        Signal::Estimate => Panel {
+            title: "Virtual-parameter estimate Θ̂ (direct) / θ̂ (indirect)".into(),
+            y_label: "Θ̂, θ̂".into(),
+            lines: lines(&|t| &t.theta_hat, true),
+            bounds: vec![],
+            scale: default_scale(signal),
+            bands: Vec::new(),
+        },
+        Signal::Zeta => Panel {
+            title: "Nussbaum variable ζ".into(),
+            y_label: "ζ".into(),
+            lines: lines(&|t| &t.zeta, true),
+            bounds: vec![],
+            scale: default_scale(signal),
+            bands: Vec::new(),
+        },
+        Signal::NZeta => Panel {
+            title: format!("Nussbaum gain N(ζ) = {}", scenario.nussbaum.function.formula()),
+            y_label: "N(ζ)".into(),
+            lines: lines(&|t| &t.n_zeta, true),
+            bounds: vec![],
+            scale: default_scale(signal),
+            bands: Vec::new(),
+        },
     }
 }
 
 /// What the legend entry of a pin labelled `pin` means.
 fn pinned_about(pin: &str) -> String {
     format!("{pin}: runs kept with Pin these runs, drawn dashed in each scheme's colour; the label says how their scenario differs from the current one.")
-}
-
-/// `text` with its first letter in upper case.
-fn capitalised(text: &str) -> String {
-    let mut chars = text.chars();
-    chars
-        .next()
-        .map_or_else(String::new, |c| c.to_uppercase().chain(chars).collect())
 }
 
 /// The paper's figures.
@@ -340,7 +253,7 @@ pub fn draw_figure<DB: DrawingBackend>(
     let panels: Vec<Panel> = figure
         .signals(scenario.dofs())
         .iter()
-        .map(|s| s.panel(scenario, &curves))
+        .map(|&s| signal_panel(s, scenario, &curves))
         .collect();
     draw_panels(root, &panels, time_window(scenario, &curves))
 }

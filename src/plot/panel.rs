@@ -376,7 +376,7 @@ impl Panel<'_> {
     /// A text alternative for the panel over `t_range`: per line, its value at the
     /// start and the end of the window and its lowest and highest values, with times.
     pub fn describe(&self, t_range: (f64, f64)) -> String {
-        let num = crate::report::num;
+        let num = crate::text::num;
         let mut out = format!("{}.", self.title);
         for line in &self.lines {
             let n = line.t.len().min(line.y.len());

@@ -7,6 +7,7 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+pub mod digital;
 mod validate;
 
 use crate::control::neuroadaptive::{DirectGains, IndirectGains};
@@ -17,7 +18,7 @@ use crate::model::actuator::Actuator;
 use crate::model::disturbance::DisturbanceParams;
 use crate::model::vessel::Vessel;
 use crate::model::{two_link, vessel, PlantVisitor, TwoLinkArm};
-use crate::sim::digital::DigitalParams;
+use digital::DigitalParams;
 
 /// Most integrator steps one run may take.
 pub const MAX_STEPS: f64 = 1e7;

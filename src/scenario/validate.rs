@@ -1,10 +1,10 @@
 //! Validation of a scenario: every field against its range, the rules that tie
 //! fields together, and the constrained schemes' Assumption 3.
 
+use super::digital::RateMeasure;
 use super::{PlantModel, Scenario, ScenarioError, MAX_OUTPUT_POINTS, MAX_STEPS, MAX_TEXT};
 use crate::model::{Plant, PlantVisitor};
 use crate::scenario::Integrator;
-use crate::sim::digital::RateMeasure;
 
 /// Whether `x` is a whole multiple of `step`, to rounding.
 fn is_multiple(x: f64, step: f64) -> bool {

@@ -7,6 +7,7 @@ pub mod digital;
 pub mod integrator;
 pub mod metrics;
 pub mod rosenbrock;
+pub mod signal;
 pub mod trace;
 
 use std::cell::Cell;
@@ -21,6 +22,7 @@ use crate::scheme::Scheme;
 use integrator::{Breach, Euler, FixedStep, Rk4, Stepper, System, Work};
 pub use metrics::Metrics;
 use rosenbrock::Ros2;
+pub use signal::{Curves, Signal};
 pub use trace::Trace;
 
 /// Everything one evaluation of the closed loop knows about an instant.
@@ -278,7 +280,7 @@ impl Status {
     /// it: "ran the 40 s" (`t_end`, the run's last time), or "stopped at 0.11 s:
     /// joint 2 reached its error bound". Times to three significant digits.
     pub fn plain(&self, dofs: &[crate::catalog::Dof], t_end: f64) -> String {
-        let seconds = |t: f64| format!("{} s", crate::report::sig3(t));
+        let seconds = |t: f64| format!("{} s", crate::text::sig3(t));
         let Some(t) = self.stop_time() else {
             return format!("ran the {}", seconds(t_end));
         };
