@@ -80,8 +80,9 @@ impl Definition {
     }
 }
 
-/// What an ensemble keeps of one run.
-#[derive(Clone, Debug, PartialEq)]
+/// What an ensemble keeps of one run: what a page's worker hands back for one
+/// member, as a value.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RunLine {
     pub scheme: Scheme,
     /// The member's index k in its ensemble.
@@ -329,30 +330,67 @@ pub struct SchemeSpread {
     pub spreads: Vec<(String, Spread)>,
 }
 
-/// Per scheme (in the schemes' order), the spread of its runs in a runs.csv; None
-/// when `csv` is not such a file.
-pub fn spreads(csv: &str) -> Option<Vec<SchemeSpread>> {
-    let (names, rows) = read_runs(csv)?;
-    let out = Scheme::ALL
+/// One run as the spreads read it: its scheme, whether it reached the horizon, and
+/// its reported numbers in [`columns`] order (None where it has none).
+struct Reported {
+    scheme: Scheme,
+    ran: bool,
+    values: Vec<Option<f64>>,
+}
+
+/// Per scheme (in the schemes' order), the spread of each of its runs' reported
+/// numbers (named `names`).
+fn spreads_of_reported(names: &[String], runs: &[Reported]) -> Vec<SchemeSpread> {
+    Scheme::ALL
         .into_iter()
         .filter_map(|scheme| {
-            let of: Vec<&RunRow> = rows.iter().filter(|l| l.scheme == scheme).collect();
+            let of: Vec<&Reported> = runs.iter().filter(|r| r.scheme == scheme).collect();
             (!of.is_empty()).then(|| SchemeSpread {
                 scheme,
                 runs: of.len(),
-                ran: of.iter().filter(|l| l.status == Status::Ok.name()).count(),
+                ran: of.iter().filter(|r| r.ran).count(),
                 spreads: names
                     .iter()
                     .enumerate()
                     .filter_map(|(c, name)| {
-                        let values: Vec<f64> = of.iter().filter_map(|l| l.values[c]).collect();
+                        let values: Vec<f64> = of.iter().filter_map(|r| r.values[c]).collect();
                         Spread::of(&values).map(|s| (name.clone(), s))
                     })
                     .collect(),
             })
         })
+        .collect()
+}
+
+/// Per scheme (in the schemes' order), the spread of its runs in a runs.csv; None
+/// when `csv` is not such a file.
+pub fn spreads(csv: &str) -> Option<Vec<SchemeSpread>> {
+    let (names, rows) = read_runs(csv)?;
+    let reported: Vec<Reported> = rows
+        .into_iter()
+        .map(|r| Reported {
+            scheme: r.scheme,
+            ran: r.status == Status::Ok.name(),
+            values: r.values,
+        })
         .collect();
-    Some(out)
+    Some(spreads_of_reported(&names, &reported))
+}
+
+/// Per scheme (in the schemes' order), the spread of its runs' `lines`: the same
+/// numbers as [`spreads`] of their runs.csv, whose numbers read back to the bit.
+pub fn spreads_of(lines: &[RunLine]) -> Vec<SchemeSpread> {
+    let cols = columns(dofs(lines));
+    let names: Vec<String> = cols.iter().map(|c| c.name.clone()).collect();
+    let reported: Vec<Reported> = lines
+        .iter()
+        .map(|l| Reported {
+            scheme: l.scheme,
+            ran: l.status == Status::Ok,
+            values: cols.iter().map(|c| (c.get)(l)).collect(),
+        })
+        .collect();
+    spreads_of_reported(&names, &reported)
 }
 
 /// The summary of an ensemble from its runs.csv (as [`runs_csv`] writes it): per
@@ -400,8 +438,42 @@ pub fn summary(csv: &str) -> Option<String> {
 
 #[cfg(test)]
 mod tests {
-    use super::{Definition, Spread};
+    use super::{runs_csv, spreads, spreads_of, Definition, RunLine, Spread};
     use crate::scenario::Scenario;
+    use crate::scheme::Scheme;
+
+    #[test]
+    fn the_spreads_of_run_lines_are_those_of_their_runs_csv() {
+        let mut base = Scenario::default();
+        base.sim.t_f = 0.3; // long enough for the printed direct law to stop
+        let ensemble = Definition {
+            seeds: 3,
+            first_seed: 1,
+            fixed_seed: false,
+            perturb: vec!["plant=10%".into()],
+            draw_seed: 1,
+        }
+        .build(base, 10)
+        .unwrap();
+        let mut lines = Vec::new();
+        for k in 0..3 {
+            let member = ensemble.member(k).unwrap();
+            for scheme in [Scheme::Direct, Scheme::Smc] {
+                lines.push(RunLine::of(
+                    &crate::simulate(&member.scenario, scheme).unwrap(),
+                    &member,
+                ));
+            }
+        }
+        assert!(
+            lines.iter().any(|l| l.status.stop_time().is_some()),
+            "a stopped run is among them"
+        );
+        assert_eq!(Some(spreads_of(&lines)), spreads(&runs_csv(&lines)));
+        // A line crosses a boundary as a value and comes back to the bit.
+        let text = serde_json::to_string(&lines).unwrap();
+        assert_eq!(serde_json::from_str::<Vec<RunLine>>(&text).unwrap(), lines);
+    }
 
     #[test]
     fn a_definition_names_the_part_it_is_refused_for() {

@@ -1,7 +1,7 @@
 //! Performance metrics of model spec §6 (paper Table 1 and more), accumulated on
 //! the integrator's step points rather than the output grid.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::Sample;
 
@@ -9,7 +9,7 @@ use super::Sample;
 pub const SETTLING_BAND: f64 = 0.02;
 
 /// The metrics of one run. Per-DOF vectors hold one entry per degree of freedom.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Metrics {
     /// ∫ |e1,i| dt over [0, t_end] (trapezoid rule on step points), in rad·s.
     pub iae: Vec<f64>,

@@ -23,6 +23,13 @@ mod map;
 mod rates;
 mod run;
 
+pub use catalog::{default_scenario, fields, plants, presets, schemes, validate_scenario};
+pub use charts::{Chart, Charts};
+pub use ensemble::{check_ensemble, ensemble_member, ensemble_table, PAGE_MEMBERS};
+pub use map::{check_map, map_cell, map_cell_fields, map_svg};
+pub use rates::{rate_report, rate_study};
+pub use run::{run_scheme, RunResult};
+
 /// Installs the panic hook, once, when the module starts.
 #[wasm_bindgen(start)]
 pub fn start() {
