@@ -194,6 +194,37 @@ fn scenario_prints_the_defaults_as_json() {
     assert_eq!(parsed, els_playground::Scenario::default());
 }
 
+/// `args` run with its stdout closed before it prints, as `els ARGS | head -1`
+/// leaves it once head has its line.
+fn els_with_stdout_closed(args: &[&str]) -> std::process::Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_els"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    child.wait_with_output().unwrap()
+}
+
+#[test]
+fn a_closed_stdout_ends_a_command_quietly_with_its_files_written() {
+    let out = els_with_stdout_closed(&["scenario"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
+    let dir = temp_dir("closed-stdout");
+    let out = els_with_stdout_closed(&["figures", "--tf", "0.2", "--out", dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        std::fs::read_dir(&dir).unwrap().count(),
+        6,
+        "every figure is drawn"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn figures_writes_six_svgs() {
     let dir = temp_dir("fig");
