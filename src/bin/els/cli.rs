@@ -34,9 +34,7 @@ pub enum Command {
     Convergence(ConvergenceArgs),
     /// Print every term of each scheme's law at t = 0, as its first evaluation sees them.
     Initial(InitialArgs),
-    /// Run every scheme over an ensemble of members (noise seeds and perturbed
-    /// parameters); write runs.csv, bands-<scheme>.csv and summary.txt.
-    #[command(long_about = ensemble_about())]
+    #[command(about = ENSEMBLE_ABOUT, long_about = ensemble_long_about())]
     Ensemble(EnsembleArgs),
     /// Run one scheme over a grid of one or two scenario fields; write grid.csv
     /// (one line per cell, written as cells finish) and heatmap.svg.
@@ -305,11 +303,14 @@ fn either(names: &[&str]) -> String {
     }
 }
 
-/// `els ensemble --help`'s text below the summary: what a band file holds.
-fn ensemble_about() -> String {
+/// What `els ensemble` does, as its help's first line.
+const ENSEMBLE_ABOUT: &str = "Run every scheme over an ensemble of members (noise seeds and perturbed \
+     parameters); write runs.csv, bands-<scheme>.csv and summary.txt";
+
+/// `els ensemble --help`: what it does, and what a band file holds.
+fn ensemble_long_about() -> String {
     format!(
-        "Run every scheme over an ensemble of members (noise seeds and perturbed parameters); \
-         write runs.csv, bands-<scheme>.csv and summary.txt.\n\n\
+        "{ENSEMBLE_ABOUT}.\n\n\
          bands-<scheme>.csv holds, per output point, the runs still going (n) and the min, \
          5/25/50/75/95 % quantiles and max of q, e1 and τ per degree of freedom: exact up to \
          {EXACT_MAX} members, P² estimates above."
