@@ -145,5 +145,4 @@ impl Sweep {
             not_allowed: None,
         }
     }
-
 }

@@ -42,11 +42,7 @@ fn limits(window: &Window, unit: &str, tau_m: f64) -> String {
         let verb = if briefly.len() == 1 { "touches" } else { "touch" };
         items.push(format!("{} {verb} a limit only briefly", listed(&briefly)));
     }
-    format!(
-        "Limits ±τ_m = ±{}: {}.",
-        with_unit(tau_m, unit),
-        listed(&items)
-    )
+    format!("Limits ±τ_m = ±{}: {}.", with_unit(tau_m, unit), listed(&items))
 }
 
 /// Which torques chatter and how fast they change, or how fast the torque changes
