@@ -10,7 +10,7 @@ pub enum Metric {
     Status,
     /// The time the run ended, t_f when it ran to the end.
     StopTime,
-    /// A per-DOF metric: one element, or all of them reduced as [`PerDof::reduce`].
+    /// A per-DOF metric: one element, or all of them reduced as `PerDof::reduce`.
     PerDof(PerDof, Option<usize>),
 }
 

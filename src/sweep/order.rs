@@ -2,7 +2,7 @@
 //! full picture of the map, and the finished cell that stands in for one not yet
 //! run.
 
-/// The cells of an `nx` × `ny` grid (cell i·ny + j, as [`Sweep::point`] counts) in
+/// The cells of an `nx` × `ny` grid (cell i·ny + j, as [`Sweep::point`](super::Sweep::point) counts) in
 /// the order a map fills in best: every s-th point of each axis first, s the largest
 /// power of two that leaves at least two points on the longer axis, then the new
 /// cells of every s/2-th point, and so on down to every cell. Each of these lattices
