@@ -6,16 +6,22 @@
 // from an allowed origin): `set` (fields, schemes, preset), `run` and `get-state`.
 // Nothing received is evaluated or inserted as HTML; a malformed message gets an
 // `error` event, never an exception. Documented in docs/embedding.md.
-import { $ } from './dom.js';
 
 const PREFIX = 'els-playground:';
 
-/** Methods of the page's App. */
-export const embed = {
-  buildEmbedApi() {
+export class EmbedApi {
+  /** Answers for `model` and `session`; a `set` of schemes ticks the boxes of
+   *  `toolbar`. */
+  constructor(model, session, toolbar) {
+    this.model = model;
+    this.session = session;
+    this.toolbar = toolbar;
+  }
+
+  build() {
     this.framed = window.parent !== window;
     if (!this.framed) return;
-    const allowed = this.state.origins;
+    const allowed = this.model.state.origins;
     this.parentOrigin = allowed?.length === 1 ? allowed[0] : '*';
     // The content's height, which shrinks as well as grows (the document's scroll
     // height never falls below the iframe's own).
@@ -41,17 +47,17 @@ export const embed = {
         this.emit('error', { message: `the request could not be handled: ${err.message ?? err}` });
       }
     });
-    this.emit('ready', { plant: this.plant.name, preset: this.state.preset, fields: this.fields.map((f) => f.path) });
-  },
+    this.emit('ready', { plant: this.model.plant.name, preset: this.model.state.preset, fields: this.model.fields.map((f) => f.path) });
+  }
 
   postToParent(message, origin = this.parentOrigin) {
     if (this.framed) window.parent.postMessage(message, origin);
-  },
+  }
 
   /** Posts the event `name` with `data` to the parent. */
   emit(name, data = {}, origin) {
     this.postToParent({ type: PREFIX + name, ...data }, origin);
-  },
+  }
 
   onRequest(data) {
     if (typeof data !== 'object' || data === null || typeof data.type !== 'string' || !data.type.startsWith(PREFIX)) {
@@ -60,67 +66,52 @@ export const embed = {
     }
     const kind = data.type.slice(PREFIX.length);
     if (kind === 'set') this.applyRequest(data);
-    else if (kind === 'run') this.refresh();
-    else if (kind === 'get-state') this.emit('state', { id: data.id ?? null, ...this.snapshot() });
+    else if (kind === 'run') this.session.refresh();
+    else if (kind === 'get-state') this.emit('state', { id: data.id ?? null, ...this.session.snapshot() });
     else this.emit('error', { message: `unknown request ${JSON.stringify(data.type).slice(0, 80)}; use set, run or get-state` });
-  },
+  }
 
   /** `set`: a preset, then fields ({ path: value }), then schemes ([names]); anything
    *  unknown is reported and the rest applied. */
   applyRequest({ preset, fields, schemes }) {
+    const { model, session } = this;
+    const { state } = model;
     const problems = [];
     if (preset !== undefined) {
-      const known = this.catalog.get(this.plant.name).presets.some((p) => p.name === preset);
+      const known = model.entry().presets.some((p) => p.name === preset);
       if (known) {
-        this.state.preset = preset;
-        this.state.overrides = {};
+        state.preset = preset;
+        state.overrides = {};
       } else problems.push(`preset ${JSON.stringify(preset).slice(0, 60)} is not one of this plant's`);
     }
     if (fields !== undefined) {
       if (typeof fields !== 'object' || fields === null || Array.isArray(fields)) problems.push('fields must be an object of field paths and values');
       else {
         for (const [path, value] of Object.entries(fields)) {
-          const spec = this.fieldByPath.get(path);
+          const spec = model.fieldByPath.get(path);
           if (!spec) {
             problems.push(`unknown field ${JSON.stringify(path).slice(0, 60)}`);
             continue;
           }
           const text = Array.isArray(value) ? value.map(String).join(',') : String(value);
-          this.state.overrides[path] = text.slice(0, 200);
+          state.overrides[path] = text.slice(0, 200);
         }
       }
     }
     if (schemes !== undefined) {
-      const names = this.schemes.map((s) => s.name);
+      const names = model.schemes.map((s) => s.name);
       if (!Array.isArray(schemes)) problems.push('schemes must be a list of scheme names');
       else {
         const unknown = schemes.filter((s) => !names.includes(s));
         if (unknown.length) problems.push(`unknown scheme(s) ${unknown.map(String).join(', ').slice(0, 80)}`);
-        this.state.schemes = names.filter((n) => schemes.includes(n));
-        for (const box of $('scheme-toggles').querySelectorAll('input')) box.checked = this.state.schemes.includes(box.value);
+        state.schemes = names.filter((n) => schemes.includes(n));
+        this.toolbar.checkSchemeBoxes();
       }
     }
     if (problems.length) this.emit('error', { message: problems.join('; ') });
-    this.refresh();
+    session.refresh();
     // A field the parent set that is not valid is reported by name too.
-    const invalid = Object.entries(this.errors);
+    const invalid = Object.entries(session.errors);
     if (invalid.length) this.emit('error', { message: invalid.map(([, m]) => m).join('; '), fields: invalid.map(([p]) => p) });
-  },
-
-  /** What `get-state` answers: the scenario, the statuses and the metrics. */
-  snapshot() {
-    const metrics = Object.fromEntries([...(this.results ?? new Map())].map(([name, run]) => [name, run.metrics]));
-    const statuses = Object.fromEntries([...(this.results ?? new Map())].map(([name, run]) => [name, run.metrics.plain]));
-    return {
-      state: document.body.dataset.state,
-      preset: this.state.preset,
-      plant: this.plant.name,
-      schemes: this.state.schemes,
-      changed: this.state.overrides,
-      errors: this.errors,
-      scenario: this.scenarioUsed ?? null,
-      statuses,
-      metrics,
-    };
-  },
-};
+  }
+}

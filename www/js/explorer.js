@@ -3,15 +3,25 @@
 // form's numbers, and the definition text a permalink keeps.
 import { Runner } from './runner.js';
 
-/** Methods of the page's App. */
-export const explorer = {
-  /** The worker pool of `kind` ('ensemble' or 'map'), made on first use. */
-  explorerPool(kind) {
-    this.pools ??= {};
-    this.pools[kind] ??= new Runner(this.module, this.runner.size);
-    return this.pools[kind];
-  },
-};
+/** A worker pool of its own for one panel, made on first use. */
+export class PanelPool {
+  /** Workers instantiate `module`; the pool has as many as `size`. */
+  constructor(module, size) {
+    this.module = module;
+    this.size = size;
+  }
+
+  /** The pool, made now if it is not yet. */
+  runner() {
+    this.made ??= new Runner(this.module, this.size);
+    return this.made;
+  }
+
+  /** Stops the pool's job in flight, if any. */
+  cancel() {
+    this.made?.cancel();
+  }
+}
 
 /**
  * Reads the number in `text` for the field `label`: a finite number from `min` to

@@ -1,28 +1,25 @@
-// The playground page: builds the controls from the WASM module's metadata, keeps
-// the scenario and view in the URL, runs the schemes in workers and draws the
-// results. Nothing from the URL, a file or a run is ever inserted as HTML. The App's
-// methods live in one module per concern: the scenario model (model.js), the
-// toolbar and controls (toolbar.js), runs and their reuse (session.js), exports
-// (exports.js) and the player (player.js).
-import init, { schemes as schemeList, plants as plantList, fields as fieldList, presets as presetList, Charts } from '../pkg/els_playground.js';
-import { $, fatal } from './dom.js';
-import { readState } from './state.js';
+// The playground page's shell: loads the WASM module, builds the parts and wires
+// what flows between them. Each part is a module that imports what it uses and is
+// handed the parts it talks to: the scenario model (model.js: catalog, state,
+// permalink), the run session (session.js: runs, reuse, workers), the controls
+// (toolbar.js), the run view (view.js: charts, metrics, animation, exports) with
+// the pins (pins.js), the rate study (rates.js), the explorer's ensemble and map
+// panels (robustness.js, maps.js) and the embed API (embed.js). A new panel is one
+// module plus its markup, built and wired here. Nothing from the URL, a file or a
+// run is ever inserted as HTML.
+import init from '../pkg/els_playground.js';
+import { $, fatal, note } from './dom.js';
 import { Runner } from './runner.js';
-import { Plots } from './plots.js';
-import { Arm } from './arm.js';
-import { VesselView } from './vessel.js';
-import { renderMetrics } from './metrics.js';
-import { model } from './model.js';
-import { toolbar } from './toolbar.js';
-import { session } from './session.js';
-import { exports } from './exports.js';
-import { player } from './player.js';
-import { pins } from './pins.js';
-import { rates } from './rates.js';
-import { embed } from './embed.js';
-import { explorer } from './explorer.js';
-import { robustness } from './robustness.js';
-import { maps } from './maps.js';
+import { ScenarioModel } from './model.js';
+import { RunSession } from './session.js';
+import { Toolbar } from './toolbar.js';
+import { Pins } from './pins.js';
+import { RunView } from './view.js';
+import { RateStudy } from './rates.js';
+import { PanelPool } from './explorer.js';
+import { EnsemblePanel } from './robustness.js';
+import { MapPanel } from './maps.js';
+import { EmbedApi } from './embed.js';
 
 async function loadModule() {
   const url = new URL('../pkg/els_playground_bg.wasm', import.meta.url);
@@ -35,164 +32,68 @@ async function loadModule() {
   }
 }
 
-class App {
-  constructor(module) {
-    this.module = module;
-    this.schemes = schemeList();
-    this.plants = plantList();
-    this.presets = presetList();
-    // Per plant: its fields, the signals its charts show, and its presets.
-    this.catalog = new Map(this.plants.map((plant) => {
-      const presets = this.presets.filter((p) => p.plant === plant.name);
-      const probe = new Charts(presets[0].scenario);
-      const info = probe.signals();
-      probe.free();
-      const signals = info.map((s) => s.name);
-      const bounded = new Set(info.filter((s) => s.bounded).map((s) => s.name));
-      const scales = new Map(info.map((s) => [s.name, s.scale]));
-      return [plant.name, { plant, fields: fieldList(plant.name), signals, bounded, scales, presets }];
-    }));
-    const everywhere = (pick) => [...new Set([...this.catalog.values()].flatMap(pick))];
-    // The names a URL may use, to read it now and after Back or Forward.
-    this.stateNames = {
-      fieldPaths: everywhere((c) => c.fields.map((f) => f.path)),
-      schemeNames: this.schemes.map((s) => s.name),
-      presetNames: this.presets.map((p) => p.name),
-      signalNames: everywhere((c) => c.signals),
-      plantNames: this.plants.map((p) => p.name),
-    };
-    this.state = readState(location, this.stateNames);
-    this.resolvePreset();
-    this.results = new Map();
-    // The last good run of each scheme with the inputs it read: a change elsewhere
-    // (another scheme's gains, a scheme toggled) reuses it instead of simulating.
-    this.reusable = new Map();
-    this.errors = {};
-    this.cursor = 0;
-    this.playing = false;
-    this.runs = 0;
-    this.runner = new Runner(module, Math.min(navigator.hardwareConcurrency || 2, 5));
-    this.plots = new Plots($('plots'), {
-      error: (m) => this.note(m),
-      hover: (t) => { if (!this.playing) this.moveCursor(Math.min(t, this.tEnd)); },
-      window: (from, to) => this.setWindow(from, to),
-      reset: () => this.setWindow(null),
-      // The charts, the rate study and the map take the new colour scheme.
-      theme: () => { this.draw(); this.showRateReport(); this.drawMap(); },
-      scale: (signal, scale) => {
-        const fallback = this.catalog.get(this.plant.name).scales.get(signal);
-        if (scale === fallback) delete this.state.scales[signal];
-        else this.state.scales[signal] = scale;
-        this.writeUrl();
-        this.draw();
-      },
-    });
-    this.views = { two_link_arm: new Arm($('arm-canvas')), vessel: new VesselView($('arm-canvas')) };
-  }
+/** Builds the page's parts on the compiled `module`, wires them and runs the scenario. */
+function start(module) {
+  const model = new ScenarioModel();
+  const runner = new Runner(module, Math.min(navigator.hardwareConcurrency || 2, 5));
+  // A link's ensemble and map run once the first runs are done.
+  let linked = null;
+  const session = new RunSession(model, runner, {
+    inputs: (errors) => toolbar.showInputs(errors),
+    invalid: () => pins.render(),
+    scenario: (scenario) => ensemble.checkScenario(scenario),
+    charts: (fresh) => (fresh ? pins.showAll() : pins.relabel()),
+    started: (schemes) => {
+      embed.emit('run-started', { schemes });
+      pins.render();
+    },
+    redraw: () => view.draw(),
+    finished: async () => {
+      const { metrics, statuses } = session.snapshot();
+      embed.emit('run-finished', { metrics, statuses });
+      pins.render();
+      await pins.simulate();
+      pins.render();
+      // The ensemble and the map a permalink defined run once.
+      if (!session.done || !linked) return;
+      const { ensemble: runEnsemble, map: runMap } = linked;
+      linked = null;
+      if (runEnsemble) ensemble.run();
+      if (runMap) map.run();
+    },
+  });
+  const pins = new Pins(model, session, () => view.draw());
+  const view = new RunView(model, session, pins, () => {
+    rates.showReport();
+    map.draw();
+  });
+  const toolbar = new Toolbar(model, session, {
+    plantShown: (plant) => view.player.showPlant(plant),
+    plantChanged: () => map.plantChanged(),
+    view: () => view.draw(),
+  });
+  const rates = new RateStudy(session);
+  // The ensemble and the map have a worker pool each, so that the main runs, an
+  // ensemble and a map never cancel each other.
+  const ensemble = new EnsemblePanel(model, session, new PanelPool(module, runner.size), () => view.draw());
+  const map = new MapPanel(model, session, new PanelPool(module, runner.size));
+  const embed = new EmbedApi(model, session, toolbar);
 
-  start() {
-    this.buildToolbar();
-    this.buildSchemeToggles();
-    this.buildFieldControls();
-    this.applyEmbed();
-    this.buildArmControls();
-    this.buildPins();
-    this.buildRateStudy();
-    this.buildEnsemble();
-    this.buildMap();
-    // A link's ensemble and map run once the first runs are done.
-    this.linked = { ensemble: Boolean(this.state.ensemble), map: Boolean(this.state.map) };
-    if (this.state.ignored.length) this.note(`Ignored unknown link parameters: ${this.state.ignored.join(', ')}`);
-    this.buildEmbedApi();
-    this.refresh();
-    new ResizeObserver(() => this.onResize()).observe($('plots'));
-  }
-
-  note(message) {
-    $('run-state').textContent = message;
-  }
-
-  draw() {
-    if (!this.charts) return;
-    const shown = this.enabledWithResults();
-    // Curves include the runs still in progress, drawn as far as they have got.
-    const names = this.enabledWithCurves().map((s) => s.name);
-    const signals = this.state.embed && this.state.plots ? this.state.plots.filter((p) => this.signals.includes(p)) : this.signals;
-    const partial = names.length > shown.length;
-    // While runs stream in, the axis spans the horizon and the curves grow along it.
-    const window = this.timeWindow() ?? (partial ? [0, this.scenarioUsed.sim.t_f] : null);
-    const bounded = this.catalog.get(this.plant.name).bounded;
-    if (names.length) {
-      this.plots.render(this.charts, { signals, schemes: names, view: this.state.view, window, scales: this.state.scales, bounded });
-    } else {
-      this.plots.clear();
-      const empty = document.createElement('p');
-      empty.className = 'empty';
-      empty.textContent = this.state.schemes.length
-        ? 'The runs are starting…'
-        : 'No scheme is selected: tick one under Schemes to see its runs here.';
-      $('plots').append(empty);
-    }
-    this.plotWidth = $('plots').clientWidth;
-    renderMetrics($('metrics'), this.enabledWithCurves(), this.results, this.shownPins().map((p) => ({ label: this.pinLabel(p), results: p.results })));
-    this.renderPins();
-    $('metrics-section').dataset.partial = String(partial);
-    $('metrics-note').textContent = partial ? 'Partial: some runs are still in progress.' : '';
-    this.buildExports(shown);
-    this.tEnd = Math.max(0, ...shown.map((s) => this.results.get(s.name).metrics.t_end));
-    this.cursor = Math.min(this.cursor, this.tEnd);
-    this.moveCursor(this.cursor);
-    const legend = $('arm-legend');
-    legend.replaceChildren();
-    for (const s of shown) {
-      const item = document.createElement('span');
-      item.className = 'legend-item';
-      item.style.setProperty('--scheme', s.color);
-      const m = this.results.get(s.name).metrics;
-      item.dataset.scheme = s.name;
-      item.textContent = m.status === 'ok' ? s.label : `${s.label} (stopped at ${Number(m.t_end.toPrecision(4))} s, ×)`;
-      legend.append(item);
-    }
-    const ref = document.createElement('span');
-    ref.className = 'legend-item reference';
-    ref.textContent = 'desired pose q_d';
-    legend.append(ref);
-  }
-
-  /** The chosen time window as [from, to], or null for the whole run; a window that
-   *  cannot be read is reported and ignored. */
-  timeWindow() {
-    if (!this.state.window) return null;
-    const [a, b] = this.state.window.split(',').map((s) => (s === '' ? NaN : Number(s)));
-    const end = Number.isFinite(b) ? b : Math.max(0, ...[...this.results.values()].map((r) => r.metrics.t_end));
-    if (!(Number.isFinite(a) && a >= 0 && end > a)) {
-      this.note(`Time window "${this.state.window}": the start must be ≥ 0 and before the end; showing the whole run.`);
-      return null;
-    }
-    return [a, end];
-  }
-
-  /** Shows the time window [from, to] on every chart, or the whole run when `from`
-   *  is null; the window's fields show it too. */
-  setWindow(from, to) {
-    const text = (t) => String(Number(t.toPrecision(6)));
-    $('t-from').value = from === null ? '' : text(from);
-    $('t-to').value = from === null ? '' : text(to);
-    this.state.window = from === null ? null : `${text(from)},${text(to)}`;
-    this.writeUrl();
-    this.draw();
-  }
-
-  onResize() {
-    const width = $('plots').clientWidth;
-    if (this.results.size && Math.abs(width - (this.plotWidth ?? width)) > 40) {
-      clearTimeout(this.resizeTimer);
-      this.resizeTimer = setTimeout(() => this.draw(), 150);
-    }
-  }
+  toolbar.build();
+  toolbar.buildSchemeToggles();
+  toolbar.buildFieldControls();
+  toolbar.applyEmbed();
+  view.player.build();
+  pins.build();
+  rates.build();
+  ensemble.build();
+  map.build();
+  linked = { ensemble: Boolean(model.state.ensemble), map: Boolean(model.state.map) };
+  if (model.state.ignored.length) note(`Ignored unknown link parameters: ${model.state.ignored.join(', ')}`);
+  embed.build();
+  session.refresh();
+  new ResizeObserver(() => view.onResize()).observe($('plots'));
 }
-
-Object.assign(App.prototype, model, toolbar, session, exports, player, pins, rates, embed, explorer, robustness, maps);
 
 async function boot() {
   let module;
@@ -204,7 +105,7 @@ async function boot() {
     return;
   }
   try {
-    new App(module).start();
+    start(module);
   } catch (err) {
     fatal(`The playground failed to start: ${err.message ?? err}`);
   }

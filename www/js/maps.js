@@ -28,25 +28,39 @@ const MIN_WIDTH = 600;
 /** Redraws of the map while it fills, at most every this many ms. */
 const REDRAW_MS = 250;
 
-/** Methods of the page's App. */
-export const maps = {
-  buildMap() {
+export class MapPanel {
+  /** Runs maps around the scenario of `session` in `pool` (a PanelPool) and keeps
+   *  the definition in the state of `model`; a clicked cell is loaded into `model`
+   *  and run by `session`. */
+  constructor(model, session, pool) {
+    this.model = model;
+    this.session = session;
+    this.pool = pool;
+  }
+
+  build() {
     for (const axis of ['x', 'y']) {
       $(`map-${axis}-field`).addEventListener('change', () => this.defaultAxisRange(axis));
     }
-    $('map-run').addEventListener('click', () => this.runMap());
-    $('map-stop').addEventListener('click', () => this.pools?.map?.cancel());
+    $('map-run').addEventListener('click', () => this.run());
+    $('map-stop').addEventListener('click', () => this.pool.cancel());
     $('map-form').addEventListener('input', () => {
       $('map-error').textContent = '';
     });
     for (const [name, text] of METRICS) $('map-metric').add(new Option(text, name));
-    this.fillMapChoices();
-  },
+    this.fillChoices();
+  }
+
+  /** After the reader picked another plant: the map of the last one is forgotten. */
+  plantChanged() {
+    this.model.state.map = null;
+    this.fillChoices();
+  }
 
   /** The field and scheme choices of the current plant, and the form from the link
    *  or the defaults: q0 of the first DOF against the direct scheme's gain k. */
-  fillMapChoices() {
-    const numeric = this.fields.filter((f) => f.kind === 'number' || f.kind === 'integer');
+  fillChoices() {
+    const numeric = this.model.fields.filter((f) => f.kind === 'number' || f.kind === 'integer');
     for (const axis of ['x', 'y']) {
       const select = $(`map-${axis}-field`);
       select.replaceChildren();
@@ -58,17 +72,17 @@ export const maps = {
           select.add(new Option(f.label, f.path));
           continue;
         }
-        this.plant.dofs.forEach((d, i) => select.add(new Option(`${f.label}, ${d.name}`, `${f.path}[${i}]`)));
-        select.add(new Option(`${f.label}, every ${this.plant.dofs.length > 1 ? 'DOF' : 'one'}`, f.path));
+        this.model.plant.dofs.forEach((d, i) => select.add(new Option(`${f.label}, ${d.name}`, `${f.path}[${i}]`)));
+        select.add(new Option(`${f.label}, every ${this.model.plant.dofs.length > 1 ? 'DOF' : 'one'}`, f.path));
       }
     }
-    $('map-scheme').replaceChildren(...this.schemes.map((s) => new Option(s.label, s.name)));
-    const parts = readDefinition(this.state.map);
-    if (parts.length) this.fillMapForm(parts);
-    else this.fillMapForm([['vary', 'task.q0[0]'], ['vary', 'direct.k'], ['scheme', 'direct'], ['metric', 'status'], ['seeds', '1']]);
-  },
+    $('map-scheme').replaceChildren(...this.model.schemes.map((s) => new Option(s.label, s.name)));
+    const parts = readDefinition(this.model.state.map);
+    if (parts.length) this.fillForm(parts);
+    else this.fillForm([['vary', 'task.q0[0]'], ['vary', 'direct.k'], ['scheme', 'direct'], ['metric', 'status'], ['seeds', '1']]);
+  }
 
-  fillMapForm(parts) {
+  fillForm(parts) {
     const vary = parts.filter(([k]) => k === 'vary').map(([, v]) => v);
     ['x', 'y'].forEach((axis, i) => {
       const spec = vary[i];
@@ -86,11 +100,11 @@ export const maps = {
       $(`map-${axis}-log`).checked = log === 'log';
     });
     for (const [k, v] of parts) {
-      if (k === 'scheme' && this.schemes.some((s) => s.name === v)) $('map-scheme').value = v;
+      if (k === 'scheme' && this.model.schemes.some((s) => s.name === v)) $('map-scheme').value = v;
       if (k === 'metric' && METRICS.some(([m]) => m === v)) $('map-metric').value = v;
       if (k === 'seeds') $('map-seeds').value = v;
     }
-  },
+  }
 
   /** A field's range around its current value: a quarter to four times it (log
    *  spaced) when positive, ±1 around it otherwise. */
@@ -111,17 +125,17 @@ export const maps = {
     $(`map-${axis}-to`).value = round(positive ? value * 4 : value + 1);
     $(`map-${axis}-n`).value = '16';
     $(`map-${axis}-log`).checked = positive;
-  },
+  }
 
   /** The current value of `path` or `path[i]` in the main view's scenario. */
   currentValue(choice) {
     const [, path, index] = choice.match(/^([^[]+)(?:\[(\d+)\])?$/);
-    const v = getPath(this.scenarioUsed ?? this.preset().scenario, path);
+    const v = getPath(this.session.scenarioUsed ?? this.model.preset().scenario, path);
     return Array.isArray(v) ? v[Number(index ?? 0)] : v;
-  },
+  }
 
   /** The form as { definition, text }, or { error } naming the field at fault. */
-  readMapForm() {
+  readForm() {
     const vary = [];
     for (const axis of ['x', 'y']) {
       const path = $(`map-${axis}-field`).value;
@@ -145,15 +159,15 @@ export const maps = {
     const definition = { vary: vary.map((v) => v.spec), scheme: $('map-scheme').value, metric: $('map-metric').value, seeds: seeds.value };
     const parts = [...definition.vary.map((v) => ['vary', v]), ['scheme', definition.scheme], ['metric', definition.metric], ['seeds', definition.seeds]];
     return { definition, vary, text: writeDefinition(parts) };
-  },
+  }
 
-  async runMap() {
-    const scenario = this.scenarioUsed;
+  async run() {
+    const scenario = this.session.scenarioUsed;
     if (!scenario) {
       $('map-state').textContent = 'Wait for the simulator to start.';
       return;
     }
-    const form = this.readMapForm();
+    const form = this.readForm();
     let info;
     try {
       if (form.error) throw new Error(form.error);
@@ -166,13 +180,13 @@ export const maps = {
       $('map-error').textContent = which ? `${which.which} (${which.label}): ${message}` : message;
       return;
     }
-    this.state.map = form.text;
-    this.writeUrl();
+    this.model.state.map = form.text;
+    this.model.writeUrl();
     const map = {
       scenario,
       definition: form.definition,
       info,
-      base: { plant: this.plant.name, preset: this.state.preset, overrides: { ...this.state.overrides } },
+      base: { plant: this.model.plant.name, preset: this.model.state.preset, overrides: { ...this.model.state.overrides } },
       cells: new Map(),
       pictures: [],
       failures: [],
@@ -186,8 +200,8 @@ export const maps = {
     bar.value = 0;
     $('map-readout').textContent = HINT;
     $('map-state').textContent = `Running ${info.cells} cells, coarse to fine…`;
-    this.drawMap();
-    const outcome = await this.explorerPool('map').run(scenario, info.order.map((c) => ({ c, scheme: form.definition.scheme })), {
+    this.draw();
+    const outcome = await this.pool.runner().run(scenario, info.order.map((c) => ({ c, scheme: form.definition.scheme })), {
       onProgress: () => {},
       onResult: (_, data) => this.takeCell(map, data),
     }, { type: 'cell', definition: form.definition });
@@ -203,8 +217,8 @@ export const maps = {
       ? `Stopped: ${map.cells.size} of ${info.cells} cells finished and kept (${seconds} s)${notAllowed}.`
       : `Done: ${info.cells} cells in ${seconds} s${notAllowed}.`;
     $('map-section').dataset.state = outcome.cancelled ? 'stopped' : 'done';
-    this.drawMap();
-  },
+    this.draw();
+  }
 
   takeCell(map, data) {
     if (this.map !== map) return;
@@ -219,16 +233,16 @@ export const maps = {
     const wait = Math.max(REDRAW_MS, 4 * (map.drawCost ?? 0));
     if (picture || done === 1 || now - (map.drawn ?? 0) >= wait) {
       $('map-state').textContent = `${done} of ${map.info.cells} cells…`;
-      this.drawMap();
+      this.draw();
       map.drawn = performance.now();
       map.drawCost = map.drawn - now;
       if (done === 1) map.firstCell = map.drawn - map.started;
       if (picture) map.pictures.push({ cells: done, ms: map.drawn - map.started });
     }
-  },
+  }
 
   /** Draws the map as far as it has got, with its exports. */
-  drawMap() {
+  draw() {
     const map = this.map;
     if (!map) return;
     const frame = $('map-result');
@@ -251,10 +265,10 @@ export const maps = {
       img.id = 'map-image';
       img.className = 'map-chart';
       img.tabIndex = 0;
-      img.addEventListener('mousemove', (e) => this.readMapCell(this.cellAt(e)));
-      img.addEventListener('click', (e) => this.loadMapCell(this.cellAt(e)));
-      img.addEventListener('mouseleave', () => this.markMapCell(null));
-      img.addEventListener('keydown', (e) => this.mapKey(e));
+      img.addEventListener('mousemove', (e) => this.readCell(this.cellAt(e)));
+      img.addEventListener('click', (e) => this.loadCell(this.cellAt(e)));
+      img.addEventListener('mouseleave', () => this.markCell(null));
+      img.addEventListener('keydown', (e) => this.onKey(e));
       frame.querySelector('.map-frame').append(img);
     }
     if (img.src) URL.revokeObjectURL(img.src);
@@ -270,10 +284,10 @@ export const maps = {
       ' ',
       button('heatmap.svg', () => download(blob, 'heatmap.svg'), 'The map as drawn'),
     );
-  },
+  }
 
   /** Outlines cell `c` (null: none) over the map image. */
-  markMapCell(c) {
+  markCell(c) {
     const map = this.map;
     const img = $('map-image');
     let mark = $('map-cursor');
@@ -299,7 +313,7 @@ export const maps = {
       width: `${(x1 - x0) * scale}px`,
       height: `${(y1 - y0) * scale}px`,
     });
-  },
+  }
 
   /** The cell under the pointer of event `e`, or null. */
   cellAt(e) {
@@ -322,17 +336,17 @@ export const maps = {
     const j = ny === 1 ? 0 : find(geometry.y_edges, y);
     if (j < 0 || i >= nx) return null;
     return i * ny + j;
-  },
+  }
 
   /** Keys on the map: the arrows move the chosen cell, Enter loads it. */
-  mapKey(e) {
+  onKey(e) {
     const map = this.map;
     const [nx, ny] = map.info.shape;
     const c = map.chosen ?? 0;
     let [i, j] = [Math.floor(c / ny), c % ny];
     if (e.key === 'Enter' || e.key === ' ') {
       e.preventDefault();
-      this.loadMapCell(c);
+      this.loadCell(c);
       return;
     }
     const moves = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
@@ -342,13 +356,13 @@ export const maps = {
       i = Math.min(nx - 1, Math.max(0, i + moves[e.key][0]));
       j = Math.min(ny - 1, Math.max(0, j + moves[e.key][1]));
     }
-    this.readMapCell(i * ny + j);
-  },
+    this.readCell(i * ny + j);
+  }
 
   /** Says what cell `c` holds (null: none) and marks it on the map. */
-  readMapCell(c) {
+  readCell(c) {
     const map = this.map;
-    this.markMapCell(c);
+    this.markCell(c);
     const out = $('map-readout');
     if (c === null) {
       out.textContent = HINT;
@@ -369,29 +383,27 @@ export const maps = {
     const ran = seeds === 1 ? (cell.ran === 1 ? 'ran to the end' : `stopped at ${fmt(cell.t_end)} s`) : `${Math.round(cell.ran * 100)} % of ${seeds} seeds ran to the end, median end ${fmt(cell.t_end)} s`;
     const metric = ['status', 'stop_time'].includes(map.definition.metric) ? '' : `; ${map.info.metric} ${fmt(cell.metric)}`;
     out.textContent = `${point}: ${ran}${metric}. Click (or Enter) to load it.`;
-  },
+  }
 
   /** Loads the scenario of the clicked cell into the main view: the map's base with
    *  the cell's values (a new history entry, so Back returns). */
-  loadMapCell(c) {
+  loadCell(c) {
     const map = this.map;
     if (c === null) return;
-    if (map.base.plant !== this.plant.name) {
+    if (map.base.plant !== this.model.plant.name) {
       $('map-readout').textContent = 'This map is of another plant: switch the plant back to load its cells.';
       return;
     }
     const overrides = { ...map.base.overrides };
     for (const { path, value } of mapCellFields(map.scenario, map.definition, c)) {
-      overrides[path] = fieldText(this.fieldByPath.get(path), value);
+      overrides[path] = fieldText(this.model.fieldByPath.get(path), value);
     }
-    this.state.preset = map.base.preset;
-    this.state.overrides = overrides;
-    this.pushNextUrl = true;
-    this.refresh();
+    this.model.load(map.base.preset, overrides);
+    this.session.refresh();
     $('map-readout').textContent = `Loaded ${map.info.axes.map((a) => a.path).join(' and ')} of that cell into the view above (Back returns).`;
     $('plots').scrollIntoView({ block: 'start' });
-  },
-};
+  }
+}
 
 function fmt(v) {
   return Number.isFinite(v) ? String(Number(v.toPrecision(4))) : String(v);

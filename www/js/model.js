@@ -1,15 +1,43 @@
-// The scenario model: which plant and preset the page is on, the fields the user
-// changed (as text, validated like typed input), the scenario they make, and its
-// permalink.
-import { validateScenario } from '../pkg/els_playground.js';
+// The scenario model: the module's catalog (plants, presets, fields, schemes and the
+// signals each plant's charts show), which plant and preset the page is on, the
+// fields the user changed (as text, validated like typed input), the scenario they
+// make, and its permalink. It knows nothing of the DOM but the URL.
+import { validateScenario, schemes as schemeList, plants as plantList, fields as fieldList, presets as presetList, Charts } from '../pkg/els_playground.js';
 import { fieldText, parseField, withLabels } from './controls.js';
-import { $ } from './dom.js';
-import { getPath, setPath, writeHash } from './state.js';
+import { getPath, setPath, readState, writeHash } from './state.js';
 
-/** Methods of the page's App. */
-export const model = {
+export class ScenarioModel {
+  /** Reads the catalog from the module and the state from the page's URL. */
+  constructor() {
+    this.schemes = schemeList();
+    this.plants = plantList();
+    this.presets = presetList();
+    // Per plant: its fields, the signals its charts show, and its presets.
+    this.catalog = new Map(this.plants.map((plant) => {
+      const presets = this.presets.filter((p) => p.plant === plant.name);
+      const probe = new Charts(presets[0].scenario);
+      const info = probe.signals();
+      probe.free();
+      const signals = info.map((s) => s.name);
+      const bounded = new Set(info.filter((s) => s.bounded).map((s) => s.name));
+      const scales = new Map(info.map((s) => [s.name, s.scale]));
+      return [plant.name, { plant, fields: fieldList(plant.name), signals, bounded, scales, presets }];
+    }));
+    const everywhere = (pick) => [...new Set([...this.catalog.values()].flatMap(pick))];
+    // The names a URL may use, to read it now and after Back or Forward.
+    this.stateNames = {
+      fieldPaths: everywhere((c) => c.fields.map((f) => f.path)),
+      schemeNames: this.schemes.map((s) => s.name),
+      presetNames: this.presets.map((p) => p.name),
+      signalNames: everywhere((c) => c.signals),
+      plantNames: this.plants.map((p) => p.name),
+    };
+    this.state = readState(location, this.stateNames);
+    this.resolvePreset();
+  }
+
   /** The preset a link asked for; a plant without a preset opens its first one, and a
- *  link with neither opens the first plant's (the module lists the default first). */
+   *  link with neither opens the first plant's (the module lists the default first). */
   resolvePreset() {
     const { state } = this;
     const named = this.presets.find((p) => p.name === state.preset);
@@ -27,7 +55,7 @@ export const model = {
         delete state.overrides[path];
       }
     }
-  },
+  }
 
   /** Takes the fields, signals and presets of the plant called `name`. */
   usePlant(name) {
@@ -36,11 +64,28 @@ export const model = {
     this.fields = entry.fields;
     this.signals = entry.signals;
     this.fieldByPath = new Map(this.fields.map((f) => [f.path, f]));
-  },
+  }
+
+  /** Switches to the plant called `name` on its first preset. */
+  switchPlant(name) {
+    this.state.plant = name;
+    this.leavePreset(this.catalog.get(name).presets[0].name);
+    this.usePlant(name);
+  }
+
+  /** The catalog entry of the current plant. */
+  entry() {
+    return this.catalog.get(this.plant.name);
+  }
 
   preset() {
     return this.presets.find((p) => p.name === this.state.preset);
-  },
+  }
+
+  /** The schemes the page runs, in the module's order. */
+  enabledSchemes() {
+    return this.schemes.filter((s) => this.state.schemes.includes(s.name));
+  }
 
   /** The text each field shows: the override, or the preset's value. */
   texts() {
@@ -48,13 +93,13 @@ export const model = {
     const out = {};
     for (const f of this.fields) out[f.path] = this.state.overrides[f.path] ?? fieldText(f, getPath(scenario, f.path));
     return out;
-  },
+  }
 
   /** The text each field has in the current preset. */
   presetTexts() {
     const scenario = this.preset().scenario;
     return Object.fromEntries(this.fields.map((f) => [f.path, fieldText(f, getPath(scenario, f.path))]));
-  },
+  }
 
   /** Takes a field's new text; null returns it to the preset's value. */
   edit(path, text) {
@@ -62,13 +107,12 @@ export const model = {
     const presetText = fieldText(spec, getPath(this.preset().scenario, path));
     if (text === null || text === presetText) delete this.state.overrides[path];
     else this.state.overrides[path] = text;
-    this.refresh();
-  },
+  }
 
-  /** Builds the scenario from preset and overrides; null with `this.errors` set when invalid. */
+  /** The scenario of the preset and overrides: { scenario, errors }, as `scenarioOf`. */
   scenario() {
     return this.scenarioOf(this.state.preset, this.state.overrides);
-  },
+  }
 
   /** The scenario of the preset called `name` with the fields in `overrides` changed
    *  (as text): { scenario, errors }, the scenario null when a field is invalid. */
@@ -94,7 +138,44 @@ export const model = {
       }
     }
     return { scenario: null, errors };
-  },
+  }
+
+  /** Switches to the preset `name`, dropping the changed fields; when there were
+   *  some, the switch is a new history entry, so that Back brings them back. */
+  leavePreset(name) {
+    const dropped = Object.keys(this.state.overrides).length;
+    this.state.preset = name;
+    this.state.overrides = {};
+    if (dropped) {
+      this.pushNextUrl = true;
+      this.droppedNote = `${dropped} changed field(s) were dropped with the switch to ${name}; the browser's Back button brings them back.`;
+    }
+  }
+
+  /** The note of the last preset switch that dropped changed fields, once. */
+  takeDroppedNote() {
+    const text = this.droppedNote;
+    this.droppedNote = null;
+    return text;
+  }
+
+  /** Opens the preset `name` with `overrides` as a new history entry (Back returns). */
+  load(name, overrides) {
+    this.state.preset = name;
+    this.state.overrides = overrides;
+    this.pushNextUrl = true;
+  }
+
+  /** Takes the scenario from the URL again (after Back or Forward), keeping the pins;
+   *  true when that changed the plant. */
+  restoreFromUrl() {
+    const pins = this.state.pins;
+    const plantBefore = this.plant.name;
+    this.state = readState(location, this.stateNames);
+    this.state.pins = pins;
+    this.resolvePreset();
+    return this.plant.name !== plantBefore;
+  }
 
   /** Puts the state in the URL: in place, or as a new history entry once after a
    *  preset switch dropped changed fields. */
@@ -104,4 +185,4 @@ export const model = {
     else history.replaceState(null, '', hash);
     this.pushNextUrl = false;
   }
-};
+}

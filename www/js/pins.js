@@ -4,7 +4,7 @@
 // current scenario ("k = 16"), so it changes as the reader edits. Pins survive a
 // preset or plant change (a pin of another plant is listed, not drawn) and live in
 // the permalink as scenario differences; a pin from a link is simulated again.
-import { $ } from './dom.js';
+import { $, note } from './dom.js';
 import { fieldText } from './controls.js';
 import { MAX_PINS, getPath } from './state.js';
 
@@ -18,117 +18,137 @@ function shortNames(fields) {
   return new Map(fields.map((f) => [f.path, count.get(symbol(f)) > 1 ? f.path : symbol(f)]));
 }
 
-/** Methods of the page's App. */
-export const pins = {
-  buildPins() {
-    this.nextPinId = 1;
-    for (const pin of this.state.pins) {
-      pin.id = this.nextPinId++;
-      pin.plant = this.presets.find((p) => p.name === pin.preset).plant;
+export class Pins {
+  /** Keeps the pins in the state of `model`, pinned from and drawn on the charts of
+   *  `session`; `redraw()` draws the charts again after a pin comes or goes. */
+  constructor(model, session, redraw) {
+    this.model = model;
+    this.session = session;
+    this.redraw = redraw;
+  }
+
+  /** Every pin, of any plant, in the order pinned. */
+  all() {
+    return this.model.state.pins;
+  }
+
+  build() {
+    this.nextId = 1;
+    for (const pin of this.all()) {
+      pin.id = this.nextId++;
+      pin.plant = this.model.presets.find((p) => p.name === pin.preset).plant;
       pin.results = null; // simulated after the first run
     }
     $('pin').addEventListener('click', () => this.pinCurrent());
-    this.renderPins();
-  },
+    this.render();
+  }
 
   pinCurrent() {
-    const shown = this.enabledWithResults();
-    if (document.body.dataset.state !== 'done' || !shown.length) return;
-    if (this.state.pins.length >= MAX_PINS) {
-      this.note(`At most ${MAX_PINS} pins: remove one to pin these runs.`);
+    const { model, session } = this;
+    const shown = session.enabledWithResults();
+    if (!session.done || !shown.length) return;
+    if (this.all().length >= MAX_PINS) {
+      note(`At most ${MAX_PINS} pins: remove one to pin these runs.`);
       return;
     }
     const pin = {
-      id: this.nextPinId++,
-      plant: this.plant.name,
-      preset: this.state.preset,
+      id: this.nextId++,
+      plant: model.plant.name,
+      preset: model.state.preset,
       schemes: shown.map((s) => s.name),
-      overrides: { ...this.state.overrides },
-      scenario: this.scenarioUsed,
-      results: new Map(shown.map((s) => [s.name, this.results.get(s.name)])),
+      overrides: { ...model.state.overrides },
+      scenario: session.scenarioUsed,
+      results: new Map(shown.map((s) => [s.name, session.results.get(s.name)])),
     };
-    this.state.pins.push(pin);
-    this.showPin(pin);
-    this.writeUrl();
-    this.draw();
-    this.note(`Pinned ${shown.length} run(s) as pin ${pin.id}; change a control to compare.`);
-  },
+    this.all().push(pin);
+    this.show(pin);
+    model.writeUrl();
+    this.redraw();
+    note(`Pinned ${shown.length} run(s) as pin ${pin.id}; change a control to compare.`);
+  }
 
-  removePin(id) {
-    this.state.pins = this.state.pins.filter((p) => p.id !== id);
-    this.charts?.unpin(id);
-    this.writeUrl();
-    this.draw();
-  },
+  remove(id) {
+    this.model.state.pins = this.all().filter((p) => p.id !== id);
+    this.session.charts?.unpin(id);
+    this.model.writeUrl();
+    this.redraw();
+  }
 
   /** The pins drawn on this plant's charts, with their runs. */
-  shownPins() {
-    return this.state.pins.filter((p) => p.plant === this.plant.name && p.results);
-  },
+  shown() {
+    return this.all().filter((p) => p.plant === this.model.plant.name && p.results);
+  }
 
   /** "pin 2: k = 16, ρ = 0.5": the fields in which the pin's scenario differs from
    *  the current one. */
-  pinLabel(pin) {
-    if (pin.plant !== this.plant.name) return `pin ${pin.id}: ${pin.preset} (${this.catalog.get(pin.plant).plant.label})`;
-    const current = this.scenarioUsed;
+  label(pin) {
+    const { model } = this;
+    if (pin.plant !== model.plant.name) return `pin ${pin.id}: ${pin.preset} (${model.catalog.get(pin.plant).plant.label})`;
+    const current = this.session.scenarioUsed;
     if (!current || !pin.scenario) return `pin ${pin.id}`;
-    const names = shortNames(this.fields);
+    const names = shortNames(model.fields);
     const differences = [];
-    for (const f of this.fields) {
+    for (const f of model.fields) {
       const mine = fieldText(f, getPath(pin.scenario, f.path));
       if (mine !== fieldText(f, getPath(current, f.path))) differences.push(`${names.get(f.path)} = ${mine}`);
     }
     const shown = differences.slice(0, 2).join(', ');
     const more = differences.length > 2 ? ` +${differences.length - 2} more` : '';
     return `pin ${pin.id}: ${differences.length ? shown + more : 'same scenario'}`;
-  },
+  }
 
   /** Puts the runs of `pin` on the charts. */
-  showPin(pin) {
-    const label = this.pinLabel(pin);
-    for (const [scheme, data] of pin.results) this.charts.pin(pin.id, label, scheme, data.columns);
-  },
+  show(pin) {
+    const label = this.label(pin);
+    for (const [scheme, data] of pin.results) this.session.charts.pin(pin.id, label, scheme, data.columns);
+  }
+
+  /** Puts every shown pin on new charts. */
+  showAll() {
+    for (const pin of this.shown()) this.show(pin);
+  }
 
   /** Gives every shown pin its label against the current scenario. */
-  relabelPins() {
-    for (const pin of this.shownPins()) this.charts.labelPin(pin.id, this.pinLabel(pin));
-  },
+  relabel() {
+    for (const pin of this.shown()) this.session.charts.labelPin(pin.id, this.label(pin));
+  }
 
-  renderPins() {
+  render() {
     const list = $('pins');
     list.replaceChildren();
-    for (const pin of this.state.pins) {
+    for (const pin of this.all()) {
       const li = document.createElement('li');
       li.dataset.pin = String(pin.id);
       li.dataset.ready = String(Boolean(pin.results));
       const text = document.createElement('span');
-      text.textContent = this.pinLabel(pin) + (pin.results ? '' : pin.plant === this.plant.name ? ' (simulating…)' : ' (not shown on this plant)');
+      text.textContent = this.label(pin) + (pin.results ? '' : pin.plant === this.model.plant.name ? ' (simulating…)' : ' (not shown on this plant)');
       const remove = document.createElement('button');
       remove.type = 'button';
       remove.className = 'unpin';
       remove.textContent = '×';
       remove.setAttribute('aria-label', `Remove pin ${pin.id}`);
-      remove.addEventListener('click', () => this.removePin(pin.id));
+      remove.addEventListener('click', () => this.remove(pin.id));
       li.append(text, remove);
       list.append(li);
     }
-    $('pin').disabled = document.body.dataset.state !== 'done' || this.enabledWithResults().length === 0;
-  },
+    $('pin').disabled = !this.session.done || this.session.enabledWithResults().length === 0;
+  }
 
   /** Simulates the pins of this plant that came from a link, one after another;
    *  a newer run cancels this, and the next finished run takes it up again. */
-  async simulatePins() {
-    for (const pin of this.state.pins.filter((p) => p.plant === this.plant.name && !p.results)) {
-      const { scenario, errors } = this.scenarioOf(pin.preset, pin.overrides);
+  async simulate() {
+    const { model, session } = this;
+    for (const pin of this.all().filter((p) => p.plant === model.plant.name && !p.results)) {
+      const { scenario, errors } = model.scenarioOf(pin.preset, pin.overrides);
       if (!scenario) {
-        this.state.pins = this.state.pins.filter((p) => p !== pin);
-        this.note(`Pin ${pin.id} dropped: ${Object.values(errors).join('; ')}`);
-        this.writeUrl();
-        this.renderPins();
+        model.state.pins = this.all().filter((p) => p !== pin);
+        note(`Pin ${pin.id} dropped: ${Object.values(errors).join('; ')}`);
+        model.writeUrl();
+        this.render();
         continue;
       }
       const results = new Map();
-      const outcome = await this.runner.run(scenario, pin.schemes, {
+      const outcome = await session.runner.run(scenario, pin.schemes, {
         onProgress: () => {},
         onChunk: () => {},
         onResult: (scheme, data) => {
@@ -138,8 +158,8 @@ export const pins = {
       if (outcome.cancelled) return;
       pin.scenario = scenario;
       pin.results = new Map(pin.schemes.filter((s) => results.has(s)).map((s) => [s, results.get(s)]));
-      this.showPin(pin);
-      this.draw();
+      this.show(pin);
+      this.redraw();
     }
-  },
-};
+  }
+}

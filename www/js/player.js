@@ -1,10 +1,20 @@
-// The animation player: the time slider, play and pause, and the cursor that moves
-// over every chart and the plant's view.
+// The animation player: the plant's view, the time slider, play and pause, and the
+// cursor that moves over every chart and the plant's view.
 import { $ } from './dom.js';
+import { Arm } from './arm.js';
+import { VesselView } from './vessel.js';
 
-/** Methods of the page's App. */
-export const player = {
-  buildArmControls() {
+export class Player {
+  /** Shows the runs of `session` on `plots` (a Plots) and the plant's view. */
+  constructor(session, plots) {
+    this.session = session;
+    this.plots = plots;
+    this.views = { two_link_arm: new Arm($('arm-canvas')), vessel: new VesselView($('arm-canvas')) };
+    this.cursor = 0;
+    this.playing = false;
+  }
+
+  build() {
     const scrub = $('scrubber');
     scrub.addEventListener('input', () => {
       this.playing = false;
@@ -32,15 +42,34 @@ export const player = {
         requestAnimationFrame(tick);
       }
     });
-  },
+  }
+
+  /** Names the view after `plant`; a plant without a view of its own hides it. */
+  showPlant(plant) {
+    $('arm-canvas').setAttribute('aria-label', `${plant.label} at the cursor time`);
+    $('arm-section').classList.toggle('no-view', !this.views[plant.name]);
+  }
+
+  /** Follows the hovered time `t` on a chart, unless the animation plays. */
+  hover(t) {
+    if (!this.playing) this.moveCursor(Math.min(t, this.tEnd));
+  }
+
+  /** Takes the runs' end `tEnd`, the cursor kept within it. */
+  setEnd(tEnd) {
+    this.tEnd = tEnd;
+    this.cursor = Math.min(this.cursor, this.tEnd);
+    this.moveCursor(this.cursor);
+  }
 
   moveCursor(t) {
+    const { session } = this;
     this.cursor = t;
     $('cursor-time').textContent = `t = ${t.toFixed(2)} s`;
     if (this.tEnd > 0) $('scrubber').value = String(Math.round((t / this.tEnd) * 1000));
     this.plots.setCursor(t);
-    const runs = this.enabledWithResults().map((s) => ({ color: s.color, columns: this.results.get(s.name).columns }));
+    const runs = session.enabledWithResults().map((s) => ({ color: s.color, columns: session.results.get(s.name).columns }));
     // A plant without a view of its own has no animation (the section is hidden).
-    this.views[this.plant.name]?.draw(t, runs, this.scenarioUsed.plant);
+    this.views[session.model.plant.name]?.draw(t, runs, session.scenarioUsed.plant);
   }
-};
+}

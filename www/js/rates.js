@@ -9,27 +9,33 @@ import { DARK, download } from './plots.js';
 const FROM_HZ = 100;
 const TO_HZ = 20_000;
 
-/** Methods of the page's App. */
-export const rates = {
-  buildRateStudy() {
-    $('rate-study').addEventListener('click', () => this.rateStudy());
-  },
+export class RateStudy {
+  /** Runs the scenario and schemes of `session` in its worker pool, so that a change
+   *  of the scenario cancels the study. */
+  constructor(session) {
+    this.session = session;
+  }
 
-  async rateStudy() {
-    const scenario = this.scenarioUsed;
-    const schemes = this.enabledWithResults().map((s) => s.name);
-    if (!scenario || document.body.dataset.state !== 'done' || !schemes.length) {
+  build() {
+    $('rate-study').addEventListener('click', () => this.run());
+  }
+
+  async run() {
+    const { session } = this;
+    const scenario = session.scenarioUsed;
+    const schemes = session.enabledWithResults().map((s) => s.name);
+    if (!scenario || !session.done || !schemes.length) {
       $('rate-state').textContent = 'Wait for the runs to finish (and enable a scheme) first.';
       return;
     }
     const state = $('rate-state');
     $('rate-result').replaceChildren();
-    this.rateRun = null;
+    this.last = null;
     $('rate-section').dataset.state = 'running';
     state.textContent = `Running ${schemes.join(', ')} at every rate from ${FROM_HZ} Hz to ${TO_HZ / 1000} kHz…`;
     const lines = new Map();
     const failures = [];
-    const outcome = await this.runner.run(scenario, schemes, {
+    const outcome = await session.runner.run(scenario, schemes, {
       onProgress: () => {},
       onResult: (scheme, data) => {
         if (data.type === 'failed') failures.push(`${scheme}: ${data.message}`);
@@ -48,24 +54,24 @@ export const rates = {
       $('rate-section').dataset.state = 'failed';
       return;
     }
-    this.rateRun = { lines: all, failures, effort: this.plant.dofs[0].effort };
-    this.showRateReport();
+    this.last = { lines: all, failures, effort: session.model.plant.dofs[0].effort };
+    this.showReport();
     state.textContent = `Done: ${all.length} runs.`;
     $('rate-section').dataset.state = 'done';
-  },
+  }
 
   /** Draws the last rate study's chart, summary and downloads in the page's colour
    *  scheme; again when the scheme changes. */
-  showRateReport() {
-    if (!this.rateRun) return;
-    const { lines, failures, effort } = this.rateRun;
+  showReport() {
+    if (!this.last) return;
+    const { lines, failures, effort } = this.last;
     const report = rateReport(lines, effort, DARK.matches ? 'dark' : 'light');
     const blob = new Blob([report.svg], { type: 'image/svg+xml' });
-    if (this.rateUrl) URL.revokeObjectURL(this.rateUrl);
-    this.rateUrl = URL.createObjectURL(blob);
+    if (this.chartUrl) URL.revokeObjectURL(this.chartUrl);
+    this.chartUrl = URL.createObjectURL(blob);
     const img = document.createElement('img');
     img.alt = 'IAE of e1,1 and chattering of the first torque against the sampling rate, per scheme, with the continuous-time values dashed';
-    img.src = this.rateUrl;
+    img.src = this.chartUrl;
     img.className = 'rate-chart';
     const summary = document.createElement('pre');
     summary.className = 'rate-summary';
@@ -79,5 +85,5 @@ export const rates = {
     svg.textContent = 'rates.svg';
     svg.addEventListener('click', () => download(blob, 'rates.svg'));
     $('rate-result').replaceChildren(img, summary, csv, ' ', svg);
-  },
-};
+  }
+}

@@ -21,9 +21,18 @@ const LABELS = { seeds: 'Runs per scheme', first_seed: 'First noise seed', draw_
 /** Redraws of the charts and the table while an ensemble runs, at most every this many ms. */
 const REDRAW_MS = 600;
 
-/** Methods of the page's App. */
-export const robustness = {
-  buildEnsemble() {
+export class EnsemblePanel {
+  /** Runs ensembles of the scenario and schemes of `session` in `pool` (a
+   *  PanelPool), keeps the definition in the state of `model`, and calls `redraw()`
+   *  for the charts to show the bands. */
+  constructor(model, session, pool, redraw) {
+    this.model = model;
+    this.session = session;
+    this.pool = pool;
+    this.redraw = redraw;
+  }
+
+  build() {
     const groups = $('ens-groups');
     for (const g of GROUPS) {
       const row = document.createElement('div');
@@ -40,17 +49,17 @@ export const robustness = {
       row.append(label, level, law);
       groups.append(row);
     }
-    $('ens-run').addEventListener('click', () => this.runEnsemble());
-    $('ens-stop').addEventListener('click', () => this.stopEnsemble('stopped'));
-    $('ens-clear').addEventListener('click', () => this.clearEnsemble('Cleared.'));
+    $('ens-run').addEventListener('click', () => this.run());
+    $('ens-stop').addEventListener('click', () => this.stop());
+    $('ens-clear').addEventListener('click', () => this.clear('Cleared.'));
     $('ens-form').addEventListener('input', () => {
       $('ens-error').textContent = '';
     });
-    if (this.state.ensemble) this.fillEnsembleForm(this.state.ensemble);
-  },
+    if (this.model.state.ensemble) this.fillForm(this.model.state.ensemble);
+  }
 
   /** Fills the form from a permalink's definition text. */
-  fillEnsembleForm(text) {
+  fillForm(text) {
     for (const [key, value] of readDefinition(text)) {
       if (key === 'seeds') $('ens-seeds').value = value;
       else if (key === 'first') $('ens-first').value = value;
@@ -62,10 +71,10 @@ export const robustness = {
         $(`ens-${key}-law`).value = law === 'normal' ? 'normal' : 'uniform';
       }
     }
-  },
+  }
 
   /** The form as { definition, text } (text: its permalink form), or { error }. */
-  readEnsembleForm() {
+  readForm() {
     const seeds = readNumber($('ens-seeds').value, LABELS.seeds, { min: 1, max: MAX_RUNS, integer: true });
     const first = readNumber($('ens-first').value, LABELS.first_seed, { min: 0, max: MAX_SEED, integer: true });
     const draw = readNumber($('ens-draw').value, LABELS.draw_seed, { min: 0, max: MAX_SEED, integer: true });
@@ -88,17 +97,17 @@ export const robustness = {
       definition: { seeds: seeds.value, first_seed: first.value, fixed_seed: fixed, perturb, draw_seed: draw.value },
       text: writeDefinition(parts),
     };
-  },
+  }
 
-  async runEnsemble() {
-    const scenario = this.scenarioUsed;
-    const schemes = this.enabledWithResults().map((s) => s.name);
+  async run() {
+    const scenario = this.session.scenarioUsed;
+    const schemes = this.session.enabledWithResults().map((s) => s.name);
     const say = (text) => { $('ens-state').textContent = text; };
-    if (!scenario || document.body.dataset.state !== 'done' || !schemes.length) {
+    if (!scenario || !this.session.done || !schemes.length) {
       say('Wait for the runs above to finish (and enable a scheme) first.');
       return;
     }
-    const form = this.readEnsembleForm();
+    const form = this.readForm();
     let description;
     try {
       if (form.error) throw new Error(form.error);
@@ -109,9 +118,9 @@ export const robustness = {
       say('');
       return;
     }
-    this.state.ensemble = form.text;
-    this.writeUrl();
-    this.clearEnsemble();
+    this.model.state.ensemble = form.text;
+    this.model.writeUrl();
+    this.clear();
     const n = form.definition.seeds;
     const ens = {
       scenario,
@@ -128,7 +137,7 @@ export const robustness = {
       started: performance.now(),
     };
     this.ensemble = ens;
-    for (const s of schemes) this.charts.startBands(s, n);
+    for (const s of schemes) this.session.charts.startBands(s, n);
     // Every scheme's member k before any scheme's member k + 1: the bands of all
     // schemes grow together.
     const tasks = [];
@@ -139,7 +148,7 @@ export const robustness = {
     bar.hidden = false;
     bar.value = 0;
     say(`Running ${n} runs of ${schemes.join(', ')} (${description})…`);
-    const outcome = await this.explorerPool('ensemble').run(scenario, tasks, {
+    const outcome = await this.pool.runner().run(scenario, tasks, {
       onProgress: () => {},
       onResult: (scheme, data) => this.takeMember(ens, scheme, data),
     }, { type: 'member', definition: form.definition });
@@ -158,8 +167,8 @@ export const robustness = {
       say(`Done: ${kept} runs in ${seconds} s (${description}).`);
       $('ens-section').dataset.state = 'done';
     }
-    this.showEnsemble();
-  },
+    this.show();
+  }
 
   /** Takes one finished member; members join the bands in order, per scheme. */
   takeMember(ens, scheme, data) {
@@ -180,18 +189,18 @@ export const robustness = {
     // most a fifth of the time goes to it.
     const now = performance.now();
     if (now - (ens.drawn ?? 0) >= Math.max(REDRAW_MS, 4 * (ens.drawCost ?? 0))) {
-      this.showEnsemble();
+      this.show();
       ens.drawn = performance.now();
       ens.drawCost = ens.drawn - now;
     }
-  },
+  }
 
   addMember(ens, scheme, run) {
     if (!run) return;
     ens.header ??= run.header;
     ens.lines.get(scheme).push(run.line);
-    this.charts.addBands(scheme, run.signals);
-  },
+    this.session.charts.addBands(scheme, run.signals);
+  }
 
   /** After a stop: the members that finished past a gap join too, in order. */
   flushMembers(ens) {
@@ -199,55 +208,55 @@ export const robustness = {
       for (const k of [...waiting.keys()].sort((a, b) => a - b)) this.addMember(ens, scheme, waiting.get(k));
       waiting.clear();
     }
-  },
+  }
 
   /** runs.csv of the ensemble so far: scheme by scheme, members in order. */
-  ensembleCsv(ens) {
+  runsCsv(ens) {
     if (!ens.header) return null;
-    const lines = this.schemes.filter((s) => ens.lines.has(s.name)).flatMap((s) => ens.lines.get(s.name));
+    const lines = this.model.schemes.filter((s) => ens.lines.has(s.name)).flatMap((s) => ens.lines.get(s.name));
     return [ens.header, ...lines].join('\n') + '\n';
-  },
+  }
 
-  stopEnsemble() {
-    if (this.ensemble && $('ens-section').dataset.state === 'running') this.pools?.ensemble?.cancel();
-  },
+  stop() {
+    if (this.ensemble && $('ens-section').dataset.state === 'running') this.pool.cancel();
+  }
 
   /** Drops the ensemble, its bands and its table; `why` says so. */
-  clearEnsemble(why = '') {
+  clear(why = '') {
     const running = $('ens-section').dataset.state === 'running';
     this.ensemble = null;
-    if (running) this.pools?.ensemble?.cancel();
-    this.charts?.clearBands();
+    if (running) this.pool.cancel();
+    this.session.charts?.clearBands();
     $('ens-result').replaceChildren();
     $('ens-progress').hidden = true;
     $('ens-stop').disabled = true;
     $('ens-section').dataset.state = why ? 'cleared' : 'idle';
     $('ens-state').textContent = why;
-    if (why) this.draw();
-  },
+    if (why) this.redraw();
+  }
 
   /** Called with each new scenario the main view runs: an ensemble of another one goes. */
-  checkEnsembleScenario(scenario) {
+  checkScenario(scenario) {
     if (this.ensemble && this.ensemble.key !== JSON.stringify(scenario)) {
-      this.clearEnsemble('The scenario changed, so the ensemble and its bands were dropped: run it again for the new settings.');
+      this.clear('The scenario changed, so the ensemble and its bands were dropped: run it again for the new settings.');
     }
-  },
+  }
 
   /** Draws the bands on the charts and fills the table and the exports. */
-  showEnsemble() {
+  show() {
     const ens = this.ensemble;
-    this.draw();
-    const csv = ens && this.ensembleCsv(ens);
+    this.redraw();
+    const csv = ens && this.runsCsv(ens);
     const out = $('ens-result');
     out.replaceChildren();
     if (!csv) return;
     const table = ensembleTable(csv, ens.scenario);
-    out.append(ensembleTableElement(table, this.schemes));
+    out.append(ensembleTableElement(table, this.model.schemes));
     const files = document.createElement('p');
     files.className = 'exports';
     files.append(button('runs.csv', () => download(new Blob([csv], { type: 'text/csv' }), 'runs.csv'), 'One line per run: its seed, drawn values, status and metrics, as els ensemble writes it'));
     for (const s of ens.schemes) {
-      files.append(' ', button(`bands-${s}.csv`, () => download(new Blob([this.charts.bandsCsv(s)], { type: 'text/csv' }), `bands-${s}.csv`), `The quantiles of q, e1 and τ over time for ${s}`));
+      files.append(' ', button(`bands-${s}.csv`, () => download(new Blob([this.session.charts.bandsCsv(s)], { type: 'text/csv' }), `bands-${s}.csv`), `The quantiles of q, e1 and τ over time for ${s}`));
     }
     if (ens.failures.length) {
       const failed = document.createElement('p');
@@ -256,8 +265,8 @@ export const robustness = {
       out.append(failed);
     }
     out.append(files);
-  },
-};
+  }
+}
 
 /** The table of an ensemble: per scheme, the share that ran to the end, then each
  *  metric's median with its 5-95 % range. */

@@ -1,80 +1,80 @@
-// Runs and their reuse: a change starts the schemes whose inputs changed in the
-// worker pool at once (a newer change cancels the run in flight), reuses the
-// others' last runs, and reports each scheme's status as its run arrives. The page
-// marks its timings with the User Timing API: `els:first-feedback` from the change
-// to the first charts drawn with new data, `els:complete` to the last scheme drawn.
+// The run session: a change starts the schemes whose inputs changed in the worker
+// pool at once (a newer change cancels the run in flight), reuses the others' last
+// runs, and reports each scheme's status as its run arrives. It owns the runs, the
+// charts' WASM handle and the main worker pool; what it does not draw itself it
+// tells the parts above it through the handlers it is given. The page marks its
+// timings with the User Timing API: `els:first-feedback` from the change to the
+// first charts drawn with new data, `els:complete` to the last scheme drawn.
 import { Charts } from '../pkg/els_playground.js';
-import { $, fatal } from './dom.js';
+import { $, fatal, note } from './dom.js';
 
 /** Least time between two draws of partial curves, in ms. */
 const PARTIAL_MS = 150;
-/** Quiet time after the last keystroke before input errors are announced, in ms. */
-const ANNOUNCE_MS = 900;
 
-/** Methods of the page's App. */
-export const session = {
+export class RunSession {
+  /**
+   * `model` is the scenario model and `runner` the main worker pool. `on` holds the
+   * handlers of the parts above: inputs(errors) after each change is read,
+   * invalid() when it cannot run, scenario(scenario) before a run takes it,
+   * charts(fresh) once the charts hold it (fresh: new charts for another plant),
+   * started(schemes), redraw() for the charts to be drawn again, and finished()
+   * when every scheme has arrived.
+   */
+  constructor(model, runner, on) {
+    this.model = model;
+    this.runner = runner;
+    this.on = on;
+    this.results = new Map();
+    // The last good run of each scheme with the inputs it read: a change elsewhere
+    // (another scheme's gains, a scheme toggled) reuses it instead of simulating.
+    this.reusable = new Map();
+    this.errors = {};
+    this.runs = 0;
+  }
+
+  /** True once every scheme of the latest change has arrived and been drawn. */
+  get done() {
+    return document.body.dataset.state === 'done';
+  }
+
+  /** Reads the scenario again and runs it, or says why it cannot run. */
   refresh() {
     this.changedAt = performance.now();
     performance.mark('els:change');
     this.awaitingFeedback = true;
-    const p = this.preset();
-    const note = $('preset-note');
-    note.hidden = false;
-    note.replaceChildren();
-    const link = document.createElement('a');
-    link.href = 'docs/reproduction.md';
-    link.textContent = 'Read the reproduction study.';
-    // On a phone the note is one line until "more" opens it.
-    const more = document.createElement('button');
-    more.type = 'button';
-    more.className = 'more phone-only';
-    more.textContent = this.noteOpen ? 'less' : 'more';
-    more.setAttribute('aria-expanded', String(Boolean(this.noteOpen)));
-    more.addEventListener('click', () => {
-      this.noteOpen = !this.noteOpen;
-      note.classList.toggle('open', this.noteOpen);
-      more.textContent = this.noteOpen ? 'less' : 'more';
-      more.setAttribute('aria-expanded', String(this.noteOpen));
-    });
-    const text = document.createElement('span');
-    text.className = 'note-text';
-    text.append(p.description + ' ', link);
-    note.classList.toggle('open', Boolean(this.noteOpen));
-    note.append(text, more);
-    $('preset').value = p.name;
-    const { scenario, errors } = this.scenario();
+    const { scenario, errors } = this.model.scenario();
     this.errors = errors;
-    this.controls.show(this.texts(), errors, this.presetTexts(), p.name);
-    this.announce(Object.values(errors));
-    this.writeUrl();
+    this.on.inputs(errors);
+    this.model.writeUrl();
     clearTimeout(this.timer);
     if (!scenario) {
       this.runner.cancel();
       document.body.dataset.state = 'invalid';
       $('progress').hidden = true;
-      this.renderPins();
-      this.note(`Charts out of date: ${Object.values(errors).join('; ')}`);
+      this.on.invalid();
+      note(`Charts out of date: ${Object.values(errors).join('; ')}`);
       return;
     }
     // At once: a keystroke's run starts now, and the next keystroke cancels it.
     this.timer = setTimeout(() => this.run(scenario), 0);
-  },
+  }
 
   async run(scenario) {
-    const schemes = this.schemes.filter((s) => this.state.schemes.includes(s.name));
+    const schemes = this.model.enabledSchemes();
     const started = this.changedAt;
     const runStart = performance.now();
     this.scenarioUsed = scenario;
-    this.checkEnsembleScenario(scenario);
+    this.on.scenario(scenario);
     // The charts keep the pins across runs; another plant needs new charts.
-    if (this.charts && this.chartsPlant === this.plant.name) {
+    const plant = this.model.plant.name;
+    if (this.charts && this.chartsPlant === plant) {
       this.charts.setScenario(scenario);
-      this.relabelPins();
+      this.on.charts(false);
     } else {
       this.charts?.free();
       this.charts = new Charts(scenario);
-      this.chartsPlant = this.plant.name;
-      for (const pin of this.shownPins()) this.showPin(pin);
+      this.chartsPlant = plant;
+      this.on.charts(true);
     }
     this.results = new Map();
     // Runs in progress, as far as they have got: scheme → columns.
@@ -86,13 +86,12 @@ export const session = {
     for (const s of reused) this.accept(s.name, this.reusable.get(s.name).data);
     const fresh = schemes.filter((s) => !reused.includes(s));
     document.body.dataset.state = 'running';
-    this.emit('run-started', { schemes: schemes.map((s) => s.name) });
-    this.renderPins();
+    this.on.started(schemes.map((s) => s.name));
     const progress = new Map();
     const bar = $('progress');
     bar.hidden = fresh.length === 0;
     bar.value = 0;
-    this.note(fresh.length ? `Simulating ${fresh.length === 1 ? 'one scheme' : `${fresh.length} schemes`}…` : 'Drawing…');
+    note(fresh.length ? `Simulating ${fresh.length === 1 ? 'one scheme' : `${fresh.length} schemes`}…` : 'Drawing…');
     const outcome = await this.runner.run(scenario, fresh.map((s) => s.name), {
       onProgress: (scheme, f) => {
         progress.set(scheme, f);
@@ -131,7 +130,7 @@ export const session = {
     if (outcome.cancelled) return;
     bar.hidden = true;
     const simulated = performance.now();
-    this.draw();
+    this.on.redraw();
     const drawn = performance.now();
     if (this.awaitingFeedback) {
       // Every scheme was reused or finished before a frame was drawn: this is the first.
@@ -151,26 +150,12 @@ export const session = {
     };
     const unchanged = reused.length ? `, ${reused.length} unchanged run(s) reused` : '';
     const done = schemes.length ? 'Up to date.' : 'No scheme is selected: tick one under Schemes to see its runs.';
-    this.note(this.droppedNote ? `${done} ${this.droppedNote}` : done);
-    this.droppedNote = null;
+    const dropped = this.model.takeDroppedNote();
+    note(dropped ? `${done} ${dropped}` : done);
     $('timing').textContent = `${fresh.length} scheme(s) simulated${unchanged}, drawn in ${Math.round(drawn - started)} ms.`;
     document.body.dataset.state = 'done';
-    const { metrics, statuses } = this.snapshot();
-    this.emit('run-finished', { metrics, statuses });
-    this.renderPins();
-    await this.simulatePins();
-    this.renderPins();
-    this.runLinked();
-  },
-
-  /** Runs the ensemble and the map a permalink defined, once. */
-  runLinked() {
-    if (document.body.dataset.state !== 'done' || !this.linked) return;
-    const { ensemble, map } = this.linked;
-    this.linked = null;
-    if (ensemble) this.runEnsemble();
-    if (map) this.runMap();
-  },
+    this.on.finished();
+  }
 
   /** Takes the finished run `data` of `scheme` into the results and charts. */
   accept(scheme, data) {
@@ -181,35 +166,25 @@ export const session = {
     const m = data.metrics;
     // The module words the status ("ran the 40 s", or when and why it stopped).
     this.statusOf(scheme, m.plain, m.status);
-  },
+  }
 
   /** Draws the curves as far as the runs have got on the next frame: the first
    *  time at once, then at most every PARTIAL_MS, so that drawing leaves the cores
    *  to the runs. */
-  /** Says the input errors to a screen reader once typing pauses, not per keystroke. */
-  announce(messages) {
-    clearTimeout(this.announceTimer);
-    this.announceTimer = setTimeout(() => {
-      const text = messages.join(' ');
-      if (text !== this.announced) $('announce').textContent = text;
-      this.announced = text;
-    }, ANNOUNCE_MS);
-  },
-
   scheduleDraw() {
     if (this.drawPending) return;
     this.drawPending = true;
     const wait = this.awaitingFeedback ? 0 : Math.max(0, (this.drawnAt ?? 0) + PARTIAL_MS - performance.now());
     setTimeout(() => requestAnimationFrame(() => {
       this.drawPending = false;
-      if (document.body.dataset.state === 'running') this.draw();
+      if (document.body.dataset.state === 'running') this.on.redraw();
       this.drawnAt = performance.now();
       if (this.awaitingFeedback) {
         this.awaitingFeedback = false;
         performance.measure('els:first-feedback', 'els:change');
       }
     }), wait);
-  },
+  }
 
   statuses(schemes) {
     const list = $('statuses');
@@ -225,21 +200,39 @@ export const session = {
       li.append(name, text);
       list.append(li);
     }
-  },
+  }
 
   statusOf(scheme, text, kind = 'running') {
     const li = $('statuses').querySelector(`li[data-scheme="${scheme}"]`);
     if (!li) return;
     li.dataset.status = kind;
     li.querySelector('span').textContent = text;
-  },
+  }
 
   enabledWithResults() {
-    return this.schemes.filter((s) => this.results.has(s.name));
-  },
+    return this.model.schemes.filter((s) => this.results.has(s.name));
+  }
 
   /** The schemes with a finished run or one in progress, in the page's order. */
   enabledWithCurves() {
-    return this.schemes.filter((s) => this.results.has(s.name) || this.partial?.has(s.name));
-  },
-};
+    return this.model.schemes.filter((s) => this.results.has(s.name) || this.partial?.has(s.name));
+  }
+
+  /** The session as a course page reads it: the scenario, the statuses and the metrics. */
+  snapshot() {
+    const { state, plant } = this.model;
+    const metrics = Object.fromEntries([...this.results].map(([name, run]) => [name, run.metrics]));
+    const statuses = Object.fromEntries([...this.results].map(([name, run]) => [name, run.metrics.plain]));
+    return {
+      state: document.body.dataset.state,
+      preset: state.preset,
+      plant: plant.name,
+      schemes: state.schemes,
+      changed: state.overrides,
+      errors: this.errors,
+      scenario: this.scenarioUsed ?? null,
+      statuses,
+      metrics,
+    };
+  }
+}

@@ -1,52 +1,64 @@
 // The toolbar and the controls: plant, preset, view, time window and permalink,
-// the scheme toggles and the field controls, and what an embed shows of them.
+// the scheme toggles, the field controls with the preset's note and the input
+// errors, and what an embed shows of them.
 import { buildControls } from './controls.js';
-import { $ } from './dom.js';
-import { readState } from './state.js';
+import { $, note } from './dom.js';
 
-/** Methods of the page's App. */
-export const toolbar = {
-  buildToolbar() {
+/** Quiet time after the last keystroke before input errors are announced, in ms. */
+const ANNOUNCE_MS = 900;
+
+export class Toolbar {
+  /**
+   * Edits `model` and runs its scenario in `session`. `on` holds the handlers of
+   * the parts that follow the controls: plantShown(plant) once the controls show a
+   * plant, plantChanged() when the reader picks another one, view() when the chart
+   * layout or the time window changes.
+   */
+  constructor(model, session, on) {
+    this.model = model;
+    this.session = session;
+    this.on = on;
+  }
+
+  build() {
+    const { model } = this;
     const plant = $('plant');
-    for (const p of this.plants) {
+    for (const p of model.plants) {
       const o = document.createElement('option');
       o.value = p.name;
       o.textContent = p.label;
       plant.append(o);
     }
     plant.addEventListener('change', () => {
-      this.state.plant = plant.value;
-      this.leavePreset(this.catalog.get(plant.value).presets[0].name);
-      this.usePlant(plant.value);
+      model.switchPlant(plant.value);
       this.buildFieldControls();
       this.limitControls();
-      this.state.map = null;
-      this.fillMapChoices();
-      this.refresh();
+      this.on.plantChanged();
+      this.session.refresh();
     });
     const select = $('preset');
     select.addEventListener('change', () => {
-      this.leavePreset(select.value);
-      this.refresh();
+      model.leavePreset(select.value);
+      this.session.refresh();
     });
     // Back (or Forward) returns to an earlier scenario: the changed fields a preset
     // switch dropped come back.
     window.addEventListener('popstate', () => this.restoreFromUrl());
     for (const radio of document.querySelectorAll('input[name=view]')) {
-      radio.checked = radio.value === this.state.view;
+      radio.checked = radio.value === model.state.view;
       radio.addEventListener('change', () => {
-        this.state.view = radio.value;
-        this.writeUrl();
-        this.draw();
+        model.state.view = radio.value;
+        model.writeUrl();
+        this.on.view();
       });
     }
     const from = $('t-from');
     const to = $('t-to');
-    if (this.state.window) [from.value, to.value] = this.state.window.split(',');
+    if (model.state.window) [from.value, to.value] = model.state.window.split(',');
     const applyWindow = () => {
-      this.state.window = from.value.trim() || to.value.trim() ? `${from.value.trim() || '0'},${to.value.trim()}` : null;
-      this.writeUrl();
-      this.draw();
+      model.state.window = from.value.trim() || to.value.trim() ? `${from.value.trim() || '0'},${to.value.trim()}` : null;
+      model.writeUrl();
+      this.on.view();
     };
     from.addEventListener('change', applyWindow);
     to.addEventListener('change', applyWindow);
@@ -70,76 +82,64 @@ export const toolbar = {
     $('open-controls').addEventListener('click', () => sheet(true));
     $('close-controls').addEventListener('click', () => sheet(false));
     $('copy-link').addEventListener('click', async () => {
-      this.writeUrl();
+      model.writeUrl();
       try {
         await navigator.clipboard.writeText(location.href);
-        this.note('Permalink copied to the clipboard.');
+        note('Permalink copied to the clipboard.');
       } catch {
-        this.note(`Permalink: ${location.href}`);
+        note(`Permalink: ${location.href}`);
       }
     });
-  },
-
-  /** Switches to the preset `name`, dropping the changed fields; when there were
-   *  some, the switch is a new history entry, so that Back brings them back. */
-  leavePreset(name) {
-    const dropped = Object.keys(this.state.overrides).length;
-    this.state.preset = name;
-    this.state.overrides = {};
-    if (dropped) {
-      this.pushNextUrl = true;
-      this.droppedNote = `${dropped} changed field(s) were dropped with the switch to ${name}; the browser's Back button brings them back.`;
-    }
-  },
+  }
 
   /** Takes the scenario from the URL again (after Back or Forward), keeping the pins. */
   restoreFromUrl() {
-    const pins = this.state.pins;
-    const plantBefore = this.plant.name;
-    this.state = readState(location, this.stateNames);
-    this.state.pins = pins;
-    this.resolvePreset();
-    if (this.plant.name !== plantBefore) this.buildFieldControls();
+    if (this.model.restoreFromUrl()) this.buildFieldControls();
     else this.fillPresets();
     this.limitControls();
-    for (const box of $('scheme-toggles').querySelectorAll('input')) box.checked = this.state.schemes.includes(box.value);
-    this.refresh();
-  },
+    this.checkSchemeBoxes();
+    this.session.refresh();
+  }
 
   buildFieldControls() {
-    const source = this.plant.in_the_paper ? 'paper' : 'default';
-    this.controls = buildControls($('field-groups'), this.fields, this.plant.dofs, (path, text) => this.edit(path, text), source);
+    const { model } = this;
+    const source = model.plant.in_the_paper ? 'paper' : 'default';
+    const edit = (path, text) => {
+      model.edit(path, text);
+      this.session.refresh();
+    };
+    this.controls = buildControls($('field-groups'), model.fields, model.plant.dofs, edit, source);
     this.fillPresets();
-    $('plant').value = this.plant.name;
-    $('arm-canvas').setAttribute('aria-label', `${this.plant.label} at the cursor time`);
-    $('arm-section').classList.toggle('no-view', !this.views[this.plant.name]);
-  },
+    $('plant').value = model.plant.name;
+    this.on.plantShown(model.plant);
+  }
 
   fillPresets() {
     const select = $('preset');
     select.replaceChildren();
-    for (const p of this.catalog.get(this.plant.name).presets) {
+    for (const p of this.model.entry().presets) {
       const o = document.createElement('option');
       o.value = p.name;
       o.textContent = `${p.name}: ${p.title}`;
       select.append(o);
     }
-    select.value = this.state.preset;
-  },
+    select.value = this.model.state.preset;
+  }
 
   buildSchemeToggles() {
+    const { model } = this;
     const box = $('scheme-toggles');
-    for (const s of this.schemes) {
+    for (const s of model.schemes) {
       const label = document.createElement('label');
       label.className = 'scheme-toggle';
       label.style.setProperty('--scheme', s.color);
       const input = document.createElement('input');
       input.type = 'checkbox';
       input.value = s.name;
-      input.checked = this.state.schemes.includes(s.name);
+      input.checked = model.state.schemes.includes(s.name);
       input.addEventListener('change', () => {
-        this.state.schemes = this.schemes.map((x) => x.name).filter((n) => box.querySelector(`input[value="${n}"]`).checked);
-        this.refresh();
+        model.state.schemes = model.schemes.map((x) => x.name).filter((n) => box.querySelector(`input[value="${n}"]`).checked);
+        this.session.refresh();
       });
       const swatch = document.createElement('span');
       swatch.className = 'swatch';
@@ -154,23 +154,70 @@ export const toolbar = {
       label.append(input, swatch, ` ${s.label}`, explain);
       box.append(label);
     }
-  },
+  }
+
+  /** Ticks the scheme boxes of the schemes the state enables. */
+  checkSchemeBoxes() {
+    for (const box of $('scheme-toggles').querySelectorAll('input')) box.checked = this.model.state.schemes.includes(box.value);
+  }
+
+  /** Shows the preset's note and every field's text and error after a change. */
+  showInputs(errors) {
+    const { model } = this;
+    const p = model.preset();
+    const presetNote = $('preset-note');
+    presetNote.hidden = false;
+    presetNote.replaceChildren();
+    const link = document.createElement('a');
+    link.href = 'docs/reproduction.md';
+    link.textContent = 'Read the reproduction study.';
+    // On a phone the note is one line until "more" opens it.
+    const more = document.createElement('button');
+    more.type = 'button';
+    more.className = 'more phone-only';
+    more.textContent = this.noteOpen ? 'less' : 'more';
+    more.setAttribute('aria-expanded', String(Boolean(this.noteOpen)));
+    more.addEventListener('click', () => {
+      this.noteOpen = !this.noteOpen;
+      presetNote.classList.toggle('open', this.noteOpen);
+      more.textContent = this.noteOpen ? 'less' : 'more';
+      more.setAttribute('aria-expanded', String(this.noteOpen));
+    });
+    const text = document.createElement('span');
+    text.className = 'note-text';
+    text.append(p.description + ' ', link);
+    presetNote.classList.toggle('open', Boolean(this.noteOpen));
+    presetNote.append(text, more);
+    $('preset').value = p.name;
+    this.controls.show(model.texts(), errors, model.presetTexts(), p.name);
+    this.announce(Object.values(errors));
+  }
+
+  /** Says the input errors to a screen reader once typing pauses, not per keystroke. */
+  announce(messages) {
+    clearTimeout(this.announceTimer);
+    this.announceTimer = setTimeout(() => {
+      const text = messages.join(' ');
+      if (text !== this.announced) $('announce').textContent = text;
+      this.announced = text;
+    }, ANNOUNCE_MS);
+  }
 
   /** In an embed, shows only the fields `controls=` names (editable) and `locked=`
    *  names (shown, read-only). */
   limitControls() {
-    const { embed, controls, locked } = this.state;
+    const { embed, controls, locked } = this.model.state;
     if (!embed) return;
     const editable = controls ? controls.filter((c) => c !== 'schemes') : [];
     this.controls.only([...editable, ...(locked ?? [])]);
     this.controls.lock(locked ?? []);
-  },
+  }
 
   applyEmbed() {
-    const { embed, controls, plots } = this.state;
+    const { embed, controls, plots, locked } = this.model.state;
     document.body.classList.toggle('embed', embed);
     if (!embed) return;
-    $('controls').hidden = !controls && !this.state.locked;
+    $('controls').hidden = !controls && !locked;
     $('scheme-toggles').hidden = !(controls ?? []).includes('schemes');
     this.limitControls();
     if (plots) {
@@ -182,4 +229,4 @@ export const toolbar = {
       $('map-section').hidden = !plots.includes('map');
     }
   }
-};
+}

@@ -1,0 +1,119 @@
+// The run view: the charts of the session's runs (overlaid or side by side, in the
+// chosen time window), the metrics table, the legend of the plant's view, the
+// downloads and the cursor, drawn again as runs, pins and bands arrive.
+import { $, note } from './dom.js';
+import { Plots } from './plots.js';
+import { Player } from './player.js';
+import { renderMetrics } from './metrics.js';
+import { buildExports } from './exports.js';
+
+export class RunView {
+  /** Draws the runs of `session` on the scenario of `model` with `pins`; `onTheme()`
+   *  redraws the other pictures when the colour scheme changes. */
+  constructor(model, session, pins, onTheme) {
+    this.model = model;
+    this.session = session;
+    this.pins = pins;
+    this.plots = new Plots($('plots'), {
+      error: note,
+      hover: (t) => this.player.hover(t),
+      window: (from, to) => this.setWindow(from, to),
+      reset: () => this.setWindow(null),
+      // The charts, the rate study and the map take the new colour scheme.
+      theme: () => {
+        this.draw();
+        onTheme();
+      },
+      scale: (signal, scale) => {
+        const { state } = this.model;
+        const fallback = this.model.entry().scales.get(signal);
+        if (scale === fallback) delete state.scales[signal];
+        else state.scales[signal] = scale;
+        this.model.writeUrl();
+        this.draw();
+      },
+    });
+    this.player = new Player(session, this.plots);
+  }
+
+  draw() {
+    const { model, session, pins } = this;
+    const { state } = model;
+    if (!session.charts) return;
+    const shown = session.enabledWithResults();
+    // Curves include the runs still in progress, drawn as far as they have got.
+    const names = session.enabledWithCurves().map((s) => s.name);
+    const signals = state.embed && state.plots ? state.plots.filter((p) => model.signals.includes(p)) : model.signals;
+    const partial = names.length > shown.length;
+    // While runs stream in, the axis spans the horizon and the curves grow along it.
+    const window = this.timeWindow() ?? (partial ? [0, session.scenarioUsed.sim.t_f] : null);
+    const bounded = model.entry().bounded;
+    if (names.length) {
+      this.plots.render(session.charts, { signals, schemes: names, view: state.view, window, scales: state.scales, bounded });
+    } else {
+      this.plots.clear();
+      const empty = document.createElement('p');
+      empty.className = 'empty';
+      empty.textContent = state.schemes.length
+        ? 'The runs are starting…'
+        : 'No scheme is selected: tick one under Schemes to see its runs here.';
+      $('plots').append(empty);
+    }
+    this.plotWidth = $('plots').clientWidth;
+    renderMetrics($('metrics'), session.enabledWithCurves(), session.results, pins.shown().map((p) => ({ label: pins.label(p), results: p.results })));
+    pins.render();
+    $('metrics-section').dataset.partial = String(partial);
+    $('metrics-note').textContent = partial ? 'Partial: some runs are still in progress.' : '';
+    buildExports(shown, session, pins);
+    this.player.setEnd(Math.max(0, ...shown.map((s) => session.results.get(s.name).metrics.t_end)));
+    const legend = $('arm-legend');
+    legend.replaceChildren();
+    for (const s of shown) {
+      const item = document.createElement('span');
+      item.className = 'legend-item';
+      item.style.setProperty('--scheme', s.color);
+      const m = session.results.get(s.name).metrics;
+      item.dataset.scheme = s.name;
+      item.textContent = m.status === 'ok' ? s.label : `${s.label} (stopped at ${Number(m.t_end.toPrecision(4))} s, ×)`;
+      legend.append(item);
+    }
+    const ref = document.createElement('span');
+    ref.className = 'legend-item reference';
+    ref.textContent = 'desired pose q_d';
+    legend.append(ref);
+  }
+
+  /** The chosen time window as [from, to], or null for the whole run; a window that
+   *  cannot be read is reported and ignored. */
+  timeWindow() {
+    const { window } = this.model.state;
+    if (!window) return null;
+    const [a, b] = window.split(',').map((s) => (s === '' ? NaN : Number(s)));
+    const end = Number.isFinite(b) ? b : Math.max(0, ...[...this.session.results.values()].map((r) => r.metrics.t_end));
+    if (!(Number.isFinite(a) && a >= 0 && end > a)) {
+      note(`Time window "${window}": the start must be ≥ 0 and before the end; showing the whole run.`);
+      return null;
+    }
+    return [a, end];
+  }
+
+  /** Shows the time window [from, to] on every chart, or the whole run when `from`
+   *  is null; the window's fields show it too. */
+  setWindow(from, to) {
+    const text = (t) => String(Number(t.toPrecision(6)));
+    $('t-from').value = from === null ? '' : text(from);
+    $('t-to').value = from === null ? '' : text(to);
+    this.model.state.window = from === null ? null : `${text(from)},${text(to)}`;
+    this.model.writeUrl();
+    this.draw();
+  }
+
+  /** Draws again once the charts' width has settled after a resize. */
+  onResize() {
+    const width = $('plots').clientWidth;
+    if (this.session.results.size && Math.abs(width - (this.plotWidth ?? width)) > 40) {
+      clearTimeout(this.resizeTimer);
+      this.resizeTimer = setTimeout(() => this.draw(), 150);
+    }
+  }
+}
