@@ -10,8 +10,8 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::panel::{draw_head, LegendEntry, Mark, Theme};
-use super::DrawResult;
+use super::panel::{draw_head, LegendEntry, Mark};
+use super::{DrawResult, Theme};
 use crate::scheme::Scheme;
 use crate::sweep::{Axis, Cell, Metric, NotAllowed, Sweep};
 

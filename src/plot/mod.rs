@@ -1,18 +1,19 @@
 //! The paper's figures as charts over any plotters `DrawingBackend`: the signals a
 //! panel shows and one function per figure, so the CLI draws SVG files and the page
 //! draws the same charts (`panel` draws one; `rates` the rate-study chart;
-//! `heatmap` a parameter map).
+//! `heatmap` a parameter map; `theme` the colours and text they share).
 
 mod heatmap;
 mod panel;
 mod rates;
+mod theme;
 
 pub use heatmap::{describe_map, draw_map, map_svg, MapArea, MapMark, MARK_SYNTAX, NOT_ALLOWED};
 pub use panel::{
-    decimate, draw_panel, draw_panels, Band, LegendSpot, Line, Mark, Panel, PlotArea, Rect, Scale, Theme,
-    YAxis, REFERENCE,
+    decimate, draw_panel, draw_panels, Band, LegendSpot, Line, Mark, Panel, PlotArea, Rect, Scale, YAxis,
 };
 pub use rates::{draw_rates, rates_svg};
+pub use theme::{Theme, REFERENCE};
 
 use plotters::coord::Shift;
 use plotters::prelude::*;

@@ -8,8 +8,9 @@ use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use super::panel::{draw_head, text_style, LegendEntry, Mark, Theme};
-use super::{color, DrawResult};
+use super::panel::{draw_head, LegendEntry, Mark};
+use super::theme::text_style;
+use super::{color, DrawResult, Theme};
 use crate::rates::RateLine;
 use crate::sim::Status;
 
