@@ -10,6 +10,7 @@ mod describe;
 mod legend;
 
 pub use axes::YAxis;
+pub(super) use axes::{frame, Chart};
 pub use decimate::decimate;
 pub use legend::{draw_head, LegendEntry, LegendSpot, Mark};
 
@@ -17,7 +18,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::{DrawResult, Theme};
-use axes::{draw_axes, draw_bounds, draw_off_scale_arrows, Chart};
+use axes::{draw_axes, draw_bounds, draw_off_scale_arrows};
 use decimate::staircase;
 use legend::draw_panel_head;
 
