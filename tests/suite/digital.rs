@@ -11,7 +11,7 @@ use els_playground::{simulate, Run, Scenario, ScenarioError, Scheme, Status};
 /// horizon `t_f`.
 fn scenario(digital: &str, t_f: f64) -> Scenario {
     let mut tree: serde_json::Value =
-        serde_json::from_str(include_str!("../scenarios/kappa-c.json")).unwrap();
+        serde_json::from_str(include_str!("../../scenarios/kappa-c.json")).unwrap();
     tree["digital"] = serde_json::from_str(&format!("{{{digital}}}")).unwrap();
     tree["sim"]["t_f"] = t_f.into();
     Scenario::from_json(&tree.to_string()).unwrap()
@@ -133,7 +133,7 @@ fn a_coarse_encoder_and_a_differenced_rate_change_the_run_and_stay_finite() {
 
 #[test]
 fn digital_off_is_the_continuous_time_run_bit_for_bit() {
-    let plain = Scenario::from_json(include_str!("../scenarios/kappa-c.json")).unwrap();
+    let plain = Scenario::from_json(include_str!("../../scenarios/kappa-c.json")).unwrap();
     let mut s = plain.clone();
     s.sim.t_f = 2.0;
     let explicit = scenario(
@@ -149,7 +149,7 @@ fn digital_off_is_the_continuous_time_run_bit_for_bit() {
 fn both_run_loops_name_the_plant_of_their_scenario() {
     // The vessel, off the paper, with three degrees of freedom: a run loop that
     // named the arm, or the paper, would be caught on either field.
-    let mut vessel = Scenario::from_json(include_str!("../scenarios/vessel-figure-eight.json")).unwrap();
+    let mut vessel = Scenario::from_json(include_str!("../../scenarios/vessel-figure-eight.json")).unwrap();
     vessel.sim.t_f = 0.2;
     let mut sampled = vessel.clone();
     sampled.digital.ts = 0.01;
@@ -169,7 +169,7 @@ fn both_run_loops_name_the_plant_of_their_scenario() {
 /// At T_s = 1e-5 s every scheme's IAE on kappa-c is within 1 % of continuous time.
 fn approaches_continuous_time(scheme: Scheme) {
     let continuous = run(
-        &Scenario::from_json(include_str!("../scenarios/kappa-c.json")).unwrap(),
+        &Scenario::from_json(include_str!("../../scenarios/kappa-c.json")).unwrap(),
         scheme,
     );
     let digital = run(&scenario(r#""ts": 1e-5"#, 40.0), scheme);
@@ -207,7 +207,7 @@ fn the_unconstrained_laws_approach_continuous_time_as_the_sample_shrinks() {
 
 #[test]
 fn values_a_digital_run_cannot_take_are_named_errors() {
-    let base: serde_json::Value = serde_json::from_str(include_str!("../scenarios/kappa-c.json")).unwrap();
+    let base: serde_json::Value = serde_json::from_str(include_str!("../../scenarios/kappa-c.json")).unwrap();
     let refused = |digital: &str| -> ScenarioError {
         let mut tree = base.clone();
         tree["digital"] = serde_json::from_str(&format!("{{{digital}}}")).unwrap();

@@ -263,7 +263,7 @@ fn a_scenario_picks_the_vessel_with_one_field_and_gets_its_defaults() {
 #[test]
 fn the_vessel_presets_do_what_the_study_says() {
     use els_playground::{simulate, Scenario, Scheme, Status};
-    let eight = Scenario::from_json(include_str!("../scenarios/vessel-figure-eight.json")).unwrap();
+    let eight = Scenario::from_json(include_str!("../../scenarios/vessel-figure-eight.json")).unwrap();
     for scheme in Scheme::ALL {
         let run = simulate(&eight, scheme).unwrap();
         assert_eq!(run.status, Status::Ok, "{scheme} runs the minute");
@@ -276,7 +276,7 @@ fn the_vessel_presets_do_what_the_study_says() {
             );
         }
     }
-    let rest = Scenario::from_json(include_str!("../scenarios/vessel-at-rest.json")).unwrap();
+    let rest = Scenario::from_json(include_str!("../../scenarios/vessel-at-rest.json")).unwrap();
     for scheme in [Scheme::Direct, Scheme::Indirect] {
         let run = simulate(&rest, scheme).unwrap();
         assert!(

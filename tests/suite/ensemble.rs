@@ -498,7 +498,7 @@ fn bands_of_more_than_two_hundred_runs_are_p2_estimates_in_the_same_columns() {
     assert_eq!(rows[0][col("e1_1_max")], -min);
 }
 
-/// FNV-1a, 64 bits, as tests/golden.rs digests its texts.
+/// FNV-1a, 64 bits, as golden.rs digests its texts.
 fn digest(text: &str) -> u64 {
     text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
         (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
@@ -509,7 +509,7 @@ fn digest(text: &str) -> u64 {
 /// plant=20% --scheme direct`, member by member: its runs.csv and
 /// bands-direct.csv.
 fn kappa_c_plant20_direct() -> (String, String) {
-    let mut base = Scenario::from_json(include_str!("../scenarios/kappa-c.json")).unwrap();
+    let mut base = Scenario::from_json(include_str!("../../scenarios/kappa-c.json")).unwrap();
     base.sim.t_f = 2.0;
     // The CLI's defaults: --first-seed 1, --draw-seed 1.
     let def = Ensemble::new(base, 4, Seeds::From(1), 1, vec![spec("plant=20%")]).unwrap();

@@ -746,7 +746,7 @@ fn a_perturbed_ensemble_in_three_shards_merges_to_the_same_bytes() {
     );
 }
 
-/// FNV-1a, 64 bits, as tests/golden.rs digests its texts.
+/// FNV-1a, 64 bits, as golden.rs digests its texts.
 fn digest(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
         (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)

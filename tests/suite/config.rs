@@ -125,9 +125,12 @@ fn field_names_are_the_spec_symbols() {
 #[test]
 fn presets_hold_only_what_differs_and_load() {
     for (name, text) in [
-        ("paper-printed", include_str!("../scenarios/paper-printed.json")),
-        ("kappa-c", include_str!("../scenarios/kappa-c.json")),
-        ("gentle-start", include_str!("../scenarios/gentle-start.json")),
+        (
+            "paper-printed",
+            include_str!("../../scenarios/paper-printed.json"),
+        ),
+        ("kappa-c", include_str!("../../scenarios/kappa-c.json")),
+        ("gentle-start", include_str!("../../scenarios/gentle-start.json")),
     ] {
         let s = Scenario::from_json(text).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(

@@ -9,9 +9,9 @@ use els_playground::{simulate, Run, Scenario, Scheme, Status};
 
 fn preset(name: &str) -> Scenario {
     let text = match name {
-        "paper-printed" => include_str!("../scenarios/paper-printed.json"),
-        "kappa-c" => include_str!("../scenarios/kappa-c.json"),
-        "gentle-start" => include_str!("../scenarios/gentle-start.json"),
+        "paper-printed" => include_str!("../../scenarios/paper-printed.json"),
+        "kappa-c" => include_str!("../../scenarios/kappa-c.json"),
+        "gentle-start" => include_str!("../../scenarios/gentle-start.json"),
         _ => unreachable!(),
     };
     Scenario::from_json(text).unwrap()
