@@ -1,7 +1,6 @@
 // Shared set-up for the browser tests: the static server in-process, headless
 // Debian chromium through playwright-core, and pages that fail on console errors.
-import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -15,22 +14,48 @@ const CHROMIUM_ARGS = [
   '--disable-background-networking', '--disable-component-update', '--disable-sync',
 ];
 
+// One server and one chromium, shared by every `start()` that is open at the same
+// time and stopped when the last of them closes; each `start()` gets a fresh browser
+// context of its own. suite.mjs holds them open across every file it runs.
+let shared = null;
+let users = 0;
+
+function launch() {
+  return (async () => {
+    mkdirSync(artifacts, { recursive: true });
+    const server = await serve(join(repo, 'www'), 0);
+    const browser = await chromium.launch({
+      executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+      headless: true,
+      args: CHROMIUM_ARGS,
+    });
+    return { server, browser, base: `http://127.0.0.1:${server.address().port}/` };
+  })();
+}
+
+async function release() {
+  users -= 1;
+  if (users > 0 || !shared) return;
+  const { server, browser } = await shared;
+  shared = null;
+  await browser.close();
+  server.close();
+}
+
+/** Keeps the shared server and browser open until the returned function is called. */
+export function holdBrowser() {
+  users += 1;
+  return release;
+}
+
 export async function start() {
-  mkdirSync(artifacts, { recursive: true });
-  const server = await serve(join(repo, 'www'), 0);
-  const base = `http://127.0.0.1:${server.address().port}/`;
-  const profile = mkdtempSync(join(tmpdir(), 'els-chromium-'));
-  const context = await chromium.launchPersistentContext(profile, {
-    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-    headless: true,
-    args: CHROMIUM_ARGS,
-    viewport: { width: 1400, height: 1000 },
-    acceptDownloads: true,
-  });
+  users += 1;
+  shared ??= launch();
+  const { browser, base } = await shared;
+  const context = await browser.newContext({ viewport: { width: 1400, height: 1000 }, acceptDownloads: true });
   const close = async () => {
     await context.close();
-    server.close();
-    rmSync(profile, { recursive: true, force: true });
+    await release();
   };
   return { base, context, close };
 }
