@@ -2,29 +2,79 @@
 # npm test: every test, on a fresh machine too (set-up included). The same steps
 # as CI: formatting, clippy on both targets, native tests, the same tests under
 # wasm-pack in node, the node tests of the WASM build, and the browser tests.
+#
+# `npm test -- STAGE…` (or `bash scripts/test.sh STAGE…`) runs only the stages
+# named, in their usual order: setup, lint, native, wasm, build, node, browser.
+# Each stage prints its time as it ends, and the run ends with every stage's time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-step() { printf '\n=== %s\n' "$*"; }
 
-step "set-up"
-bash scripts/setup.sh --browser
+STAGES=(setup lint native wasm build node browser)
+if [ $# -eq 0 ]; then
+  chosen=" ${STAGES[*]} "
+else
+  for name in "$@"; do
+    [[ " ${STAGES[*]} " == *" $name "* ]] || { echo "unknown stage '$name'; the stages are: ${STAGES[*]}" >&2; exit 2; }
+  done
+  chosen=" $* "
+fi
+wanted() { [[ "$chosen" == *" $1 "* ]]; }
 
-step "rustfmt and clippy (native and wasm32)"
-cargo fmt --check
-cargo clippy --release --all-targets -- -D warnings
-cargo clippy --release --lib --target wasm32-unknown-unknown -- -D warnings
+now() { date +%s.%N; }
+since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
+timings=()
+started=$(now)
+# step LABEL COMMAND…: runs one timed step of a stage.
+step() {
+  local label=$1 t0
+  shift
+  printf '\n=== %s\n' "$label"
+  t0=$(now)
+  "$@"
+  local took
+  took=$(since "$t0")
+  printf '=== %s: %s s\n' "$label" "$took"
+  timings+=("$(printf '%8s s  %s' "$took" "$label")")
+}
 
-step "native tests (cargo test --release), property tests printing their case counts"
-cargo test --release -- --nocapture
+# The times so far, on success or when a step fails.
+report() {
+  local rc=$?
+  printf '\n=== times%s\n' "$([ "$rc" = 0 ] || echo " (a step failed)")"
+  [ ${#timings[@]} -eq 0 ] || printf '%s\n' "${timings[@]}"
+  printf '%8s s  total\n' "$(since "$started")"
+}
+trap report EXIT
 
-step "the same tests in WASM under node (wasm-pack test --node --release)"
-wasm-pack test --node --release
+if wanted setup; then
+  step "set-up" bash scripts/setup.sh --browser
+fi
 
-step "WASM build for the page"
-bash scripts/build-wasm.sh
+if wanted lint; then
+  step "rustfmt" cargo fmt --check
+  step "clippy, native" cargo clippy --release --all-targets -- -D warnings
+  step "clippy, wasm32" cargo clippy --release --lib --target wasm32-unknown-unknown -- -D warnings
+fi
 
-step "node tests of the WASM build (API, native = WASM bit for bit)"
-node --test tests/node/
+if wanted native; then
+  step "native tests: build (cargo test --release --no-run)" cargo test --release --no-run
+  step "native tests: run, property tests printing their case counts" cargo test --release -- --nocapture
+fi
 
-step "browser tests (headless Debian chromium, playwright-core)"
-node --test --test-concurrency=1 tests/browser/
+if wanted wasm; then
+  step "the same tests in WASM under node (wasm-pack test --node --release)" wasm-pack test --node --release
+fi
+
+if wanted build; then
+  step "WASM build for the page" bash scripts/build-wasm.sh
+fi
+
+if wanted node; then
+  step "node tests of the WASM build (API, native = WASM bit for bit)" node --test tests/node/
+fi
+
+if wanted browser; then
+  step "browser tests (headless Debian chromium, playwright-core; one server and one browser)" \
+    node --test tests/browser/suite.mjs
+fi
+
