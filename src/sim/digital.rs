@@ -8,13 +8,14 @@
 //! by RK4 steps of h = min(dt, T_s) that land on the samples, the output grid and
 //! the noise grid's cell edges. Model readings: docs/model-readings.md.
 
+use super::closed_loop::{all_finite, ClosedLoop, Sample};
 use super::integrator::{Breach, System};
-use super::{all_finite, metrics, stop, ClosedLoop, Run, Sample, Stats, Status, Trace, Watch};
+use super::recorder::{Grid, GridStepper, Recorder};
+use super::{stop, Stats, Status};
 use crate::control::{Command, Context};
-use crate::model::{Plant, Vector};
+use crate::model::{Plant, Reference, Vector};
 use crate::scenario::digital::{DigitalParams, RateMeasure};
-use crate::scenario::{Integrator, Scenario, ScenarioError};
-use crate::scheme::Scheme;
+use crate::scenario::{Integrator, Scenario};
 
 /// What the controller reads and applies.
 struct Converters<const N: usize> {
@@ -57,22 +58,11 @@ impl<const N: usize> Converters<N> {
 /// The plant's state [q, q̇].
 type PlantState<const N: usize> = (Vector<N>, Vector<N>);
 
-/// One plant state's derivative under the torque `tau` held: (q̇, q̈).
-fn plant_rate<const N: usize, P: Plant<N>>(
-    sys: &ClosedLoop<N, P>,
-    t: f64,
-    (q, dq): &PlantState<N>,
-    tau: &Vector<N>,
-) -> PlantState<N> {
-    let taud = sys.time_terms(t).taud;
-    let ddq = sys
-        .plant
-        .acceleration(q, dq, &(tau + taud))
-        .unwrap_or(Vector::<N>::repeat(f64::NAN));
-    (*dq, ddq)
-}
-
-/// One RK4 step of the plant from t to t + h under the torque `tau` held.
+/// One RK4 step of the plant from t to t + h under the torque `tau` held. Not the
+/// integrator module's [`Rk4`](super::integrator::Rk4): that one sums the stages
+/// as k1 + 2 (k2 + k3) + k4 over the whole closed-loop state and checks each
+/// stage's domain, this one as k1 + 2 k2 + 2 k3 + k4 over the plant alone, which
+/// rounds differently, and the sampled-data results are fixed with these bits.
 fn rk4_step<const N: usize, P: Plant<N>>(
     sys: &ClosedLoop<N, P>,
     t: f64,
@@ -80,11 +70,12 @@ fn rk4_step<const N: usize, P: Plant<N>>(
     x: &PlantState<N>,
     tau: &Vector<N>,
 ) -> PlantState<N> {
+    let rate = |t: f64, (q, dq): &PlantState<N>| sys.plant_rate(t, q, dq, tau);
     let at = |k: &PlantState<N>, c: f64| (x.0 + c * k.0, x.1 + c * k.1);
-    let k1 = plant_rate(sys, t, x, tau);
-    let k2 = plant_rate(sys, t + 0.5 * h, &at(&k1, 0.5 * h), tau);
-    let k3 = plant_rate(sys, t + 0.5 * h, &at(&k2, 0.5 * h), tau);
-    let k4 = plant_rate(sys, t + h, &at(&k3, h), tau);
+    let k1 = rate(t, x);
+    let k2 = rate(t + 0.5 * h, &at(&k1, 0.5 * h));
+    let k3 = rate(t + 0.5 * h, &at(&k2, 0.5 * h));
+    let k4 = rate(t + h, &at(&k3, h));
     let w = h / 6.0;
     (
         x.0 + w * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0),
@@ -92,149 +83,172 @@ fn rk4_step<const N: usize, P: Plant<N>>(
     )
 }
 
-/// The run loop of a sampled-data controller (`scenario.digital.ts > 0`).
-pub(super) fn run<const N: usize, P: Plant<N>>(
-    plant: P,
-    scenario: &Scenario,
-    scheme: Scheme,
-    watch: &mut dyn Watch,
-) -> Result<Run, ScenarioError> {
-    let d = &scenario.digital;
-    let sim = &scenario.sim;
-    let mut sys = ClosedLoop::new(plant, scenario, scheme.controller::<N>(scenario)?);
-    let per_sample = d.plant_steps(sim.dt);
-    let h = d.ts / per_sample as f64;
-    let steps = (sim.t_f / h).round() as u64;
-    let every = ((sim.out_dt / h).round() as u64).max(1);
-    // n t_f / N as in continuous time, and t_f itself at the end.
-    let grid = |n: u64| {
-        if n == steps {
-            sim.t_f
+/// A sampled-data controller (`scenario.digital` not all zero) on the closed
+/// loop's plant: the plant's state, the controller's states and what is held
+/// between samples.
+pub(super) struct Digital<const N: usize, P: Plant<N>> {
+    sys: ClosedLoop<N, P>,
+    io: Converters<N>,
+    /// T_s.
+    ts: f64,
+    /// Whether the command computed at a sample is applied from the next one.
+    delayed: bool,
+    /// Plant steps per sample.
+    per_sample: u64,
+    /// The plant step h = T_s / `per_sample`.
+    h: f64,
+    x: PlantState<N>,
+    /// The controller's states and their rates.
+    z: Vec<f64>,
+    dz: Vec<f64>,
+    /// The command shown in the trace (the latest one computed), the torque
+    /// applied now, and with a delay the one computed last, to apply from the
+    /// next sample.
+    shown: Option<Command<N>>,
+    applied: Vector<N>,
+    waiting: Vector<N>,
+    /// The measured q at the previous sample.
+    q_before: Option<Vector<N>>,
+    plant_evals: u64,
+}
+
+impl<const N: usize, P: Plant<N>> Digital<N, P> {
+    /// The sampled-data controller of `scenario` on `sys`, with its run's grid:
+    /// plant steps of h = T_s / k ≤ dt landing on every sample, on the output grid
+    /// and on the noise grid's cell edges.
+    pub(super) fn new(sys: ClosedLoop<N, P>, scenario: &Scenario) -> (Self, Grid) {
+        let d = &scenario.digital;
+        let sim = &scenario.sim;
+        let per_sample = d.plant_steps(sim.dt);
+        let h = d.ts / per_sample as f64;
+        let steps = (sim.t_f / h).round() as u64;
+        let every = ((sim.out_dt / h).round() as u64).max(1);
+        let z = sys.initial_controller_state();
+        let zero = Vector::<N>::zeros();
+        let digital = Self {
+            io: Converters::<N>::new(d, &scenario.actuator.tau_m),
+            ts: d.ts,
+            delayed: d.delay != 0,
+            per_sample,
+            h,
+            x: (
+                Vector::<N>::from_column_slice(&scenario.task.q0),
+                Vector::<N>::from_column_slice(&scenario.task.dq0),
+            ),
+            dz: vec![0.0; z.len()],
+            z,
+            shown: None,
+            applied: zero,
+            waiting: zero,
+            q_before: None,
+            plant_evals: 0,
+            sys,
+        };
+        (digital, Grid::new(steps, every, sim.t_f, true))
+    }
+
+    /// The sampling instant at `t`: the controller reads the converters, computes
+    /// its command and advances its states by one forward-Euler step; the torque
+    /// goes out through the DAC, now or at the next sample. A measured error at
+    /// the bound or a non-finite command stops the run.
+    fn sample(&mut self, t: f64, reference: &Reference<N>) -> Result<(), Status> {
+        let q_m = self.io.measure(&self.x.0);
+        let dq_m = match self.io.rate {
+            RateMeasure::Exact => self.x.1,
+            RateMeasure::Difference => self
+                .q_before
+                .map_or(Vector::<N>::zeros(), |before| (q_m - before) / self.ts),
+        };
+        self.q_before = Some(q_m);
+        let ctx = Context {
+            t,
+            q: q_m,
+            dq: dq_m,
+            e1: q_m - reference.q,
+            e2: dq_m - reference.dq,
+        };
+        if let Some(joint) = self.sys.breached_joint(&ctx.e1) {
+            return Err(stop(t, Breach::Barrier { joint }));
+        }
+        let command = self.sys.command(&ctx, &self.z, &mut self.dz);
+        self.shown = Some(command);
+        if !all_finite(command.tau_c.as_slice()) || !all_finite(&self.dz) {
+            return Err(stop(t, Breach::NonFinite));
+        }
+        for (zi, dzi) in self.z.iter_mut().zip(&self.dz) {
+            *zi += self.ts * dzi; // forward Euler of the update laws
+        }
+        let tau = self.io.dac(&self.sys.actuate(&command.tau_c));
+        if self.delayed {
+            self.applied = self.waiting;
+            self.waiting = tau;
         } else {
-            n as f64 * sim.t_f / steps as f64
+            self.applied = tau;
         }
-    };
-    let io = Converters::<N>::new(d, &scenario.actuator.tau_m);
+        Ok(())
+    }
+}
 
-    let mut x: PlantState<N> = (
-        Vector::<N>::from_column_slice(&scenario.task.q0),
-        Vector::<N>::from_column_slice(&scenario.task.dq0),
-    );
-    let mut z = vec![0.0; sys.controller.state_len()];
-    sys.controller.initial_state(&mut z);
-    let mut dz = vec![0.0; z.len()];
-    let zero = Vector::<N>::zeros();
-    // The command shown in the trace (the latest one computed), the torque applied
-    // now, and with a delay the one computed last, to apply from the next sample.
-    let mut shown: Option<Command<N>> = None;
-    let mut applied = zero;
-    let mut waiting = zero;
-    let mut q_before: Option<Vector<N>> = None;
-
-    let chunk = watch.chunk_points();
-    let mut chunked = 0;
-    let mut trace = Trace::with_capacity((steps / every + 2) as usize, N);
-    let mut acc = metrics::Accumulator::<N>::new(&scenario.task.kappa_c, &scenario.actuator.tau_m);
-    let mut status = Status::Ok;
-    let mut unrecorded: Option<Sample<N>> = None;
-    let mut plant_evals = 0u64;
-    let report_every = (steps / super::PROGRESS_REPORTS).max(1);
-    for n in 0..=steps {
-        if n % report_every == 0 {
-            watch.progress(n as f64 / steps as f64);
-        }
-        let t = grid(n);
-        sys.accept(t);
-        let terms = sys.time_terms(t);
+impl<const N: usize, P: Plant<N>> GridStepper<N> for Digital<N, P> {
+    /// The plant's state at the grid point, after the controller's sample when
+    /// one falls there. Only finite samples enter the metrics; the trace ends on
+    /// the sample a stop at a sampling instant reached, or after a non-finite
+    /// state on the last finite one.
+    fn arrive(&mut self, n: u64, t: f64, record: &mut Recorder<'_, N>) -> Result<(), Status> {
+        self.sys.accept(t);
+        let terms = self.sys.time_terms(t);
         let reference = terms.reference;
-        if !all_finite(x.0.as_slice()) || !all_finite(x.1.as_slice()) {
-            status = stop(t, Breach::NonFinite);
-            // The trace ends on the last finite state.
-            if let Some(sample) = unrecorded.take() {
-                trace.push(&sample);
-            }
-            break;
+        if !all_finite(self.x.0.as_slice()) || !all_finite(self.x.1.as_slice()) {
+            return Err(stop(t, Breach::NonFinite));
         }
-        if n % per_sample == 0 {
-            let q_m = io.measure(&x.0);
-            let dq_m = match io.rate {
-                RateMeasure::Exact => x.1,
-                RateMeasure::Difference => q_before.map_or(zero, |before| (q_m - before) / d.ts),
-            };
-            q_before = Some(q_m);
-            let ctx = Context {
-                t,
-                q: q_m,
-                dq: dq_m,
-                e1: q_m - reference.q,
-                e2: dq_m - reference.dq,
-            };
-            if let Some(kappa) = &sys.bound {
-                #[allow(clippy::neg_cmp_op_on_partial_ord)]
-                if let Some(joint) = (0..N).find(|&i| !(ctx.e1[i].abs() < kappa[i])) {
-                    status = stop(t, Breach::Barrier { joint });
-                }
-            }
-            if status == Status::Ok {
-                let command = sys.controller.command(&ctx, &z, &mut dz);
-                if !all_finite(command.tau_c.as_slice()) || !all_finite(&dz) {
-                    status = stop(t, Breach::NonFinite);
-                } else {
-                    for (zi, dzi) in z.iter_mut().zip(&dz) {
-                        *zi += d.ts * dzi; // forward Euler of the update laws
-                    }
-                    let tau = io.dac(&sys.actuator.apply(&command.tau_c));
-                    if d.delay == 0 {
-                        applied = tau;
-                    } else {
-                        applied = waiting;
-                        waiting = tau;
-                    }
-                }
-                shown = Some(command);
-            }
-        }
-        // Without a first command (its measured error outside the bound) there is
-        // nothing to show.
-        let Some(command) = shown else { break };
+        let sampled = if n % self.per_sample == 0 {
+            self.sample(t, &reference)
+        } else {
+            Ok(())
+        };
+        // Without a first command (its measured error was outside the bound, and
+        // `sampled` is that stop) there is nothing to show.
+        let Some(command) = self.shown else {
+            return sampled;
+        };
         let sample = Sample {
             t,
-            q: x.0,
+            q: self.x.0,
             qd: reference.q,
-            e1: x.0 - reference.q,
-            e2: x.1 - reference.dq,
-            tau: applied,
+            e1: self.x.0 - reference.q,
+            e2: self.x.1 - reference.dq,
+            tau: self.applied,
             taud: terms.taud,
             command,
         };
         if sample.is_finite() {
-            acc.add(&sample);
+            record.measure(&sample);
         }
-        // The trace ends on the state a stopped run reached.
-        if n % every == 0 || n == steps || status != Status::Ok {
-            trace.push(&sample);
-            unrecorded = None;
-            if chunk > 0 && trace.len() - chunked >= chunk {
-                watch.chunk(&trace, chunked);
-                chunked = trace.len();
-            }
-        } else {
-            unrecorded = Some(sample);
-        }
-        if n == steps || status != Status::Ok {
-            break;
-        }
-        x = rk4_step(&sys, t, grid(n + 1) - t, &x, &applied);
-        plant_evals += 4;
+        record.reach(&sample, record.is_output(n) || sampled.is_err());
+        sampled
     }
-    watch.chunk(&trace, chunked);
-    let stats = Stats {
-        integrator: Integrator::Rk4,
-        dt: h,
-        steps: plant_evals / 4,
-        rejected: 0,
-        rhs_evals: plant_evals,
-        jacobians: 0,
-    };
-    Ok(Run::new(scenario, scheme, status, trace, acc.finish(), stats))
+
+    /// One RK4 step of the plant alone under the torque held.
+    fn advance(&mut self, t: f64, t_next: f64, _record: &mut Recorder<'_, N>) -> Result<(), Status> {
+        self.x = rk4_step(&self.sys, t, t_next - t, &self.x, &self.applied);
+        self.plant_evals += 4;
+        Ok(())
+    }
+
+    /// A stop at a sampling instant has shown its sample already; a stop on a
+    /// non-finite state has none to show.
+    fn observe_stop(&mut self, _t_stop: f64) -> Option<Sample<N>> {
+        None
+    }
+
+    fn stats(&self) -> Stats {
+        Stats {
+            integrator: Integrator::Rk4,
+            dt: self.h,
+            steps: self.plant_evals / 4,
+            rejected: 0,
+            rhs_evals: self.plant_evals,
+            jacobians: 0,
+        }
+    }
 }

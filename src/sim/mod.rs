@@ -1,221 +1,33 @@
-//! The closed loop as one ODE (plant state plus the scheme's own state), the run
-//! loop with its early stop (model spec §5), and the run's result. The loop is
-//! generic over the plant and its number N of degrees of freedom; [`simulate`]
-//! picks the scenario's plant and runs the loop compiled for it.
+//! Simulating one scheme on one scenario: the entry points, how a run ended
+//! (its early stop, model spec §5), the work it did and its result. The closed
+//! loop, the one run loop with its recorder, and the two steppers that move it
+//! (continuous-time and sampled-data control) live in the submodules; the loop is
+//! generic over the plant and its number N of degrees of freedom, and
+//! [`simulate`] picks the scenario's plant and runs the loop compiled for it.
 
-pub mod digital;
+mod closed_loop;
+mod continuous;
+mod digital;
 pub mod integrator;
 pub mod metrics;
+mod recorder;
 pub mod rosenbrock;
 pub mod signal;
 pub mod trace;
 
-use std::cell::Cell;
-
-use nalgebra::{Const, Dyn};
 use serde::Serialize;
 
-use crate::control::{Command, Context, Controller};
-use crate::model::{Actuator, Disturbance, Plant, PlantVisitor, Reference, Vector};
+use crate::model::{Plant, PlantVisitor};
 use crate::scenario::{Integrator, Scenario, ScenarioError};
 use crate::scheme::Scheme;
-use integrator::{Breach, Euler, FixedStep, Rk4, Stepper, System, Work};
+pub use closed_loop::{ClosedLoop, Sample};
+use continuous::Continuous;
+use digital::Digital;
+use integrator::{Breach, System};
 pub use metrics::Metrics;
-use rosenbrock::Ros2;
+use recorder::{run_on_grid, Recorder};
 pub use signal::{Curves, Signal};
 pub use trace::Trace;
-
-/// Everything one evaluation of the closed loop knows about an instant.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Sample<const N: usize> {
-    pub t: f64,
-    pub q: Vector<N>,
-    pub qd: Vector<N>,
-    pub e1: Vector<N>,
-    pub e2: Vector<N>,
-    /// Applied torque τ in N·m.
-    pub tau: Vector<N>,
-    /// Disturbance τ_d in N·m.
-    pub taud: Vector<N>,
-    pub command: Command<N>,
-}
-
-impl<const N: usize> Sample<N> {
-    /// Whether every value of the sample is finite (the torque and the scheme's
-    /// terms included): what the metrics take in.
-    pub fn is_finite(&self) -> bool {
-        let n = self.command.nussbaum.unwrap_or_default();
-        all_finite(self.tau.as_slice())
-            && all_finite(self.command.tau_c.as_slice())
-            && all_finite(self.command.chi.as_slice())
-            && all_finite(&[self.command.estimate, n.zeta, n.n_zeta, n.eta, n.varsigma])
-    }
-}
-
-/// Plant, actuator, disturbance and one controller, closed into x' = f(t, x). The
-/// state is [q, q̇, the scheme's own states].
-pub struct ClosedLoop<const N: usize, P: Plant<N>> {
-    plant: P,
-    actuator: Actuator,
-    disturbance: Disturbance<N>,
-    controller: Box<dyn Controller<N>>,
-    bound: Option<Vector<N>>,
-    /// The terms that depend on time alone, at the last time asked for: integrators
-    /// evaluate several stages, a domain check and the next step's first stage at one
-    /// time, and these terms are pure functions of it.
-    time_terms: Cell<Option<TimeTerms<N>>>,
-}
-
-/// The reference and the disturbance at time `t`.
-#[derive(Clone, Copy)]
-struct TimeTerms<const N: usize> {
-    t: f64,
-    reference: Reference<N>,
-    taud: Vector<N>,
-}
-
-impl<const N: usize, P: Plant<N>> ClosedLoop<N, P> {
-    /// Plant states at the front of the closed-loop state: q and q̇.
-    const PLANT_STATES: usize = 2 * N;
-
-    pub fn new(plant: P, scenario: &Scenario, controller: Box<dyn Controller<N>>) -> Self {
-        let bound = controller.error_bound();
-        Self {
-            plant,
-            actuator: scenario.actuator.clone(),
-            disturbance: Disturbance::new(&scenario.disturbance),
-            controller,
-            bound,
-            time_terms: Cell::new(None),
-        }
-    }
-
-    /// The initial closed-loop state.
-    pub fn initial_state(&self, scenario: &Scenario) -> Vec<f64> {
-        let mut x = vec![0.0; self.dim()];
-        x[..N].copy_from_slice(&scenario.task.q0);
-        x[N..2 * N].copy_from_slice(&scenario.task.dq0);
-        self.controller.initial_state(&mut x[Self::PLANT_STATES..]);
-        x
-    }
-
-    /// The reference and the disturbance at `t`, from the cache when `t` is its time.
-    fn time_terms(&self, t: f64) -> TimeTerms<N> {
-        match self.time_terms.get() {
-            Some(terms) if terms.t == t => terms,
-            _ => {
-                let terms = TimeTerms {
-                    t,
-                    reference: self.plant.reference(t),
-                    taud: self
-                        .disturbance
-                        .torque(t, |t| self.plant.deterministic_disturbance(t)),
-                };
-                self.time_terms.set(Some(terms));
-                terms
-            }
-        }
-    }
-
-    fn errors(&self, t: f64, x: &[f64]) -> Result<(TimeTerms<N>, Vector<N>, Vector<N>), Breach> {
-        if !all_finite(x) {
-            return Err(Breach::NonFinite);
-        }
-        let terms = self.time_terms(t);
-        let r = &terms.reference;
-        let e1 = Vector::<N>::from_column_slice(&x[..N]) - r.q;
-        let e2 = Vector::<N>::from_column_slice(&x[N..2 * N]) - r.dq;
-        if let Some(kappa) = &self.bound {
-            // Written so that a NaN error also counts as reaching the bound.
-            #[allow(clippy::neg_cmp_op_on_partial_ord)]
-            if let Some(joint) = (0..N).find(|&i| !(e1[i].abs() < kappa[i])) {
-                return Err(Breach::Barrier { joint });
-            }
-        }
-        Ok((terms, e1, e2))
-    }
-
-    /// The sample at (t, x) with f(t, x) written into `dx`, or the breach when the
-    /// state itself is outside the domain. Values computed from an admissible state
-    /// (the torque, the derivative) are returned as they are, finite or not; a
-    /// singular M leaves NaN in the accelerations.
-    fn evaluate(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<Sample<N>, Breach> {
-        let (terms, e1, e2) = self.errors(t, x)?;
-        let q = Vector::<N>::from_column_slice(&x[..N]);
-        let dq = Vector::<N>::from_column_slice(&x[N..2 * N]);
-        let ctx = Context { t, q, dq, e1, e2 };
-        let command = self
-            .controller
-            .command(&ctx, &x[Self::PLANT_STATES..], &mut dx[Self::PLANT_STATES..]);
-        let tau = self.actuator.apply(&command.tau_c);
-        let taud = terms.taud;
-        let ddq = self
-            .plant
-            .acceleration(&q, &dq, &(tau + taud))
-            .unwrap_or(Vector::<N>::repeat(f64::NAN));
-        dx[..N].copy_from_slice(dq.as_slice());
-        dx[N..2 * N].copy_from_slice(ddq.as_slice());
-        Ok(Sample {
-            t,
-            q,
-            qd: terms.reference.q,
-            e1,
-            e2,
-            tau,
-            taud,
-            command,
-        })
-    }
-
-    /// The sample at an admissible state whose evaluation stopped the run (a
-    /// non-finite torque or derivative, or an exhausted step budget), so that the
-    /// trace ends on the last state reached; None when the state is not admissible.
-    fn observe(&mut self, t: f64, x: &[f64]) -> Option<Sample<N>> {
-        let mut scratch = vec![0.0; self.dim()];
-        self.evaluate(t, x, &mut scratch).ok()
-    }
-}
-
-impl<const N: usize, P: Plant<N>> System for ClosedLoop<N, P> {
-    type Sample = Sample<N>;
-
-    fn dim(&self) -> usize {
-        Self::PLANT_STATES + self.controller.state_len()
-    }
-
-    fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<Sample<N>, Breach> {
-        let sample = self.evaluate(t, x, dx)?;
-        if !all_finite(dx) || !all_finite(sample.command.tau_c.as_slice()) {
-            return Err(Breach::NonFinite);
-        }
-        Ok(sample)
-    }
-
-    fn admissible(&self, t: f64, x: &[f64]) -> Result<(), Breach> {
-        self.errors(t, x).map(|_| ())
-    }
-
-    /// Moves the disturbance's noise cursor along with accepted steps.
-    fn accept(&mut self, t: f64) {
-        self.disturbance.advance_to(t);
-    }
-}
-
-/// Whether every entry is finite, scanned without branches since it runs on every
-/// state and derivative (the sliding-mode law's carry 44 entries): x·0 is ±0 for a
-/// finite x and NaN otherwise, so a sum of them is NaN exactly when an entry is not
-/// finite. Four partial sums keep the additions independent.
-fn all_finite(v: &[f64]) -> bool {
-    let mut sums = [0.0; 4];
-    let mut chunks = v.chunks_exact(4);
-    for chunk in &mut chunks {
-        for (sum, x) in sums.iter_mut().zip(chunk) {
-            *sum += x * 0.0;
-        }
-    }
-    let rest: f64 = chunks.remainder().iter().map(|x| x * 0.0).sum();
-    sums.iter().sum::<f64>() + rest == 0.0
-}
 
 /// How a run ended.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, serde::Deserialize)]
@@ -330,8 +142,8 @@ pub struct Run {
 }
 
 impl Run {
-    /// The run of `scheme` on `scenario`'s plant that ended with `status`: the
-    /// plant's names are taken from the scenario, so both run loops build it alike.
+    /// The run of `scheme` on `scenario`'s plant that ended with `status`, with the
+    /// plant's names taken from the scenario.
     pub fn new(
         scenario: &Scenario,
         scheme: Scheme,
@@ -398,13 +210,6 @@ fn initial_evaluation_of<const N: usize, P: Plant<N>>(
     Ok((trace, dx))
 }
 
-/// Forward-Euler steps per grid segment for a discontinuous law under
-/// `Integrator::Auto`.
-const AUTO_EULER_SUBSTEPS: u32 = 40;
-
-/// How many times a run reports its progress.
-const PROGRESS_REPORTS: u64 = 100;
-
 /// What a run tells as it goes. Both methods only read: a watched run computes the
 /// same bits as an unwatched one.
 pub trait Watch {
@@ -461,140 +266,27 @@ pub fn simulate_watched(
     scenario.plant.accept(Simulation(scenario, scheme, watch))
 }
 
-/// The integrator for a closed loop of dimension `dim`: a neuroadaptive law's
-/// (2N + 2 states) runs ROS2 on fixed-size matrices.
-fn stepper<const N: usize, P: Plant<N>>(
-    integrator: Integrator,
-    substeps: u32,
-    dim: usize,
-    sim: &crate::scenario::SimParams,
-) -> Box<dyn Stepper<ClosedLoop<N, P>>> {
-    let ros2 = |dim| -> Box<dyn Stepper<ClosedLoop<N, P>>> {
-        match dim {
-            6 => Box::new(Ros2::<Const<6>>::new(dim, sim.rtol, sim.atol, sim.dt)),
-            8 => Box::new(Ros2::<Const<8>>::new(dim, sim.rtol, sim.atol, sim.dt)),
-            _ => Box::new(Ros2::<Dyn>::new(dim, sim.rtol, sim.atol, sim.dt)),
-        }
-    };
-    match integrator {
-        Integrator::Rk4 => Box::new(FixedStep::new(Rk4::new(dim), dim, substeps)),
-        Integrator::Euler => Box::new(FixedStep::new(Euler, dim, substeps)),
-        // `for_law` has resolved `Auto`.
-        Integrator::Ros2 | Integrator::Auto => ros2(dim),
-    }
-}
-
-/// The run loop for the plant `plant` of N degrees of freedom.
+/// The run loop for the plant `plant` of N degrees of freedom, moved by the
+/// continuous closed loop or, when the scenario asks for one, a sampled-data
+/// controller.
 fn run<const N: usize, P: Plant<N>>(
     plant: P,
     scenario: &Scenario,
     scheme: Scheme,
     watch: &mut dyn Watch,
 ) -> Result<Run, ScenarioError> {
-    if !scenario.digital.is_off() {
-        return digital::run(plant, scenario, scheme, watch);
-    }
-    let chunk = watch.chunk_points();
-    let mut shown = 0;
-    let controller = scheme.controller::<N>(scenario)?;
-    let mut sys = ClosedLoop::new(plant, scenario, controller);
-    let dim = sys.dim();
-    let sim = &scenario.sim;
-    let integrator = sim.integrator.for_law(scheme.discontinuous());
-    // Under `auto` a discontinuous law takes forty Euler steps per grid segment.
-    let substeps = if sim.integrator == Integrator::Auto {
-        AUTO_EULER_SUBSTEPS
+    let sys = ClosedLoop::new(plant, scenario, scheme.controller::<N>(scenario)?);
+    let (status, trace, metrics, stats) = if scenario.digital.is_off() {
+        let (stepper, grid) = Continuous::new(sys, scenario, scheme.discontinuous());
+        run_on_grid(stepper, Recorder::new(scenario, grid, watch))
     } else {
-        1
+        let (stepper, grid) = Digital::new(sys, scenario);
+        run_on_grid(stepper, Recorder::new(scenario, grid, watch))
     };
-    let mut stepper = stepper::<N, P>(integrator, substeps, dim, sim);
-    let mut x = sys.initial_state(scenario);
-    let mut k1 = vec![0.0; dim];
-    let (steps, every) = (sim.steps(), sim.output_every());
-    let mut trace = Trace::with_capacity((steps / every + 2) as usize, N);
-    let mut acc = metrics::Accumulator::<N>::new(&scenario.task.kappa_c, &scenario.actuator.tau_m);
-    let mut status = Status::Ok;
-    let mut work = Work::default();
-    // Whether the last step point (the accumulator's last) is in the trace.
-    let mut recorded = false;
-    let report_every = (steps / PROGRESS_REPORTS).max(1);
-    // n t_f / N rather than n dt: the grid times are then the correctly rounded
-    // decimals (144.98, not 144.98000000000002) and the last one is t_f exactly.
-    let grid = |n: u64| n as f64 * sim.t_f / steps as f64;
-    for n in 0..=steps {
-        if n % report_every == 0 {
-            watch.progress(n as f64 / steps as f64);
-        }
-        let t = grid(n);
-        sys.accept(t);
-        work.rhs_evals += 1;
-        let sample = match sys.derivatives(t, &x, &mut k1) {
-            Ok(s) => s,
-            Err(breach) => {
-                status = stop(t, breach);
-                break;
-            }
-        };
-        acc.add(&sample);
-        let record = n % every == 0 || n == steps;
-        if record {
-            trace.push(&sample);
-            if chunk > 0 && trace.len() - shown >= chunk {
-                watch.chunk(&trace, shown);
-                shown = trace.len();
-            }
-        }
-        recorded = record;
-        if n == steps {
-            break;
-        }
-        let mut visit = |s: &Sample<N>| {
-            acc.add(s);
-            recorded = false;
-        };
-        match stepper.advance(&mut sys, t, grid(n + 1), &mut x, &k1, &mut visit) {
-            Ok(w) => work += w,
-            Err((t_fail, breach)) => {
-                status = stop(t_fail, breach);
-                break;
-            }
-        }
-    }
-    // A stop in the first stage of a step leaves the state it started from
-    // unrecorded: the trace still ends on it, with the values that stopped the run.
-    if let Some(t_stop) = status.stop_time() {
-        if acc.last().is_none_or(|s| s.t < t_stop) {
-            if let Some(sample) = sys.observe(t_stop, &x) {
-                if let (Some(previous), false) = (acc.last(), recorded) {
-                    trace.push(previous);
-                }
-                if sample.is_finite() {
-                    acc.add(&sample);
-                }
-                trace.push(&sample);
-                recorded = true;
-            }
-        }
-    }
-    if let (Some(sample), false) = (acc.last(), recorded) {
-        trace.push(sample);
-    }
-    watch.chunk(&trace, shown);
-    let stats = Stats {
-        integrator,
-        dt: if integrator == Integrator::Ros2 {
-            sim.dt
-        } else {
-            sim.dt / f64::from(substeps)
-        },
-        steps: work.steps,
-        rejected: work.rejected,
-        rhs_evals: work.rhs_evals,
-        jacobians: work.jacobians,
-    };
-    Ok(Run::new(scenario, scheme, status, trace, acc.finish(), stats))
+    Ok(Run::new(scenario, scheme, status, trace, metrics, stats))
 }
 
+/// The status of a run stopped by `breach` in the step that began at `t`.
 fn stop(t: f64, breach: Breach) -> Status {
     match breach {
         Breach::Barrier { joint } => Status::Barrier { t, joint: joint + 1 },
@@ -605,7 +297,7 @@ fn stop(t: f64, breach: Breach) -> Status {
 
 #[cfg(test)]
 mod tests {
-    use super::{all_finite, Status};
+    use super::Status;
     use crate::model::{two_link, vessel};
 
     #[test]
@@ -634,20 +326,5 @@ mod tests {
             Status::Barrier { t: 0.11049, joint: 2 }.describe(arm),
             "stopped at t = 0.1105 s: joint 2 reached the error bound κ"
         );
-    }
-
-    #[test]
-    fn all_finite_finds_any_non_finite_entry() {
-        for len in 0..10 {
-            let v: Vec<f64> = (0..len).map(|i| [-0.0, 1e308, -3.5, 5e-324][i % 4]).collect();
-            assert!(all_finite(&v), "{v:?}");
-            for i in 0..len {
-                for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
-                    let mut w = v.clone();
-                    w[i] = bad;
-                    assert!(!all_finite(&w), "{w:?}");
-                }
-            }
-        }
     }
 }
