@@ -53,7 +53,7 @@ fi
 if wanted lint; then
   step "rustfmt" cargo fmt --check
   step "clippy, native" cargo clippy --release --all-targets -- -D warnings
-  step "clippy, wasm32" cargo clippy --release --lib --target wasm32-unknown-unknown -- -D warnings
+  step "clippy, wasm32 (library and its WASM tests)" cargo clippy --release --lib --tests --target wasm32-unknown-unknown -- -D warnings
 fi
 
 if wanted native; then

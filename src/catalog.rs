@@ -185,3 +185,25 @@ pub const fn flag(path: &'static str, group: &'static str, label: &'static str) 
         per_joint: false,
     }
 }
+
+/// One number of a form beyond the scenario's (an ensemble's runs, a map's points),
+/// as the page reads and checks it: its name in the form's definition, its label,
+/// its range and unit.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct FormField {
+    pub name: &'static str,
+    pub label: &'static str,
+    pub min: f64,
+    pub max: f64,
+    /// Whether only whole numbers are allowed.
+    pub integer: bool,
+    /// The unit the form shows after the number, empty when none.
+    pub unit: &'static str,
+}
+
+/// A choice of a form's menu: its name in the definition and its words.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Choice {
+    pub name: &'static str,
+    pub label: &'static str,
+}

@@ -13,6 +13,15 @@ use crate::scheme::Scheme;
 use crate::sim::{Run, Status};
 use crate::text::num;
 
+/// The rates in Hz a rate study spans unless told otherwise: `els rates`'
+/// default, 100 Hz to 100 kHz.
+pub const RANGE: (f64, f64) = (100.0, 100_000.0);
+
+/// The rates in Hz the page's rate study spans, 100 Hz to 20 kHz: every rate runs
+/// in the page's workers, and the 50 and 100 kHz runs alone would take longer
+/// than all the others together (their plant steps are as fine as dt).
+pub const PAGE_RANGE: (f64, f64) = (100.0, 20_000.0);
+
 /// The sampling rates in Hz of the 1-2-5 series from `from` to `to` whose
 /// sampling periods `base` can take (a whole multiple of its dt, or dividing it).
 pub fn rates(base: &Scenario, from: f64, to: f64) -> Vec<f64> {

@@ -83,6 +83,15 @@ impl Scheme {
         Scheme::ALL.into_iter().find(|s| s.name() == name)
     }
 
+    /// Every scheme's name, for messages: "direct, indirect, smc, damwooc, iamwooc".
+    pub fn names() -> String {
+        Scheme::ALL.map(Scheme::name).join(", ")
+    }
+
+    /// The schemes the page runs when it opens: the paper's two laws and its
+    /// baseline (the unconstrained variants are one toggle away).
+    pub const SHOWN_AT_FIRST: [Scheme; 3] = [Scheme::Direct, Scheme::Indirect, Scheme::Smc];
+
     /// Whether the scheme is designed to keep |e1,i| < κ_i.
     pub fn constrained(self) -> bool {
         matches!(self, Scheme::Direct | Scheme::Indirect)

@@ -79,7 +79,8 @@ impl Default for IndirectGains {
 }
 
 /// The control group of the gains' fields on the page.
-const GROUP: &str = "Direct and indirect gains";
+/// The control group of the neuroadaptive laws' gains.
+pub const GROUP: &str = "Direct and indirect gains";
 
 impl DirectGains {
     /// Every field of the group, with its label, unit and range.

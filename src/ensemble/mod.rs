@@ -16,9 +16,11 @@ use crate::text::num;
 
 pub mod bands;
 pub mod perturb;
+pub mod reduce;
 
 pub use bands::{BandGrid, BandSeries, BandTrace, Bands};
 pub use perturb::{Ensemble, EnsembleError, Member, Perturbation, Seeds};
+pub use reduce::{Finished, Reduction, ReductionError};
 
 /// An ensemble as the page and the CLI write it, before it is checked: the number
 /// of members, their noise seeds (first + k, or the base's for every member when

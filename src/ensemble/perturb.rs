@@ -40,6 +40,15 @@ impl Group {
         }
     }
 
+    /// What the group holds, as a form labels it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Group::Plant => "Plant parameters",
+            Group::Actuator => "Actuator limits τ_m",
+            Group::Disturbance => "Noise amplitudes v",
+        }
+    }
+
     /// Whether the catalog field `path` belongs to the group.
     fn holds(self, path: &str) -> bool {
         match self {
@@ -57,6 +66,26 @@ pub enum Law {
     Uniform,
     /// u standard normal: p is the relative standard deviation.
     Normal,
+}
+
+impl Law {
+    pub const ALL: [Law; 2] = [Law::Uniform, Law::Normal];
+
+    /// The name a perturbation's spec uses (`normal:5%`; uniform is the default).
+    pub fn name(self) -> &'static str {
+        match self {
+            Law::Uniform => "uniform",
+            Law::Normal => "normal",
+        }
+    }
+
+    /// What the level means under the law, as a form labels it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Law::Uniform => "% uniform (±)",
+            Law::Normal => "% normal (sd)",
+        }
+    }
 }
 
 /// One group's perturbation: each of its values is multiplied by 1 + p·u.

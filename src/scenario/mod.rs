@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 pub mod digital;
+mod plants;
 mod validate;
 
 use crate::control::neuroadaptive::{DirectGains, IndirectGains};
@@ -17,8 +18,9 @@ use crate::control::smc::SmcGains;
 use crate::model::actuator::Actuator;
 use crate::model::disturbance::DisturbanceParams;
 use crate::model::vessel::Vessel;
-use crate::model::{two_link, vessel, PlantVisitor, TwoLinkArm};
+use crate::model::{vessel, TwoLinkArm};
 use digital::DigitalParams;
+pub use plants::{PlantModel, PlantView};
 
 /// Most integrator steps one run may take.
 pub const MAX_STEPS: f64 = 1e7;
@@ -256,122 +258,11 @@ impl SimParams {
 }
 
 const TASK: &str = "Task and constraint";
+
+/// The groups of controls the page opens at first: the gains a student tries
+/// first and the task with its bounds.
+pub const OPEN_GROUPS: [&str; 2] = [crate::control::neuroadaptive::GROUP, TASK];
 const SIM: &str = "Horizon, step and integrator";
-
-/// The plant a scenario simulates, picked by `plant.model`, with its parameters.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "model", rename_all = "snake_case")]
-pub enum PlantModel {
-    /// The paper's two-link arm (the default).
-    TwoLinkArm(TwoLinkArm),
-    /// A three-degree-of-freedom surface vessel (CyberShip II).
-    Vessel(Vessel),
-}
-
-impl Default for PlantModel {
-    fn default() -> Self {
-        PlantModel::TwoLinkArm(TwoLinkArm::default())
-    }
-}
-
-impl PlantModel {
-    /// The names `plant.model` takes, in the order the page lists them.
-    pub const NAMES: [&'static str; 2] = ["two_link_arm", "vessel"];
-
-    /// The name of this plant in files and URLs.
-    pub fn name(&self) -> &'static str {
-        match self {
-            PlantModel::TwoLinkArm(_) => Self::NAMES[0],
-            PlantModel::Vessel(_) => Self::NAMES[1],
-        }
-    }
-
-    /// The plant called `name` with its default parameters.
-    pub fn from_name(name: &str) -> Option<Self> {
-        match name {
-            "two_link_arm" => Some(PlantModel::TwoLinkArm(TwoLinkArm::default())),
-            "vessel" => Some(PlantModel::Vessel(Vessel::default())),
-            _ => None,
-        }
-    }
-
-    /// Reads the plant from its JSON object, naming the field of any error as
-    /// `plant.<key>`.
-    fn from_tree(tree: serde_json::Value) -> Result<Self, ScenarioError> {
-        let parse = |field: &str, message: String| ScenarioError::Parse {
-            field: field.into(),
-            message,
-        };
-        let serde_json::Value::Object(mut fields) = tree else {
-            return Err(parse(
-                "plant",
-                format!("invalid type: {tree}, expected an object"),
-            ));
-        };
-        let model = match fields.remove("model") {
-            Some(serde_json::Value::String(name)) => name,
-            other => {
-                return Err(parse(
-                    "plant.model",
-                    format!(
-                        "expected one of {}, got {}",
-                        Self::NAMES.join(", "),
-                        other.unwrap_or_default()
-                    ),
-                ))
-            }
-        };
-        let body = serde_json::Value::Object(fields);
-        match model.as_str() {
-            "two_link_arm" => Ok(PlantModel::TwoLinkArm(read_plant(body)?)),
-            "vessel" => Ok(PlantModel::Vessel(read_plant(body)?)),
-            _ => Err(parse(
-                "plant.model",
-                format!(
-                    "unknown plant {model:?}; choose one of {}",
-                    Self::NAMES.join(", ")
-                ),
-            )),
-        }
-    }
-
-    /// Hands the plant to `visitor` as the type it is, with its N.
-    pub fn accept<V: PlantVisitor>(&self, visitor: V) -> V::Output {
-        match self {
-            PlantModel::TwoLinkArm(p) => visitor.visit::<{ two_link::DOF }, _>(p),
-            PlantModel::Vessel(p) => visitor.visit::<{ vessel::DOF }, _>(p),
-        }
-    }
-
-    /// The plant in words, for the page's selector.
-    pub fn label(&self) -> &'static str {
-        match self {
-            PlantModel::TwoLinkArm(_) => "Two-link arm (the paper's)",
-            PlantModel::Vessel(_) => "Surface vessel (CyberShip II)",
-        }
-    }
-
-    /// How its degrees of freedom are named.
-    pub fn dof_names(&self) -> &'static [crate::catalog::Dof] {
-        match self {
-            PlantModel::TwoLinkArm(_) => &two_link::DOFS,
-            PlantModel::Vessel(_) => &vessel::DOFS,
-        }
-    }
-
-    /// Whether the paper's Table 1 speaks of this plant (the arm only).
-    pub fn in_the_paper(&self) -> bool {
-        matches!(self, PlantModel::TwoLinkArm(_))
-    }
-
-    /// Degrees of freedom of the plant.
-    pub fn dofs(&self) -> usize {
-        match self {
-            PlantModel::TwoLinkArm(_) => two_link::DOF,
-            PlantModel::Vessel(_) => vessel::DOF,
-        }
-    }
-}
 
 /// Everything a run depends on.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -541,21 +432,6 @@ impl Scenario {
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a scenario always serialises")
     }
-}
-
-/// A plant's parameters from the JSON object of `plant` (without its `model`).
-fn read_plant<T: serde::de::DeserializeOwned>(body: serde_json::Value) -> Result<T, ScenarioError> {
-    serde_path_to_error::deserialize(body).map_err(|e| {
-        let path = e.path().to_string();
-        ScenarioError::Parse {
-            field: if path == "." {
-                "plant".into()
-            } else {
-                format!("plant.{path}")
-            },
-            message: e.into_inner().to_string(),
-        }
-    })
 }
 
 /// Lays `given` over `base`: objects key by key, anything else replaced whole.

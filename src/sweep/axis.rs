@@ -7,8 +7,15 @@ use crate::scenario::Scenario;
 
 /// Fewest and most points of one axis.
 pub const POINTS: std::ops::RangeInclusive<u64> = 2..=256;
-/// The form of an axis, for error messages and help.
-pub const SYNTAX: &str = "PATH=FROM:TO:N or PATH=FROM:TO:N:log, N from 2 to 256";
+/// The form of an axis, for error messages and help: "PATH=FROM:TO:N or
+/// PATH=FROM:TO:N:log, N from 2 to 256".
+pub fn syntax() -> String {
+    format!(
+        "PATH=FROM:TO:N or PATH=FROM:TO:N:log, N from {} to {}",
+        POINTS.start(),
+        POINTS.end()
+    )
+}
 
 /// The name of the derived axis that sets the initial error as a fraction of its
 /// bound (see [`AxisKind::ErrorFraction`]).
@@ -53,7 +60,7 @@ impl Axis {
     pub fn parse(spec: &str, base: &Scenario) -> Result<Axis, String> {
         let (path, range) = spec
             .split_once('=')
-            .ok_or_else(|| format!("no '=' (write {SYNTAX})"))?;
+            .ok_or_else(|| format!("no '=' (write {})", syntax()))?;
         let path = path.trim();
         if path == ERROR_FRACTION {
             return Self::error_fraction(range, base);
@@ -181,7 +188,14 @@ fn grid(range: &str) -> Result<(f64, f64, Vec<f64>, bool), String> {
         .parse()
         .ok()
         .filter(|n| POINTS.contains(n))
-        .ok_or_else(|| format!("N = {} must be a whole number from 2 to 256", parts[2]))?;
+        .ok_or_else(|| {
+            format!(
+                "N = {} must be a whole number from {} to {}",
+                parts[2],
+                POINTS.start(),
+                POINTS.end()
+            )
+        })?;
     if from >= to {
         return Err(format!("FROM = {from} must be below TO = {to}"));
     }

@@ -145,4 +145,35 @@ impl Sweep {
             not_allowed: None,
         }
     }
+
+    /// Runs cell `c` under `scheme`, the one way the CLI and the page do: its
+    /// scenario checked (with the scheme's own precondition), each of its seeds
+    /// simulated in order and their outcomes reduced. A cell that is not allowed
+    /// runs nothing: it comes back refused, with the validation error that names
+    /// the field.
+    pub fn run_cell(&self, c: usize, scheme: Scheme) -> Result<(Cell, Option<Refusal>), SeedError> {
+        let scenario = match self.check(c, scheme) {
+            Ok(s) => s,
+            Err(refusal) => return Ok((self.refused(c, refusal.why), Some(refusal))),
+        };
+        let outcomes = (0..self.seeds)
+            .map(|k| {
+                let s = self.seeded(&scenario, k);
+                crate::simulate(&s, scheme)
+                    .map(|run| self.outcome(&run))
+                    .map_err(|error| SeedError {
+                        seed: s.disturbance.seed,
+                        error,
+                    })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok((self.cell(c, &outcomes), None))
+    }
+}
+
+/// A run of a cell that could not be simulated: its noise seed, and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeedError {
+    pub seed: u64,
+    pub error: ScenarioError,
 }

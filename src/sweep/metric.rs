@@ -65,6 +65,18 @@ impl PerDof {
     }
 }
 
+/// The outcomes a map's menu offers, with their words: each of them over every
+/// degree of freedom (`Metric::parse` takes one DOF too).
+pub const MENU: [(&str, &str); 7] = [
+    ("status", "ran to the end or stopped"),
+    ("stop_time", "time the run ended"),
+    ("iae", "IAE (sum over the DOFs)"),
+    ("miac", "MIAC (sum over the DOFs)"),
+    ("max_e1", "largest |e1|"),
+    ("margin", "smallest margin to κ_c"),
+    ("chattering", "chattering (sum over the DOFs)"),
+];
+
 /// The metric names, for error messages and help.
 pub const METRICS: &str = "status, stop_time, iae, miac, max_e1, margin, chattering (all DOFs: the sums of iae, miac and chattering, the largest max_e1, the smallest margin), or one DOF as iae1, miac2, max_e1_1, margin1, chattering2";
 
@@ -145,7 +157,7 @@ impl Metric {
 
     /// Whether grid.csv has a column of its own for it (status and stop_time are
     /// the `ran` and `t_end` columns).
-    pub(super) fn has_column(self) -> bool {
+    pub fn has_column(self) -> bool {
         matches!(self, Metric::PerDof(..))
     }
 }

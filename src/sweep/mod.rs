@@ -17,9 +17,9 @@ mod csv;
 mod metric;
 mod order;
 
-pub use axis::{Axis, AxisKind, ERROR_FRACTION, ERROR_FRACTIONS, POINTS, SYNTAX};
-pub use cell::{Cell, NotAllowed, Outcome, Refusal};
-pub use metric::{Metric, PerDof, METRICS};
+pub use axis::{syntax, Axis, AxisKind, ERROR_FRACTION, ERROR_FRACTIONS, POINTS};
+pub use cell::{Cell, NotAllowed, Outcome, Refusal, SeedError};
+pub use metric::{Metric, PerDof, MENU, METRICS};
 pub use order::{coarse_to_fine, levels, stand_in};
 
 use crate::scenario::{Scenario, ScenarioError};

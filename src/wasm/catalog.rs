@@ -36,6 +36,8 @@ struct SchemeInfo {
     color: String,
     paper: Option<crate::scheme::PaperMetrics>,
     inputs: Vec<&'static str>,
+    /// Whether the page runs it when it opens.
+    shown_at_first: bool,
 }
 
 /// The five schemes: name, label, what each is (for students), colour, the paper's
@@ -53,6 +55,7 @@ pub fn schemes() -> Result<JsValue, JsError> {
             color: hex(s),
             paper: s.paper_metrics(),
             inputs: s.inputs(),
+            shown_at_first: Scheme::SHOWN_AT_FIRST.contains(&s),
         })
         .collect();
     to_js(&list)
@@ -69,6 +72,8 @@ pub fn plants() -> Result<JsValue, JsError> {
         dofs: &'static [crate::catalog::Dof],
         /// Whether the paper speaks of it (its defaults are then the paper's).
         in_the_paper: bool,
+        /// How the animation draws it, with its default parameters.
+        view: crate::scenario::PlantView,
     }
     let list: Vec<PlantInfo> = PlantModel::NAMES
         .iter()
@@ -78,6 +83,7 @@ pub fn plants() -> Result<JsValue, JsError> {
             label: p.label(),
             dofs: p.dof_names(),
             in_the_paper: p.in_the_paper(),
+            view: p.view(),
         })
         .collect();
     to_js(&list)
@@ -94,6 +100,8 @@ pub fn fields(plant: Option<String>) -> Result<JsValue, JsValue> {
         /// The unit on this plant (it replaces the spec's).
         unit: String,
         default: serde_json::Value,
+        /// Whether its group of controls is open when the page opens.
+        open: bool,
     }
     let model = match plant.as_deref() {
         None => PlantModel::default(),
@@ -114,6 +122,7 @@ pub fn fields(plant: Option<String>) -> Result<JsValue, JsValue> {
         .map(|spec| Field {
             spec,
             unit: spec.unit_label(scenario.plant.dof_names()),
+            open: crate::scenario::OPEN_GROUPS.contains(&spec.group),
             default: defaults
                 .pointer(&format!("/{}", spec.path.replace('.', "/")))
                 .cloned()
@@ -167,4 +176,201 @@ pub fn presets() -> Result<JsValue, JsValue> {
 #[wasm_bindgen(js_name = validateScenario)]
 pub fn validate_scenario(scenario: JsValue) -> Result<JsValue, JsValue> {
     Ok(to_js(&read_scenario(scenario)?)?)
+}
+
+/// The largest seed a page's form takes: JS numbers hold every whole number up to
+/// 2^53 − 1 exactly, and a seed must reach the module unchanged.
+pub const MAX_SEED: f64 = 9_007_199_254_740_991.0;
+
+/// The forms of the explorer and the rate study: every number's label and range,
+/// every menu's choices and words, so that the page restates none of them.
+/// { ensemble: { fields: [FormField], groups: [Choice], laws: [Choice], level:
+/// FormField, parts: { perturb } (the label of that part of a definition) }, map: {
+/// points, seeds: FormField, outcomes: [Choice], default: [[key, value]] (a
+/// permalink's parts) }, rates: { from, to, label }, scales: the y-axis scales }.
+#[wasm_bindgen]
+pub fn forms() -> Result<JsValue, JsError> {
+    use crate::catalog::{Choice, FormField};
+    use crate::ensemble::perturb::{Group, Law};
+    #[derive(Serialize)]
+    struct EnsembleForm {
+        fields: [FormField; 3],
+        groups: Vec<Choice>,
+        laws: Vec<Choice>,
+        /// Each group's level p.
+        level: FormField,
+        /// Labels of the parts of a definition an error can name beyond the fields.
+        parts: Parts,
+    }
+    #[derive(Serialize)]
+    struct Parts {
+        perturb: &'static str,
+    }
+    #[derive(Serialize)]
+    struct MapForm {
+        points: FormField,
+        seeds: FormField,
+        outcomes: Vec<Choice>,
+        default: [[&'static str; 2]; 5],
+    }
+    #[derive(Serialize)]
+    struct RatesForm {
+        from: f64,
+        to: f64,
+        /// The range in words: "100 Hz to 20 kHz".
+        label: String,
+    }
+    #[derive(Serialize)]
+    struct Forms {
+        ensemble: EnsembleForm,
+        map: MapForm,
+        rates: RatesForm,
+        /// How a chart's y axis may be scaled.
+        scales: [&'static str; 2],
+    }
+    let whole = |name, label, min, max| FormField {
+        name,
+        label,
+        min,
+        max,
+        integer: true,
+        unit: "",
+    };
+    let (from, to) = crate::rates::PAGE_RANGE;
+    to_js(&Forms {
+        ensemble: EnsembleForm {
+            fields: [
+                whole("seeds", "Runs per scheme", 1.0, super::PAGE_MEMBERS as f64),
+                whole("first_seed", "First noise seed", 0.0, MAX_SEED),
+                whole("draw_seed", "Draw seed", 0.0, MAX_SEED),
+            ],
+            groups: Group::ALL
+                .map(|g| Choice {
+                    name: g.name(),
+                    label: g.label(),
+                })
+                .to_vec(),
+            laws: Law::ALL
+                .map(|l| Choice {
+                    name: l.name(),
+                    label: l.label(),
+                })
+                .to_vec(),
+            level: FormField {
+                name: "level",
+                label: "level",
+                min: 0.0,
+                max: 100.0,
+                integer: false,
+                unit: "%",
+            },
+            parts: Parts {
+                perturb: "Uncertainty",
+            },
+        },
+        map: MapForm {
+            points: whole(
+                "points",
+                "points",
+                *crate::sweep::POINTS.start() as f64,
+                *crate::sweep::POINTS.end() as f64,
+            ),
+            seeds: whole("seeds", "Seeds per cell", 1.0, crate::sweep::MAX_SEEDS as f64),
+            outcomes: crate::sweep::MENU
+                .map(|(name, label)| Choice { name, label })
+                .to_vec(),
+            default: [
+                ["vary", "task.q0[0]"],
+                ["vary", "direct.k"],
+                ["scheme", "direct"],
+                ["metric", "status"],
+                ["seeds", "1"],
+            ],
+        },
+        scales: crate::plot::Scale::NAMES,
+        rates: RatesForm {
+            from,
+            to,
+            label: format!("{} to {}", crate::text::hertz(from), crate::text::hertz(to)),
+        },
+    })
+}
+
+/// The fields a map of `scenario` can vary, as its field menus list them: [{
+/// value (as `vary` takes it), label, from, to, points, log }] with the range a
+/// new choice starts from. First the initial error as a share of its bound
+/// (`e0/kappa`, 0.05 to 0.95), then every numeric field of the plant, a per-DOF
+/// field once per degree of freedom and once whole; a field's range runs from a
+/// quarter to four times its value (log spaced) when positive, ±1 around it
+/// otherwise.
+#[wasm_bindgen(js_name = mapAxes)]
+pub fn map_axes(scenario: JsValue) -> Result<JsValue, JsValue> {
+    use crate::catalog::FieldKind;
+    use crate::text::sig3;
+    #[derive(Serialize)]
+    struct AxisChoice {
+        value: String,
+        label: String,
+        from: String,
+        to: String,
+        points: u64,
+        log: bool,
+    }
+    const POINTS: u64 = 16;
+    let scenario = read_scenario(scenario)?;
+    let tree = serde_json::to_value(&scenario).map_err(|e| JsError::new(&e.to_string()))?;
+    let around = |value: String, label: String, v: f64| {
+        let positive = v > 0.0;
+        AxisChoice {
+            value,
+            label,
+            from: sig3(if positive { v / 4.0 } else { v - 1.0 }),
+            to: sig3(if positive { v * 4.0 } else { v + 1.0 }),
+            points: POINTS,
+            log: positive,
+        }
+    };
+    let dofs = scenario.plant.dof_names();
+    let mut list = vec![AxisChoice {
+        value: crate::sweep::ERROR_FRACTION.into(),
+        label: format!(
+            "initial error as a share of its bound ({})",
+            crate::sweep::ERROR_FRACTION
+        ),
+        from: "0.05".into(),
+        to: "0.95".into(),
+        points: POINTS,
+        log: false,
+    }];
+    for spec in scenario
+        .fields()
+        .filter(|f| matches!(f.kind, FieldKind::Number | FieldKind::Integer))
+    {
+        let value = tree.pointer(&format!("/{}", spec.path.replace('.', "/")));
+        if !spec.per_joint {
+            let v = value.and_then(serde_json::Value::as_f64).unwrap_or(0.0);
+            list.push(around(spec.path.into(), spec.label.into(), v));
+            continue;
+        }
+        let at = |i: usize| {
+            value
+                .and_then(|v| v.get(i))
+                .and_then(serde_json::Value::as_f64)
+                .unwrap_or(0.0)
+        };
+        for (i, d) in dofs.iter().enumerate() {
+            list.push(around(
+                format!("{}[{i}]", spec.path),
+                format!("{}, {}", spec.label, d.name),
+                at(i),
+            ));
+        }
+        let every = if dofs.len() > 1 { "DOF" } else { "one" };
+        list.push(around(
+            spec.path.into(),
+            format!("{}, every {every}", spec.label),
+            at(0),
+        ));
+    }
+    Ok(to_js(&list)?)
 }

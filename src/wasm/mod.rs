@@ -23,10 +23,12 @@ mod map;
 mod rates;
 mod run;
 
-pub use catalog::{default_scenario, fields, plants, presets, schemes, validate_scenario};
+pub use catalog::{
+    default_scenario, fields, forms, map_axes, plants, presets, schemes, validate_scenario, MAX_SEED,
+};
 pub use charts::{Chart, Charts};
-pub use ensemble::{check_ensemble, ensemble_member, ensemble_table, PAGE_MEMBERS};
-pub use map::{check_map, map_cell, map_cell_fields, map_svg};
+pub use ensemble::{EnsembleMembers, PAGE_MEMBERS};
+pub use map::{MapCells, MapJob};
 pub use rates::{rate_report, rate_study};
 pub use run::{run_scheme, RunResult};
 
@@ -87,7 +89,8 @@ fn read_scenario(value: JsValue) -> Result<Scenario, JsValue> {
 fn read_scheme(name: &str) -> Result<Scheme, JsError> {
     Scheme::from_name(name).ok_or_else(|| {
         JsError::new(&format!(
-            "scheme: unknown scheme {name:?}; choose from direct, indirect, smc, damwooc, iamwooc"
+            "scheme: unknown scheme {name:?}; choose from {}",
+            Scheme::names()
         ))
     })
 }

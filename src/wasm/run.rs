@@ -7,7 +7,7 @@ use wasm_bindgen::prelude::*;
 
 use super::{read_scenario, read_scheme, scenario_error, to_js};
 use crate::report::Summary;
-use crate::sim::{simulate_watched, Run, Trace, Watch};
+use crate::sim::{simulate_watched, Run, Status, Trace, Watch};
 
 /// What a run tells JS as it goes: its progress, and its new trace rows.
 struct JsWatch {
@@ -89,17 +89,43 @@ impl RunResult {
 
     /// The metrics summary, as one entry of the CLI's metrics.json, with `plain`
     /// beside it: the status in plain words ("ran the 40 s", "stopped at 0.11 s:
-    /// joint 2 reached its error bound"), which the page and the embed API show.
+    /// joint 2 reached its error bound"), which the page and the embed API show,
+    /// and `stopped`, a stopped run's end as its legend entry says it.
     pub fn metrics(&self) -> Result<JsValue, JsError> {
         #[derive(Serialize)]
         struct WithPlain<'a> {
             #[serde(flatten)]
             summary: Summary<'a>,
             plain: String,
+            /// For a run that stopped, when, as a legend says it: "stopped at 1.328 s".
+            stopped: Option<String>,
         }
+        let t_end = self.run.t_end();
         to_js(&WithPlain {
             summary: Summary::of(&self.run),
-            plain: self.run.status.plain(self.run.dofs, self.run.t_end()),
+            plain: self.run.status.plain(self.run.dofs, t_end),
+            stopped: self
+                .run
+                .status
+                .stop_time()
+                .map(|_| format!("stopped at {} s", crate::text::sig4(t_end))),
+        })
+    }
+
+    /// How the run ended, as `Charts.setRun` takes it: { status (as data: {
+    /// status: "ok" } or { status: "barrier", t, joint }, …), chattering (per
+    /// degree of freedom, over the integrator's steps), step (the integrator's) }.
+    pub fn end(&self) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        struct Ended<'a> {
+            status: Status,
+            chattering: &'a [f64],
+            step: f64,
+        }
+        to_js(&Ended {
+            status: self.run.status,
+            chattering: &self.run.metrics.chattering,
+            step: self.run.stats.dt,
         })
     }
 

@@ -121,6 +121,36 @@ describe('robustness panel', () => {
     assert.equal(await page.locator('#ens-section').getAttribute('data-state'), 'idle');
     await page.close();
   });
+
+  test('the forms take their limits and menus from the module: a changed limit reaches the message', async () => {
+    // The module's glue, served with `forms()` changed as a change of the Rust
+    // limits would change it: the page must say the new limits.
+    const page = await openPage(context);
+    await page.route('**/pkg/els_playground.js', async (route) => {
+      const glue = await (await route.fetch()).text();
+      assert.match(glue, /export function forms\(\)/);
+      const changed = glue.replace('export function forms()', 'function moduleForms()') + `
+export function forms() {
+  const f = moduleForms();
+  f.ensemble.fields[0].max = 7;
+  f.map.points.max = 9;
+  f.map.outcomes = f.map.outcomes.slice(0, 2);
+  return f;
+}`;
+      await route.fulfill({ body: changed, contentType: 'text/javascript' });
+    });
+    await page.goto(`${base}#preset=kappa-c&schemes=direct`);
+    await finished(page, 0);
+    await page.fill('#ens-seeds', '8');
+    await page.click('#ens-run');
+    assert.equal(await page.locator('#ens-error').innerText(), 'Runs per scheme = 8: must be a whole number from 1 to 7');
+    await page.fill('#map-x-n', '10');
+    await page.click('#map-run');
+    assert.match(await page.locator('#map-error').innerText(), /points = 10: must be a whole number from 2 to 9$/);
+    assert.equal(await page.locator('#map-metric option').count(), 2);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
 });
 
 describe('map view', () => {

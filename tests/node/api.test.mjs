@@ -104,7 +104,7 @@ test('the charts say what to look for, naming a stopped run once its metrics say
   const charts = new wasm.Charts(scenario);
   const results = Object.fromEntries(['direct', 'smc'].map((name) => {
     const run = wasm.runScheme(scenario, name);
-    const out = { columns: run.columns(), metrics: run.metrics() };
+    const out = { columns: run.columns(), metrics: run.metrics(), end: run.end() };
     run.free();
     return [name, out];
   }));
@@ -114,12 +114,13 @@ test('the charts say what to look for, naming a stopped run once its metrics say
   const running = charts.lookFor('error1');
   assert.match(running, /^Bound κ = 0\.22 rad\. Largest \|e1,1\|: Direct \(30\) [\d.]+ rad and SMC \[20\] 0\.2 rad/);
   assert.doesNotMatch(running, /stopped/);
-  for (const [name, r] of Object.entries(results)) charts.setRun(name, r.columns, r.metrics);
+  for (const [name, r] of Object.entries(results)) charts.setRun(name, r.columns, r.end);
   const done = charts.lookFor('error1');
   assert.ok(done.endsWith(`Direct (30) ${results.direct.metrics.plain}.`), done);
   assert.match(charts.lookFor('error1', ['smc']), /^Bound κ = 0\.22 rad\. Largest \|e1,1\|: SMC \[20\] 0\.2 rad \(inside/);
   assert.match(charts.lookFor('theta', ['smc']), /^Only the neuroadaptive laws/);
   assert.notEqual(charts.lookFor('error1', undefined, [0, 0.1]), done, 'another window, other numbers');
-  assert.throws(() => charts.setRun('smc', results.smc.columns, { status: 'melted' }), /metrics: /);
+  assert.deepEqual(results.direct.end.status, { status: 'barrier', t: results.direct.metrics.stop_t, joint: results.direct.metrics.stop_joint });
+  assert.throws(() => charts.setRun('smc', results.smc.columns, { ...results.smc.end, status: { status: 'melted' } }), /end: /);
   charts.free();
 });

@@ -28,3 +28,22 @@ test('the content security policy allows no inline script and no foreign origin'
   assert.ok(!/<script(?![^>]*\bsrc=)[^>]*>/.test(html), 'no inline <script>');
   assert.ok(!/\son[a-z]+=/.test(html), 'no inline event handlers');
 });
+
+test('the page restates none of the limits, menus and words the module exports', () => {
+  // Each of these was once a copy in the page of a fact the module holds; the page
+  // now reads it from `forms()`, `mapAxes()`, `schemes()`, `plants()` or a handle.
+  const copies = [
+    [/\bMAX_(RUNS|SEEDS?|POINTS)\b/, 'a form limit'],
+    [/\b(METRICS|GROUPS|LAWS)\s*=\s*\[/, 'a menu'],
+    [/'e0\/kappa'/, 'the derived map axis'],
+    [/\b(20_000|100_000)\b/, 'the rate-study range'],
+    [/max:\s*(256|1000|100)\b/, 'a form limit'],
+    [/i \* ny \+ j/, 'the order of a map\'s cells'],
+    [/'ran to the end'|`stopped at/, 'a status in words'],
+  ];
+  const dir = `${repo}www/js/`;
+  for (const file of readdirSync(dir)) {
+    const text = readFileSync(dir + file, 'utf8');
+    for (const [pattern, what] of copies) assert.ok(!pattern.test(text), `${file} restates ${what}: ${text.match(pattern)?.[0]}`);
+  }
+});

@@ -150,3 +150,39 @@ fn each_field_carries_its_symbol_which_its_label_starts_with_and_no_two_share() 
     assert_eq!((symbol("direct.k"), symbol("indirect.k1")), ("k", "k1"));
     assert_eq!(symbol("direct.theta0"), "Θ̂(0)");
 }
+
+#[test]
+fn every_menu_choice_the_page_offers_is_a_name_the_module_reads() {
+    use els_playground::ensemble::perturb::{Group, Law, Perturbation};
+    use els_playground::plot::Scale;
+    use els_playground::sweep::{Metric, MENU};
+    for plant in PlantModel::NAMES.map(|n| PlantModel::from_name(n).unwrap()) {
+        let s = Scenario::default_for(plant);
+        for (name, label) in MENU {
+            let metric = Metric::parse(name, s.dofs()).unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert_eq!(metric.name(), name);
+            assert!(!label.is_empty());
+        }
+        // The groups that open first hold fields of the plant's scenario.
+        for group in els_playground::scenario::OPEN_GROUPS {
+            assert!(s.fields().any(|f| f.group == group), "{group} holds no field");
+        }
+    }
+    for group in Group::ALL {
+        for law in Law::ALL {
+            let spec = match law {
+                Law::Uniform => format!("{}=10%", group.name()),
+                Law::Normal => format!("{}={}:10%", group.name(), law.name()),
+            };
+            let p: Perturbation = spec.parse().unwrap_or_else(|e| panic!("{spec}: {e:?}"));
+            assert_eq!((p.group, p.law), (group, law));
+            assert!(!law.label().is_empty());
+        }
+        assert!(!group.label().is_empty());
+    }
+    for name in Scale::NAMES {
+        assert_eq!(Scale::from_name(name).map(Scale::name), Some(name));
+    }
+    let shown = els_playground::Scheme::SHOWN_AT_FIRST;
+    assert!(!shown.is_empty() && shown.iter().all(|s| els_playground::Scheme::ALL.contains(s)));
+}

@@ -95,7 +95,7 @@ fn bad_values_are_errors_that_name_the_field_and_the_module_stays_usable() {
         (r#"{"sim": {"dt": -1}}"#, "sim.dt"),
         (r#"{"bogus": 1}"#, "bogus"),
     ] {
-        let error = validate_scenario(js(scenario)).err().expect("refused");
+        let error = validate_scenario(js(scenario)).expect_err("refused");
         assert_eq!(field_of(&error), field, "{scenario}");
         let err = message(error);
         assert!(err.starts_with(field), "{scenario}: {err}");
@@ -124,7 +124,7 @@ fn presets_and_charts() {
     let run = run_scheme(short(), "direct", None, None, None).unwrap();
     let mut charts = Charts::new(short()).unwrap();
     charts
-        .set_run("direct", &run.columns().unwrap(), run.metrics().unwrap())
+        .set_run("direct", &run.columns().unwrap(), run.end().unwrap())
         .unwrap();
     assert_eq!(charts.csv("direct").unwrap(), run.csv());
     let look = charts
@@ -161,23 +161,39 @@ fn presets_and_charts() {
         .unwrap();
     let t = run.column("t").unwrap().get_index(5);
     let e1 = run.column("e1_1").unwrap().get_index(5);
-    let readings = Array::from(&charts.readout("error1", t, JsValue::UNDEFINED).unwrap());
+    let readings_at = |charts: &Charts| {
+        let readout = charts.readout("error1", t, JsValue::UNDEFINED).unwrap();
+        Array::from(&Reflect::get(&readout, &"readings".into()).unwrap())
+    };
+    let readout = charts.readout("error1", t, JsValue::UNDEFINED).unwrap();
+    assert_eq!(
+        Reflect::get(&readout, &"time".into())
+            .unwrap()
+            .as_string()
+            .unwrap(),
+        format!("t = {} s", els_playground::text::reading(t))
+    );
+    let readings = readings_at(&charts);
     assert_eq!(readings.length(), 2);
     let read = |k: u32, key: &str| Reflect::get(&readings.get(k), &key.into()).unwrap();
     assert_eq!(read(0, "value").as_f64(), Some(e1));
+    assert_eq!(
+        read(0, "text").as_string().unwrap(),
+        format!("Direct (30): {}", els_playground::text::reading(e1))
+    );
     assert_eq!(
         read(1, "label").as_string().as_deref(),
         Some("Direct (30), k = 16")
     );
     assert_eq!(read(1, "dashed").as_bool(), Some(true));
     charts.set_scenario(short()).unwrap();
-    let readings = Array::from(&charts.readout("error1", t, JsValue::UNDEFINED).unwrap());
-    assert_eq!(readings.length(), 1, "a new scenario keeps the pins only");
-    charts.unpin(1);
     assert_eq!(
-        Array::from(&charts.readout("error1", t, JsValue::UNDEFINED).unwrap()).length(),
-        0
+        readings_at(&charts).length(),
+        1,
+        "a new scenario keeps the pins only"
     );
+    charts.unpin(1);
+    assert_eq!(readings_at(&charts).length(), 0);
     assert!(charts.csv("smc").is_err());
     assert!(
         charts
@@ -192,75 +208,119 @@ fn get(value: &JsValue, key: &str) -> JsValue {
 }
 
 #[test]
-fn an_ensemble_member_is_its_runs_csv_line_and_its_bands_join_the_charts() {
-    use els_playground::wasm::{check_ensemble, ensemble_member, ensemble_table};
+fn ensemble_members_join_the_charts_in_member_order_whatever_order_they_come_in() {
+    use els_playground::wasm::EnsembleMembers;
     let definition = || {
         js(r#"{"seeds": 3, "first_seed": 1, "fixed_seed": false, "perturb": ["plant=20%"], "draw_seed": 1}"#)
     };
-    assert!(check_ensemble(short(), definition())
-        .unwrap()
-        .starts_with("3 members, noise seeds 1-3"));
-    let mut charts = Charts::new(short()).unwrap();
-    charts.start_bands("direct", 3).unwrap();
-    let mut csv = String::new();
-    for k in 0..3 {
-        let member = ensemble_member(short(), definition(), "direct", k).unwrap();
-        if k == 0 {
-            csv = get(&member, "header").as_string().unwrap() + "\n";
-        }
-        csv += &(get(&member, "line").as_string().unwrap() + "\n");
-        let signals: js_sys::Uint8Array = get(&member, "signals").dyn_into().unwrap();
-        charts.add_bands("direct", &signals.to_vec()).unwrap();
+    let schemes = || js(r#"["direct"]"#);
+    let members = EnsembleMembers::new(short(), definition()).unwrap();
+    let runs: Vec<JsValue> = (0..3).map(|k| members.run("direct", k).unwrap().into()).collect();
+    let mut in_order = Charts::new(short()).unwrap();
+    let description = in_order.start_ensemble(definition(), schemes()).unwrap();
+    assert!(
+        description.starts_with("3 members, noise seeds 1-3"),
+        "{description}"
+    );
+    assert!(
+        in_order.runs_csv().is_none(),
+        "no runs.csv before the first member"
+    );
+    for (k, run) in runs.iter().enumerate() {
+        in_order.add_member("direct", k as u32, run.clone()).unwrap();
     }
+    let csv = in_order.runs_csv().unwrap();
     assert!(csv.starts_with("scheme,seed,member,plant.m1,"), "{csv}");
+    assert_eq!(csv.lines().count(), 4);
     // The bands are over the three runs, every one present at the start.
-    let bands = charts.bands_csv("direct").unwrap();
+    let bands = in_order.bands_csv("direct").unwrap();
     assert!(bands.lines().nth(1).unwrap().starts_with("0,3,"), "{bands}");
-    let table = Array::from(&ensemble_table(&csv, short()).unwrap());
+    // Members that come out of order (one failed) join in their turn.
+    let mut shuffled = Charts::new(short()).unwrap();
+    shuffled.start_ensemble(definition(), schemes()).unwrap();
+    shuffled.add_member("direct", 2, runs[2].clone()).unwrap();
+    shuffled.add_member("direct", 1, JsValue::NULL).unwrap();
+    assert!(shuffled.runs_csv().is_none(), "member 0 has not come");
+    shuffled.add_member("direct", 0, runs[0].clone()).unwrap();
+    let lines: Vec<String> = shuffled.runs_csv().unwrap().lines().map(String::from).collect();
+    let expected: Vec<String> = csv.lines().map(String::from).collect();
+    assert_eq!(lines, [&expected[..2], &expected[3..]].concat());
+    assert!(
+        shuffled.add_member("direct", 0, runs[0].clone()).is_err(),
+        "a member twice"
+    );
+    let table = Array::from(&in_order.ensemble_table().unwrap());
     assert_eq!(table.length(), 1);
     assert_eq!(get(&table.get(0), "runs").as_f64(), Some(3.0));
     let rows = Array::from(&get(&table.get(0), "rows"));
+    assert_eq!(get(&rows.get(0), "text").as_string().unwrap(), "3 of 3 (100 %)");
     let iae1 = rows
         .iter()
         .find(|r| get(r, "name").as_string().unwrap() == "iae1")
         .unwrap();
     assert_eq!(get(&iae1, "label").as_string().unwrap(), "IAE e1,1 [rad·s]");
     assert!(get(&iae1, "p5").as_f64().unwrap() <= get(&iae1, "median").as_f64().unwrap());
+    assert!(get(&iae1, "text").as_string().unwrap().contains(" ["));
     // A bad part is named.
-    let err = check_ensemble(
-        short(),
-        js(r#"{"seeds": 0, "first_seed": 1, "fixed_seed": false, "perturb": [], "draw_seed": 1}"#),
-    )
-    .unwrap_err();
+    let mut charts = Charts::new(short()).unwrap();
+    let err = charts
+        .start_ensemble(
+            js(r#"{"seeds": 0, "first_seed": 1, "fixed_seed": false, "perturb": [], "draw_seed": 1}"#),
+            schemes(),
+        )
+        .unwrap_err();
     assert_eq!(field_of(&err), "seeds");
-    let err = check_ensemble(short(), js(r#"{"seeds": 2, "first_seed": 1, "fixed_seed": false, "perturb": ["plant=500%"], "draw_seed": 1}"#)).unwrap_err();
+    let err = charts.start_ensemble(js(r#"{"seeds": 2, "first_seed": 1, "fixed_seed": false, "perturb": ["plant=500%"], "draw_seed": 1}"#), schemes()).unwrap_err();
     assert_eq!(field_of(&err), "perturb");
 }
 
 #[test]
 fn a_map_cell_runs_or_says_why_it_is_not_allowed() {
-    use els_playground::wasm::{check_map, map_cell};
+    use els_playground::wasm::{MapCells, MapJob};
     let definition =
         || js(r#"{"vary": ["task.q0[0]=0.05:1.3:6"], "scheme": "direct", "metric": "iae1", "seeds": 1}"#);
-    let info = check_map(short(), definition()).unwrap();
-    assert_eq!(get(&info, "cells").as_f64(), Some(6.0));
-    let ran = map_cell(short(), definition(), 0).unwrap();
+    let mut job = MapJob::new(short(), definition()).unwrap();
+    assert_eq!(job.cells(), 6);
+    let cells = MapCells::new(short(), definition()).unwrap();
+    let ran = cells.run(0).unwrap();
     assert_eq!(get(&ran, "ran").as_f64(), Some(1.0));
     assert!(get(&ran, "not_allowed").is_null());
     // q0 = 1.3 puts the initial error past its bound κ = κ_c = 1.22 (κ_d = 0).
-    let refused = map_cell(short(), definition(), 5).unwrap();
+    let refused = cells.run(5).unwrap();
     assert_eq!(get(&refused, "not_allowed").as_string().unwrap(), "initial_error");
     assert!(get(&refused, "why").as_string().unwrap().contains("task.q0"));
-    let err = check_map(
+    assert!(job
+        .readout(0)
+        .unwrap()
+        .ends_with("not run yet (shown with the value of a coarser cell)."));
+    job.add(ran).unwrap();
+    job.add(refused).unwrap();
+    assert_eq!((job.finished(), job.not_allowed()), (2, 1));
+    assert!(job
+        .readout(0)
+        .unwrap()
+        .starts_with("task.q0[0] = 0.05: ran to the end; iae1 "));
+    assert!(job
+        .readout(5)
+        .unwrap()
+        .starts_with("task.q0[0] = 1.3: not allowed, so not run: "));
+    assert_eq!(
+        job.csv().lines().count(),
+        3,
+        "grid.csv: the header and the two cells"
+    );
+    let err = MapJob::new(
         short(),
         js(r#"{"vary": ["task.q0[0]=0:1:900"], "scheme": "direct", "metric": "iae", "seeds": 1}"#),
     )
-    .unwrap_err();
+    .err()
+    .unwrap();
     assert_eq!(field_of(&err), "map.vary1");
-    let err = check_map(
+    let err = MapJob::new(
         short(),
         js(r#"{"vary": ["direct.k=1:2:4"], "scheme": "direct", "metric": "speed", "seeds": 1}"#),
     )
-    .unwrap_err();
+    .err()
+    .unwrap();
     assert_eq!(field_of(&err), "map.metric");
 }

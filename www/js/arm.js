@@ -1,6 +1,6 @@
-// The two-link arm drawn from L1 and L2 at the cursor time, one pose per scheme in
-// its colour (faded and crossed out once its run has stopped), the desired pose dashed.
-
+// The arm drawn as the chain of its links (the module's lengths) at the cursor time,
+// one pose per scheme in its colour (faded and crossed out once its run has
+// stopped), the desired pose dashed.
 /** Index of the last sample at or before `t` in the sorted times `ts`. */
 export function sampleAt(ts, t) {
   let lo = 0;
@@ -55,22 +55,31 @@ export class Arm {
   }
 
   /**
-   * Draws the poses at time `t`. `runs` is a list of { color, columns } with
-   * trace columns t, q1, q2, qd1, qd2; `plant` gives L1 and L2.
+   * Draws the poses at time `t`. `runs` is a list of { color, columns } with trace
+   * columns t, q1…qn and qd1…qdn; `view` is the module's plant view ({ links: lengths }).
    */
-  draw(t, runs, plant) {
+  draw(t, runs, view) {
     const { ctx, canvas } = this;
     const size = clearSquare(canvas, ctx);
-    const reach = plant.L1 + plant.L2;
+    const { links } = view;
+    const reach = links.reduce((a, b) => a + b, 0);
     const scale = (size * 0.45) / reach;
     const cx = size / 2;
     const cy = size / 2;
     const toPx = ([x, y]) => [cx + x * scale, cy - y * scale];
-    const pose = (q1, q2) => {
-      const elbow = [plant.L1 * Math.cos(q1), plant.L1 * Math.sin(q1)];
-      const tip = [elbow[0] + plant.L2 * Math.cos(q1 + q2), elbow[1] + plant.L2 * Math.sin(q1 + q2)];
-      return [[0, 0], elbow, tip].map(toPx);
+    // The chain from the base: each joint's angle is relative to the link before.
+    const pose = (angles) => {
+      const points = [[0, 0]];
+      let [x, y, phi] = [0, 0, 0];
+      links.forEach((length, i) => {
+        phi += angles[i];
+        x += length * Math.cos(phi);
+        y += length * Math.sin(phi);
+        points.push([x, y]);
+      });
+      return points.map(toPx);
     };
+    const at = (c, stem, k) => links.map((_, i) => c[`${stem}${i + 1}`][k]);
     const stroke = getComputedStyle(canvas).color;
     ctx.strokeStyle = stroke;
     ctx.globalAlpha = 0.25;
@@ -101,18 +110,18 @@ export class Arm {
       const c = run.columns;
       const k = sampleAt(c.t, t);
       if (k < 0) continue;
-      const points = pose(c.q1[k], c.q2[k]);
+      const points = pose(at(c, 'q', k));
       // A run that stopped before `t` is drawn faded where it stopped, with a cross.
       const stopped = stoppedAt(c.t, k, t);
       ctx.globalAlpha = stopped ? 0.4 : 1;
       line(points, run.color, 3, []);
-      if (stopped) crossOut(ctx, points[2], run.color);
+      if (stopped) crossOut(ctx, points[points.length - 1], run.color);
       ctx.globalAlpha = 1;
     }
     if (longest) {
       const c = longest.columns;
       const k = sampleAt(c.t, t);
-      if (k >= 0) line(pose(c.qd1[k], c.qd2[k]), stroke, 1.5, [5, 4]);
+      if (k >= 0) line(pose(at(c, 'qd', k)), stroke, 1.5, [5, 4]);
     }
     ctx.fillStyle = stroke;
     ctx.fillRect(cx - 6, cy - 3, 12, 6);

@@ -100,7 +100,7 @@ export function buildControls(container, fields, dofs, onEdit, source) {
   for (const spec of fields) {
     if (!groups.has(spec.group)) {
       const details = element('details', { class: 'group' }, element('summary', { text: spec.group }));
-      details.open = spec.group.startsWith('Direct') || spec.group.startsWith('Task');
+      details.open = spec.open;
       groups.set(spec.group, details);
       container.append(details);
     }

@@ -4,24 +4,14 @@
 // not yet run is drawn with the value of the finished cell that stands for it, so a
 // picture appears at once and sharpens. The chart, grid.csv and the words are the
 // module's, as `els sweep` writes them; hovering a cell reads it, clicking it loads
-// its scenario into the main view (Back returns).
-import { checkMap, mapSvg, mapCellFields } from '../pkg/els_playground.js';
+// its scenario into the main view (Back returns). A map is a `MapJob` handle that
+// holds its definition and the cells finished so far; the form's fields, limits,
+// menus and default are the module's (`mapAxes`, `forms().map`).
+import { MapJob, forms, mapAxes } from '../pkg/els_playground.js';
 import { $ } from './dom.js';
 import { download } from './plots.js';
 import { readNumber, writeDefinition, readDefinition, button } from './explorer.js';
 import { fieldText } from './controls.js';
-import { getPath } from './state.js';
-
-const METRICS = [
-  ['status', 'ran to the end or stopped'],
-  ['stop_time', 'time the run ended'],
-  ['iae', 'IAE (sum over the DOFs)'],
-  ['miac', 'MIAC (sum over the DOFs)'],
-  ['max_e1', 'largest |e1|'],
-  ['margin', 'smallest margin to κ_c'],
-  ['chattering', 'chattering (sum over the DOFs)'],
-];
-const MAX_SEEDS = 100;
 const HINT = 'Hover a cell to read it and click it to load its scenario above; or focus the map and use the arrow keys and Enter.';
 const HEIGHT = 460;
 const MIN_WIDTH = 600;
@@ -36,6 +26,7 @@ export class MapPanel {
     this.model = model;
     this.session = session;
     this.pool = pool;
+    this.form = forms().map;
   }
 
   build() {
@@ -47,7 +38,7 @@ export class MapPanel {
     $('map-form').addEventListener('input', () => {
       $('map-error').textContent = '';
     });
-    for (const [name, text] of METRICS) $('map-metric').add(new Option(text, name));
+    for (const o of this.form.outcomes) $('map-metric').add(new Option(o.label, o.name));
     this.fillChoices();
   }
 
@@ -58,28 +49,18 @@ export class MapPanel {
   }
 
   /** The field and scheme choices of the current plant, and the form from the link
-   *  or the defaults: q0 of the first DOF against the direct scheme's gain k. */
+   *  or the module's default map. */
   fillChoices() {
-    const numeric = this.model.fields.filter((f) => f.kind === 'number' || f.kind === 'integer');
+    this.axes = new Map(mapAxes(this.session.scenarioUsed ?? this.model.preset().scenario).map((a) => [a.value, a]));
     for (const axis of ['x', 'y']) {
       const select = $(`map-${axis}-field`);
       select.replaceChildren();
       if (axis === 'y') select.add(new Option('none (a line over the first field)', ''));
-      // Derived: q0 set so that the largest initial error is this share of its bound.
-      select.add(new Option('initial error as a share of its bound (e0/kappa)', 'e0/kappa'));
-      for (const f of numeric) {
-        if (!f.per_joint) {
-          select.add(new Option(f.label, f.path));
-          continue;
-        }
-        this.model.plant.dofs.forEach((d, i) => select.add(new Option(`${f.label}, ${d.name}`, `${f.path}[${i}]`)));
-        select.add(new Option(`${f.label}, every ${this.model.plant.dofs.length > 1 ? 'DOF' : 'one'}`, f.path));
-      }
+      for (const a of this.axes.values()) select.add(new Option(a.label, a.value));
     }
     $('map-scheme').replaceChildren(...this.model.schemes.map((s) => new Option(s.label, s.name)));
     const parts = readDefinition(this.model.state.map);
-    if (parts.length) this.fillForm(parts);
-    else this.fillForm([['vary', 'task.q0[0]'], ['vary', 'direct.k'], ['scheme', 'direct'], ['metric', 'status'], ['seeds', '1']]);
+    this.fillForm(parts.length ? parts : this.form.default);
   }
 
   fillForm(parts) {
@@ -101,37 +82,19 @@ export class MapPanel {
     });
     for (const [k, v] of parts) {
       if (k === 'scheme' && this.model.schemes.some((s) => s.name === v)) $('map-scheme').value = v;
-      if (k === 'metric' && METRICS.some(([m]) => m === v)) $('map-metric').value = v;
+      if (k === 'metric' && this.form.outcomes.some((o) => o.name === v)) $('map-metric').value = v;
       if (k === 'seeds') $('map-seeds').value = v;
     }
   }
 
-  /** A field's range around its current value: a quarter to four times it (log
-   *  spaced) when positive, ±1 around it otherwise. */
+  /** The range a newly chosen field starts from, as the module gives it. */
   defaultAxisRange(axis) {
-    const choice = $(`map-${axis}-field`).value;
+    const choice = this.axes.get($(`map-${axis}-field`).value);
     if (!choice) return;
-    if (choice === 'e0/kappa') {
-      Object.assign($(`map-${axis}-from`), { value: '0.05' });
-      Object.assign($(`map-${axis}-to`), { value: '0.95' });
-      $(`map-${axis}-n`).value = '16';
-      $(`map-${axis}-log`).checked = false;
-      return;
-    }
-    const value = this.currentValue(choice);
-    const positive = value > 0;
-    const round = (v) => String(Number(v.toPrecision(3)));
-    $(`map-${axis}-from`).value = round(positive ? value / 4 : value - 1);
-    $(`map-${axis}-to`).value = round(positive ? value * 4 : value + 1);
-    $(`map-${axis}-n`).value = '16';
-    $(`map-${axis}-log`).checked = positive;
-  }
-
-  /** The current value of `path` or `path[i]` in the main view's scenario. */
-  currentValue(choice) {
-    const [, path, index] = choice.match(/^([^[]+)(?:\[(\d+)\])?$/);
-    const v = getPath(this.session.scenarioUsed ?? this.model.preset().scenario, path);
-    return Array.isArray(v) ? v[Number(index ?? 0)] : v;
+    $(`map-${axis}-from`).value = choice.from;
+    $(`map-${axis}-to`).value = choice.to;
+    $(`map-${axis}-n`).value = String(choice.points);
+    $(`map-${axis}-log`).checked = choice.log;
   }
 
   /** The form as { definition, text }, or { error } naming the field at fault. */
@@ -142,7 +105,7 @@ export class MapPanel {
       if (!path) continue;
       const which = axis === 'x' ? 'First field' : 'Second field';
       const label = $(`map-${axis}-field`).selectedOptions[0].textContent;
-      const n = readNumber($(`map-${axis}-n`).value, `${which} (${label}): points`, { min: 2, max: 256, integer: true });
+      const n = readNumber($(`map-${axis}-n`).value, `${which} (${label}): ${this.form.points.label}`, this.form.points);
       if (n.error) return { error: n.error };
       for (const end of ['from', 'to']) {
         if (!Number.isFinite(Number($(`map-${axis}-${end}`).value.trim() || NaN))) {
@@ -154,7 +117,7 @@ export class MapPanel {
       vary.push({ spec: `${path}=${from}:${to}:${n.value}${$(`map-${axis}-log`).checked ? ':log' : ''}`, which, label });
     }
     if (!vary.length) return { error: 'First field: choose a field to vary' };
-    const seeds = readNumber($('map-seeds').value, 'Seeds per cell', { min: 1, max: MAX_SEEDS, integer: true });
+    const seeds = readNumber($('map-seeds').value, this.form.seeds.label, this.form.seeds);
     if (seeds.error) return { error: seeds.error };
     const definition = { vary: vary.map((v) => v.spec), scheme: $('map-scheme').value, metric: $('map-metric').value, seeds: seeds.value };
     const parts = [...definition.vary.map((v) => ['vary', v]), ['scheme', definition.scheme], ['metric', definition.metric], ['seeds', definition.seeds]];
@@ -168,10 +131,10 @@ export class MapPanel {
       return;
     }
     const form = this.readForm();
-    let info;
+    let job;
     try {
       if (form.error) throw new Error(form.error);
-      info = checkMap(scenario, form.definition);
+      job = new MapJob(scenario, form.definition);
     } catch (err) {
       // The module names the part: map.vary1 is the first field, map.vary2 the second.
       const part = String(err.field ?? '');
@@ -182,12 +145,12 @@ export class MapPanel {
     }
     this.model.state.map = form.text;
     this.model.writeUrl();
+    this.map?.job.free();
     const map = {
-      scenario,
-      definition: form.definition,
-      info,
+      job,
+      cells: job.cells,
+      levels: job.levels(),
       base: { plant: this.model.plant.name, preset: this.model.state.preset, overrides: { ...this.model.state.overrides } },
-      cells: new Map(),
       pictures: [],
       failures: [],
       started: performance.now(),
@@ -199,9 +162,9 @@ export class MapPanel {
     bar.hidden = false;
     bar.value = 0;
     $('map-readout').textContent = HINT;
-    $('map-state').textContent = `Running ${info.cells} cells, coarse to fine…`;
+    $('map-state').textContent = `Running ${map.cells} cells, coarse to fine…`;
     this.draw();
-    const outcome = await this.pool.runner().run(scenario, info.order.map((c) => ({ c, scheme: form.definition.scheme })), {
+    const outcome = await this.pool.runner().run(scenario, [...job.order()].map((c) => ({ c, scheme: form.definition.scheme })), {
       onProgress: () => {},
       onResult: (_, data) => this.takeCell(map, data),
     }, { type: 'cell', definition: form.definition });
@@ -209,13 +172,13 @@ export class MapPanel {
     $('map-stop').disabled = true;
     bar.hidden = true;
     map.ms = performance.now() - map.started;
-    window.__elsMap = { cells: map.cells.size, ms: map.ms, firstCell: map.firstCell ?? null, pictures: map.pictures };
+    window.__elsMap = { cells: job.finished, ms: map.ms, firstCell: map.firstCell ?? null, pictures: map.pictures };
     const seconds = (map.ms / 1000).toFixed(1);
-    const refused = [...map.cells.values()].filter((c) => c.not_allowed).length;
+    const refused = job.notAllowed;
     const notAllowed = refused ? `; ${refused} cell(s) are not allowed (hatched grey: hover one for why)` : '';
     $('map-state').textContent = outcome.cancelled
-      ? `Stopped: ${map.cells.size} of ${info.cells} cells finished and kept (${seconds} s)${notAllowed}.`
-      : `Done: ${info.cells} cells in ${seconds} s${notAllowed}.`;
+      ? `Stopped: ${job.finished} of ${map.cells} cells finished and kept (${seconds} s)${notAllowed}.`
+      : `Done: ${map.cells} cells in ${seconds} s${notAllowed}.`;
     $('map-section').dataset.state = outcome.cancelled ? 'stopped' : 'done';
     this.draw();
   }
@@ -223,16 +186,16 @@ export class MapPanel {
   takeCell(map, data) {
     if (this.map !== map) return;
     if (data.type === 'failed') map.failures.push(`cell ${data.c}: ${data.message}`);
-    else map.cells.set(data.c, data.cell);
-    const done = map.cells.size + map.failures.length;
-    $('map-progress').value = done / map.info.cells;
+    else map.job.add(data.cell);
+    const done = map.job.finished + map.failures.length;
+    $('map-progress').value = done / map.cells;
     const now = performance.now();
     // Each full picture (a lattice of coarse_to_fine) is drawn the moment its last
     // cell arrives.
-    const picture = map.info.levels.includes(done);
+    const picture = map.levels.includes(done);
     const wait = Math.max(REDRAW_MS, 4 * (map.drawCost ?? 0));
     if (picture || done === 1 || now - (map.drawn ?? 0) >= wait) {
-      $('map-state').textContent = `${done} of ${map.info.cells} cells…`;
+      $('map-state').textContent = `${done} of ${map.cells} cells…`;
       this.draw();
       map.drawn = performance.now();
       map.drawCost = map.drawn - now;
@@ -252,12 +215,11 @@ export class MapPanel {
     const theme = matchMedia('(prefers-color-scheme: dark)').matches ? 'dark' : 'light';
     let drawn;
     try {
-      drawn = mapSvg(map.scenario, map.definition, [...map.cells.values()], width, HEIGHT, theme);
+      drawn = map.job.draw(width, HEIGHT, theme);
     } catch (err) {
       $('map-error').textContent = `The map could not be drawn: ${err.message ?? err}`;
       return;
     }
-    map.drawnMap = drawn;
     const blob = new Blob([drawn.svg], { type: 'image/svg+xml' });
     let img = $('map-image');
     if (!img) {
@@ -277,10 +239,10 @@ export class MapPanel {
     img.height = HEIGHT;
     img.alt = drawn.description;
     // Where the cells lie in the image's pixels, for the pointer (and for tests).
-    img.dataset.edges = JSON.stringify({ x: drawn.x_edges, y: drawn.y_edges });
+    img.dataset.edges = JSON.stringify(map.job.edges());
     const files = $('map-files');
     files.replaceChildren(
-      button('grid.csv', () => download(new Blob([drawn.csv], { type: 'text/csv' }), 'grid.csv'), 'One line per finished cell, as els sweep writes it'),
+      button('grid.csv', () => download(new Blob([map.job.csv()], { type: 'text/csv' }), 'grid.csv'), 'One line per finished cell, as els sweep writes it'),
       ' ',
       button('heatmap.svg', () => download(blob, 'heatmap.svg'), 'The map as drawn'),
     );
@@ -300,13 +262,8 @@ export class MapPanel {
     map.chosen = c ?? map.chosen;
     mark.hidden = c === null;
     if (c === null) return;
-    const ny = map.info.shape[1];
-    const { x_edges: xs, y_edges: ys } = map.drawnMap;
+    const [x0, y0, x1, y1] = map.job.cellBox(c, img.height);
     const scale = img.getBoundingClientRect().width / img.width;
-    const i = Math.floor(c / ny);
-    const j = c % ny;
-    const [x0, x1] = [xs[i], xs[i + 1]].sort((a, b) => a - b);
-    const [y0, y1] = ys.length ? [ys[j], ys[j + 1]].sort((a, b) => a - b) : [0, img.height];
     Object.assign(mark.style, {
       left: `${img.offsetLeft + x0 * scale}px`,
       top: `${img.offsetTop + y0 * scale}px`,
@@ -317,72 +274,32 @@ export class MapPanel {
 
   /** The cell under the pointer of event `e`, or null. */
   cellAt(e) {
-    const map = this.map;
-    const geometry = map?.drawnMap;
-    if (!geometry) return null;
+    if (!this.map) return null;
     const box = e.target.getBoundingClientRect();
     const x = ((e.clientX - box.left) * e.target.width) / box.width;
     const y = ((e.clientY - box.top) * e.target.height) / box.height;
-    const find = (edges, v) => {
-      for (let i = 0; i + 1 < edges.length; i++) {
-        const [a, b] = [edges[i], edges[i + 1]].sort((p, q) => p - q);
-        if (v >= a && v < b) return i;
-      }
-      return -1;
-    };
-    const i = find(geometry.x_edges, x);
-    if (i < 0) return null;
-    const [nx, ny] = map.info.shape;
-    const j = ny === 1 ? 0 : find(geometry.y_edges, y);
-    if (j < 0 || i >= nx) return null;
-    return i * ny + j;
+    return this.map.job.cellAt(x, y) ?? null;
   }
 
   /** Keys on the map: the arrows move the chosen cell, Enter loads it. */
   onKey(e) {
     const map = this.map;
-    const [nx, ny] = map.info.shape;
-    const c = map.chosen ?? 0;
-    let [i, j] = [Math.floor(c / ny), c % ny];
     if (e.key === 'Enter' || e.key === ' ') {
       e.preventDefault();
-      this.loadCell(c);
+      this.loadCell(map.chosen ?? 0);
       return;
     }
     const moves = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
     if (!moves[e.key]) return;
     e.preventDefault();
-    if (map.chosen !== undefined) {
-      i = Math.min(nx - 1, Math.max(0, i + moves[e.key][0]));
-      j = Math.min(ny - 1, Math.max(0, j + moves[e.key][1]));
-    }
-    this.readCell(i * ny + j);
+    // The first arrow picks the first cell; the next ones move from it.
+    this.readCell(map.chosen === undefined ? 0 : map.job.step(map.chosen, ...moves[e.key]));
   }
 
   /** Says what cell `c` holds (null: none) and marks it on the map. */
   readCell(c) {
-    const map = this.map;
     this.markCell(c);
-    const out = $('map-readout');
-    if (c === null) {
-      out.textContent = HINT;
-      return;
-    }
-    const ny = map.info.shape[1];
-    const point = map.info.axes.map((a, k) => `${a.path} = ${fmt(a.values[k === 0 ? Math.floor(c / ny) : c % ny])}`).join(', ');
-    const cell = map.cells.get(c);
-    if (!cell) {
-      out.textContent = `${point}: not run yet (shown with the value of a coarser cell).`;
-      return;
-    }
-    if (cell.not_allowed) {
-      out.textContent = `${point}: not allowed, so not run: ${cell.why}`;
-      return;
-    }
-    const seeds = map.definition.seeds;
-    const ran = seeds === 1 ? (cell.ran === 1 ? 'ran to the end' : `stopped at ${fmt(cell.t_end)} s`) : `${Math.round(cell.ran * 100)} % of ${seeds} seeds ran to the end, median end ${fmt(cell.t_end)} s`;
-    const metric = ['status', 'stop_time'].includes(map.definition.metric) ? '' : `; ${map.info.metric} ${fmt(cell.metric)}`;
-    out.textContent = `${point}: ${ran}${metric}. Click (or Enter) to load it.`;
+    $('map-readout').textContent = c === null ? HINT : this.map.job.readout(c);
   }
 
   /** Loads the scenario of the clicked cell into the main view: the map's base with
@@ -395,16 +312,13 @@ export class MapPanel {
       return;
     }
     const overrides = { ...map.base.overrides };
-    for (const { path, value } of mapCellFields(map.scenario, map.definition, c)) {
+    for (const { path, value } of map.job.cellFields(c)) {
       overrides[path] = fieldText(this.model.fieldByPath.get(path), value);
     }
     this.model.load(map.base.preset, overrides);
     this.session.refresh();
-    $('map-readout').textContent = `Loaded ${map.info.axes.map((a) => a.path).join(' and ')} of that cell into the view above (Back returns).`;
+    const paths = map.job.axes().map((a) => a.path);
+    $('map-readout').textContent = `Loaded ${paths.join(' and ')} of that cell into the view above (Back returns).`;
     $('plots').scrollIntoView({ block: 'start' });
   }
-}
-
-function fmt(v) {
-  return Number.isFinite(v) ? String(Number(v.toPrecision(4))) : String(v);
 }

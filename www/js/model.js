@@ -2,7 +2,7 @@
 // signals each plant's charts show), which plant and preset the page is on, the
 // fields the user changed (as text, validated like typed input), the scenario they
 // make, and its permalink. It knows nothing of the DOM but the URL.
-import { validateScenario, schemes as schemeList, plants as plantList, fields as fieldList, presets as presetList, Charts } from '../pkg/els_playground.js';
+import { forms, validateScenario, schemes as schemeList, plants as plantList, fields as fieldList, presets as presetList, Charts } from '../pkg/els_playground.js';
 import { fieldText, parseField, withLabels } from './controls.js';
 import { getPath, setPath, readState, writeHash } from './state.js';
 
@@ -31,6 +31,8 @@ export class ScenarioModel {
       presetNames: this.presets.map((p) => p.name),
       signalNames: everywhere((c) => c.signals),
       plantNames: this.plants.map((p) => p.name),
+      shownAtFirst: this.schemes.filter((s) => s.shown_at_first).map((s) => s.name),
+      scaleNames: forms().scales,
     };
     this.state = readState(location, this.stateNames);
     this.resolvePreset();

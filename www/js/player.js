@@ -9,7 +9,8 @@ export class Player {
   constructor(session, plots) {
     this.session = session;
     this.plots = plots;
-    this.views = { two_link_arm: new Arm($('arm-canvas')), vessel: new VesselView($('arm-canvas')) };
+    // One drawing per kind of plant view the module names (a plant's `view.kind`).
+    this.views = { arm: new Arm($('arm-canvas')), vessel: new VesselView($('arm-canvas')) };
     this.cursor = 0;
     this.playing = false;
   }
@@ -47,7 +48,7 @@ export class Player {
   /** Names the view after `plant`; a plant without a view of its own hides it. */
   showPlant(plant) {
     $('arm-canvas').setAttribute('aria-label', `${plant.label} at the cursor time`);
-    $('arm-section').classList.toggle('no-view', !this.views[plant.name]);
+    $('arm-section').classList.toggle('no-view', !this.views[plant.view.kind]);
   }
 
   /** Follows the hovered time `t` on a chart, unless the animation plays. */
@@ -70,6 +71,7 @@ export class Player {
     this.plots.setCursor(t);
     const runs = session.enabledWithResults().map((s) => ({ color: s.color, columns: session.results.get(s.name).columns }));
     // A plant without a view of its own has no animation (the section is hidden).
-    this.views[session.model.plant.name]?.draw(t, runs, session.scenarioUsed.plant);
+    const view = session.charts?.plantView();
+    if (view) this.views[view.kind]?.draw(t, runs, view);
   }
 }

@@ -45,11 +45,6 @@ async function downloadPng(svgBlob, width, height, name) {
   }
 }
 
-/** A value as the readout shows it: four significant digits. */
-function short(v) {
-  return Math.abs(v) >= 1e5 || (v !== 0 && Math.abs(v) < 1e-3) ? v.toExponential(3) : String(Number(v.toPrecision(4)));
-}
-
 function button(text, label, onClick) {
   const b = document.createElement('button');
   b.type = 'button';
@@ -261,17 +256,17 @@ export class Plots {
         head.append(th);
       }
       const body = document.createElement('tbody');
-      for (const row of data.rows) {
+      data.rows.forEach((row, i) => {
         const tr = document.createElement('tr');
         row.forEach((v, k) => {
           const cell = document.createElement(k === 0 ? 'th' : 'td');
           if (k === 0) cell.scope = 'row';
-          cell.textContent = v === null ? '–' : short(v);
+          cell.textContent = data.texts[i][k];
           cell.dataset.value = v === null ? '' : String(v);
           tr.append(cell);
         });
         body.append(tr);
-      }
+      });
       const thead = document.createElement('thead');
       thead.append(head);
       table.append(caption, thead, body);
@@ -337,25 +332,25 @@ export class Plots {
    *  moves every chart's cursor there. */
   hover(item, e) {
     const t = this.timeAt(item, e);
-    let readings;
+    let readout;
     try {
-      readings = this.charts.readout(item.signal, t, item.only);
+      readout = this.charts.readout(item.signal, t, item.only);
     } catch {
       return; // the charts were replaced while the pointer moved
     }
     const box = item.readout;
     const head = document.createElement('div');
     head.className = 'readout-time';
-    head.textContent = `t = ${short(t)} s`;
+    head.textContent = readout.time;
     box.replaceChildren(head);
     box.dataset.t = String(t);
-    for (const r of readings) {
+    for (const r of readout.readings) {
       const row = document.createElement('div');
       row.className = r.dashed ? 'reading pinned' : 'reading';
       row.style.setProperty('--scheme', r.color);
       row.dataset.label = r.label;
       row.dataset.value = r.value === null ? '' : String(r.value);
-      row.textContent = `${r.label}: ${r.value === null ? '–' : short(r.value)}`;
+      row.textContent = r.text;
       box.append(row);
     }
     box.hidden = false;

@@ -1,22 +1,22 @@
 // The rate study: each enabled scheme run as a sampled-data controller over the
-// 1-2-5 series of rates from 100 Hz to 20 kHz (the digital group's other fields
-// kept) beside its continuous-time run, in the worker pool; the chart, summary and
-// CSV are the module's, as `els rates` writes them. A change on the page cancels it.
-import { rateReport } from '../pkg/els_playground.js';
+// 1-2-5 series of rates of the module's page range (`forms().rates`; the digital
+// group's other fields kept) beside its continuous-time run, in the worker pool;
+// the chart, summary and CSV are the module's, as `els rates` writes them. A
+// change on the page cancels it.
+import { forms, rateReport } from '../pkg/els_playground.js';
 import { $ } from './dom.js';
 import { DARK, download } from './plots.js';
-
-const FROM_HZ = 100;
-const TO_HZ = 20_000;
 
 export class RateStudy {
   /** Runs the scenario and schemes of `session` in its worker pool, so that a change
    *  of the scenario cancels the study. */
   constructor(session) {
     this.session = session;
+    this.range = forms().rates;
   }
 
   build() {
+    $('rate-range').textContent = this.range.label;
     $('rate-study').addEventListener('click', () => this.run());
   }
 
@@ -32,7 +32,7 @@ export class RateStudy {
     $('rate-result').replaceChildren();
     this.last = null;
     $('rate-section').dataset.state = 'running';
-    state.textContent = `Running ${schemes.join(', ')} at every rate from ${FROM_HZ} Hz to ${TO_HZ / 1000} kHz…`;
+    state.textContent = `Running ${schemes.join(', ')} at every rate from ${this.range.label}…`;
     const lines = new Map();
     const failures = [];
     const outcome = await session.runner.run(scenario, schemes, {
@@ -42,7 +42,7 @@ export class RateStudy {
         else lines.set(scheme, data.lines);
         state.textContent = `${lines.size + failures.length} of ${schemes.length} scheme(s) done…`;
       },
-    }, { type: 'rates', from: FROM_HZ, to: TO_HZ });
+    }, { type: 'rates', from: this.range.from, to: this.range.to });
     if (outcome.cancelled) {
       state.textContent = 'The rate study was cancelled by a change; run it again.';
       $('rate-section').dataset.state = 'cancelled';

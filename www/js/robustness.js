@@ -1,23 +1,16 @@
 // The robustness panel: an ensemble of the current scenario (noise seeds, and plant,
 // actuator and noise parameters drawn around their values; the controllers never
 // see the drawn values) run member by member in the explorer's worker pool. The
-// members' band signals are added to the charts' bands in member order, so the
-// bands are those `els ensemble` writes for the same definition, and the table is
-// read off runs.csv, the same file. A change of the scenario drops the ensemble;
-// Stop keeps what finished.
-import { checkEnsemble, ensembleTable } from '../pkg/els_playground.js';
+// members are handed to the charts' ensemble as the workers finish them, and it
+// joins them in member order, so the bands, runs.csv and the table are those
+// `els ensemble` writes for the same definition. The form's limits, groups and
+// words are the module's (`forms().ensemble`). A change of the scenario drops the
+// ensemble; Stop keeps what finished.
+import { forms } from '../pkg/els_playground.js';
 import { $ } from './dom.js';
 import { download } from './plots.js';
 import { readNumber, writeDefinition, readDefinition, button } from './explorer.js';
 
-const MAX_RUNS = 1000;
-const MAX_SEED = 2 ** 53 - 1;
-const GROUPS = [
-  { name: 'plant', label: 'Plant parameters' },
-  { name: 'actuator', label: 'Actuator limits τ_m' },
-  { name: 'disturbance', label: 'Noise amplitudes v' },
-];
-const LABELS = { seeds: 'Runs per scheme', first_seed: 'First noise seed', draw_seed: 'Draw seed', perturb: 'Uncertainty' };
 /** Redraws of the charts and the table while an ensemble runs, at most every this many ms. */
 const REDRAW_MS = 600;
 
@@ -30,11 +23,13 @@ export class EnsemblePanel {
     this.session = session;
     this.pool = pool;
     this.redraw = redraw;
+    this.form = forms().ensemble;
+    this.fields = Object.fromEntries(this.form.fields.map((f) => [f.name, f]));
   }
 
   build() {
     const groups = $('ens-groups');
-    for (const g of GROUPS) {
+    for (const g of this.form.groups) {
       const row = document.createElement('div');
       row.className = 'ens-group';
       const label = document.createElement('label');
@@ -45,7 +40,7 @@ export class EnsemblePanel {
       const law = document.createElement('select');
       law.id = `ens-${g.name}-law`;
       law.setAttribute('aria-label', `${g.label}: distribution`);
-      for (const [value, text] of [['uniform', '% uniform (±)'], ['normal', '% normal (sd)']]) law.add(new Option(text, value));
+      for (const l of this.form.laws) law.add(new Option(l.label, l.name));
       row.append(label, level, law);
       groups.append(row);
     }
@@ -65,7 +60,7 @@ export class EnsemblePanel {
       else if (key === 'first') $('ens-first').value = value;
       else if (key === 'draw') $('ens-draw').value = value;
       else if (key === 'fixed') $('ens-fixed').checked = true;
-      else if (GROUPS.some((g) => g.name === key)) {
+      else if (this.form.groups.some((g) => g.name === key)) {
         const [law, level] = value.includes(':') ? value.split(':') : ['uniform', value];
         $(`ens-${key}`).value = level.replace('%', '');
         $(`ens-${key}-law`).value = law === 'normal' ? 'normal' : 'uniform';
@@ -75,15 +70,16 @@ export class EnsemblePanel {
 
   /** The form as { definition, text } (text: its permalink form), or { error }. */
   readForm() {
-    const seeds = readNumber($('ens-seeds').value, LABELS.seeds, { min: 1, max: MAX_RUNS, integer: true });
-    const first = readNumber($('ens-first').value, LABELS.first_seed, { min: 0, max: MAX_SEED, integer: true });
-    const draw = readNumber($('ens-draw').value, LABELS.draw_seed, { min: 0, max: MAX_SEED, integer: true });
+    const { seeds: runs, first_seed: firstSeed, draw_seed: drawSeed } = this.fields;
+    const seeds = readNumber($('ens-seeds').value, runs.label, runs);
+    const first = readNumber($('ens-first').value, firstSeed.label, firstSeed);
+    const draw = readNumber($('ens-draw').value, drawSeed.label, drawSeed);
     const failed = [seeds, first, draw].find((r) => r.error);
     if (failed) return { error: failed.error };
     const perturb = [];
     const parts = [['seeds', seeds.value], ['first', first.value], ['draw', draw.value]];
-    for (const g of GROUPS) {
-      const level = readNumber($(`ens-${g.name}`).value, g.label, { min: 0, max: 100, unit: '%' });
+    for (const g of this.form.groups) {
+      const level = readNumber($(`ens-${g.name}`).value, g.label, this.form.level);
       if (level.error) return { error: `${level.error} (0: not drawn)` };
       if (level.value === 0) continue;
       const law = $(`ens-${g.name}-law`).value;
@@ -111,33 +107,27 @@ export class EnsemblePanel {
     let description;
     try {
       if (form.error) throw new Error(form.error);
-      description = checkEnsemble(scenario, form.definition);
+      description = this.session.charts.startEnsemble(form.definition, schemes);
     } catch (err) {
-      const label = LABELS[err.field];
+      const label = this.fields[err.field]?.label ?? this.form.parts[err.field];
       $('ens-error').textContent = label ? `${label}: ${err.message.replace(/^\w+: /, '')}` : err.message;
       say('');
       return;
     }
+    this.drop();
     this.model.state.ensemble = form.text;
     this.model.writeUrl();
-    this.clear();
     const n = form.definition.seeds;
     const ens = {
-      scenario,
       key: JSON.stringify(scenario),
       schemes,
       description,
-      header: null,
-      lines: new Map(schemes.map((s) => [s, []])),
-      next: new Map(schemes.map((s) => [s, 0])),
-      waiting: new Map(schemes.map((s) => [s, new Map()])),
       finished: 0,
       total: n * schemes.length,
       failures: [],
       started: performance.now(),
     };
     this.ensemble = ens;
-    for (const s of schemes) this.session.charts.startBands(s, n);
     // Every scheme's member k before any scheme's member k + 1: the bands of all
     // schemes grow together.
     const tasks = [];
@@ -153,7 +143,7 @@ export class EnsemblePanel {
       onResult: (scheme, data) => this.takeMember(ens, scheme, data),
     }, { type: 'member', definition: form.definition });
     if (this.ensemble !== ens) return;
-    this.flushMembers(ens);
+    this.session.charts.flushEnsemble();
     $('ens-stop').disabled = true;
     bar.hidden = true;
     const kept = ens.finished - ens.failures.length;
@@ -170,21 +160,13 @@ export class EnsemblePanel {
     this.show();
   }
 
-  /** Takes one finished member; members join the bands in order, per scheme. */
+  /** Takes one finished member: the charts' ensemble joins it in its turn. */
   takeMember(ens, scheme, data) {
     if (this.ensemble !== ens) return;
     ens.finished += 1;
     $('ens-progress').value = ens.finished / ens.total;
     if (data.type === 'failed') ens.failures.push(`${scheme}, run ${data.k + 1}: ${data.message}`);
-    ens.waiting.get(scheme).set(data.k, data.type === 'failed' ? null : data.run);
-    const waiting = ens.waiting.get(scheme);
-    let k = ens.next.get(scheme);
-    while (waiting.has(k)) {
-      this.addMember(ens, scheme, waiting.get(k));
-      waiting.delete(k);
-      k += 1;
-    }
-    ens.next.set(scheme, k);
+    this.session.charts.addMember(scheme, data.k, data.type === 'failed' ? null : data.run);
     // Drawing takes the main thread, which shares the cores with the workers: at
     // most a fifth of the time goes to it.
     const now = performance.now();
@@ -195,38 +177,21 @@ export class EnsemblePanel {
     }
   }
 
-  addMember(ens, scheme, run) {
-    if (!run) return;
-    ens.header ??= run.header;
-    ens.lines.get(scheme).push(run.line);
-    this.session.charts.addBands(scheme, run.signals);
-  }
-
-  /** After a stop: the members that finished past a gap join too, in order. */
-  flushMembers(ens) {
-    for (const [scheme, waiting] of ens.waiting) {
-      for (const k of [...waiting.keys()].sort((a, b) => a - b)) this.addMember(ens, scheme, waiting.get(k));
-      waiting.clear();
-    }
-  }
-
-  /** runs.csv of the ensemble so far: scheme by scheme, members in order. */
-  runsCsv(ens) {
-    if (!ens.header) return null;
-    const lines = this.model.schemes.filter((s) => ens.lines.has(s.name)).flatMap((s) => ens.lines.get(s.name));
-    return [ens.header, ...lines].join('\n') + '\n';
-  }
-
   stop() {
     if (this.ensemble && $('ens-section').dataset.state === 'running') this.pool.cancel();
   }
 
   /** Drops the ensemble, its bands and its table; `why` says so. */
   clear(why = '') {
+    this.session.charts?.clearEnsemble();
+    this.drop(why);
+  }
+
+  /** Stops and forgets the panel's ensemble, leaving the charts' as it is. */
+  drop(why = '') {
     const running = $('ens-section').dataset.state === 'running';
     this.ensemble = null;
     if (running) this.pool.cancel();
-    this.session.charts?.clearBands();
     $('ens-result').replaceChildren();
     $('ens-progress').hidden = true;
     $('ens-stop').disabled = true;
@@ -246,12 +211,11 @@ export class EnsemblePanel {
   show() {
     const ens = this.ensemble;
     this.redraw();
-    const csv = ens && this.runsCsv(ens);
+    const csv = ens && this.session.charts.runsCsv();
     const out = $('ens-result');
     out.replaceChildren();
     if (!csv) return;
-    const table = ensembleTable(csv, ens.scenario);
-    out.append(ensembleTableElement(table, this.model.schemes));
+    out.append(ensembleTableElement(this.session.charts.ensembleTable(), this.model.schemes));
     const files = document.createElement('p');
     files.className = 'exports';
     files.append(button('runs.csv', () => download(new Blob([csv], { type: 'text/csv' }), 'runs.csv'), 'One line per run: its seed, drawn values, status and metrics, as els ensemble writes it'));
@@ -268,8 +232,8 @@ export class EnsemblePanel {
   }
 }
 
-/** The table of an ensemble: per scheme, the share that ran to the end, then each
- *  metric's median with its 5-95 % range. */
+/** The table of an ensemble: per scheme, the module's rows (the share that ran to
+ *  the end, then each metric's median with its 5-95 % range). */
 function ensembleTableElement(table, schemes) {
   const el = document.createElement('table');
   el.className = 'ensemble-table';
@@ -301,15 +265,10 @@ function ensembleTableElement(table, schemes) {
     });
     return tr;
   };
-  row('ran to the end', table.map((t) => `${t.ran} of ${t.runs} (${Math.round((100 * t.ran) / t.runs)} %)`)).dataset.row = 'ran';
   const names = [...new Set(table.flatMap((t) => t.rows.map((r) => r.name)))];
-  const num = (v) => String(Number(v.toPrecision(4)));
   for (const name of names) {
     const label = table.flatMap((t) => t.rows).find((r) => r.name === name).label;
-    const tr = row(label, table.map((t) => {
-      const r = t.rows.find((x) => x.name === name);
-      return r ? `${num(r.median)} [${num(r.p5)}, ${num(r.p95)}]` : '—';
-    }));
+    const tr = row(label, table.map((t) => t.rows.find((x) => x.name === name)?.text ?? '—'));
     tr.dataset.row = name;
   }
   return el;

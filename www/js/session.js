@@ -162,7 +162,7 @@ export class RunSession {
     this.partial?.delete(scheme);
     this.results.set(scheme, data);
     // With its metrics: the charts' "what to look for" lines say how it ended.
-    this.charts.setRun(scheme, data.columns, data.metrics);
+    this.charts.setRun(scheme, data.columns, data.end);
     const m = data.metrics;
     // The module words the status ("ran the 40 s", or when and why it stopped).
     this.statusOf(scheme, m.plain, m.status);

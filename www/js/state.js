@@ -68,17 +68,18 @@ function list(value, allowed) {
 }
 
 /**
- * The state a URL asks for. `fieldPaths`, `schemeNames` and `signalNames` say what
- * exists; `presetNames` which presets do. Unknown keys are reported in `ignored`.
+ * The state a URL asks for. `fieldPaths`, `schemeNames`, `signalNames` and
+ * `scaleNames` say what exists; `presetNames` which presets do; `shownAtFirst`
+ * which schemes run unless the URL says. Unknown keys are reported in `ignored`.
  */
-export function readState(location, { fieldPaths, schemeNames, presetNames, signalNames, plantNames }) {
+export function readState(location, { fieldPaths, schemeNames, presetNames, signalNames, plantNames, shownAtFirst, scaleNames }) {
   const { values: p, pins } = params(location);
   const ignored = [];
   const state = {
     preset: null,
     plant: null,
     overrides: {},
-    schemes: ['direct', 'indirect', 'smc'],
+    schemes: [...shownAtFirst],
     view: 'overlay',
     embed: false,
     window: null,
@@ -133,7 +134,7 @@ export function readState(location, { fieldPaths, schemeNames, presetNames, sign
     } else if (key === 'scales') {
       for (const item of value.split(',')) {
         const [signal, scale] = item.split(':');
-        if (signalNames.includes(signal) && ['fit', 'bounds'].includes(scale)) state.scales[signal] = scale;
+        if (signalNames.includes(signal) && scaleNames.includes(scale)) state.scales[signal] = scale;
       }
     } else if (fieldPaths.includes(key)) {
       state.overrides[key] = value;

@@ -12,12 +12,13 @@ export class VesselView {
 
   /**
    * Draws the poses at `t`. `runs` is a list of { color, columns } with
-   * trace columns t, q1 (x), q2 (y), q3 (ψ) and qd1-qd3; `plant` gives the path size.
+   * trace columns t, q1 (x), q2 (y), q3 (ψ) and qd1-qd3; `view` is the module's
+   * plant view ({ size: the path's half-size }).
    */
-  draw(t, runs, plant) {
+  draw(t, runs, view) {
     const { ctx, canvas } = this;
     const size = clearSquare(canvas, ctx);
-    const reach = plant.path_a * 1.3;
+    const reach = view.size * 1.3;
     const scale = (size * 0.46) / reach;
     const toPx = (x, y) => [size / 2 + y * scale, size / 2 - x * scale];
     const stroke = getComputedStyle(canvas).color;

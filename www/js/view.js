@@ -74,7 +74,7 @@ export class RunView {
       item.style.setProperty('--scheme', s.color);
       const m = session.results.get(s.name).metrics;
       item.dataset.scheme = s.name;
-      item.textContent = m.status === 'ok' ? s.label : `${s.label} (stopped at ${Number(m.t_end.toPrecision(4))} s, ×)`;
+      item.textContent = m.stopped ? `${s.label} (${m.stopped}, ×)` : s.label;
       legend.append(item);
     }
     const ref = document.createElement('span');

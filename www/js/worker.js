@@ -1,10 +1,24 @@
 // A simulation worker: runs one scheme at a time in its own WASM instance, so the
 // page never waits on a simulation. Traces leave as transferred Float64Arrays; a
 // rate study's lines, an ensemble member's line and band signals (transferred
-// bytes) and a map cell leave as plain objects.
-import { initSync, runScheme, rateStudy, ensembleMember, mapCell } from '../pkg/els_playground.js';
+// bytes) and a map cell leave as plain objects. An ensemble's members and a map's
+// cells are run through a handle that reads the job's scenario and definition once.
+import { initSync, runScheme, rateStudy, EnsembleMembers, MapCells } from '../pkg/els_playground.js';
 
 const text = (err) => String(err?.message ?? err);
+
+/** The handle of the job in flight: { id, type, handle }. */
+let job = null;
+
+/** The handle for the job of `msg`, made by `make` when the job is new. */
+function jobHandle(msg, make) {
+  if (job?.id !== msg.id || job.type !== msg.type) {
+    job?.handle.free();
+    job = null; // so that a job whose handle cannot be made keeps no freed one
+    job = { id: msg.id, type: msg.type, handle: make() };
+  }
+  return job.handle;
+}
 
 self.onmessage = ({ data: msg }) => {
   if (msg.type === 'init') {
@@ -28,7 +42,8 @@ self.onmessage = ({ data: msg }) => {
   }
   if (msg.type === 'member') {
     try {
-      const run = ensembleMember(scenario, msg.definition, scheme, msg.k);
+      const members = jobHandle(msg, () => new EnsembleMembers(scenario, msg.definition));
+      const run = members.run(scheme, msg.k);
       self.postMessage({ type: 'done', id, scheme, k: msg.k, run }, [run.signals.buffer]);
     } catch (err) {
       self.postMessage({ type: 'failed', id, scheme, k: msg.k, message: text(err) });
@@ -37,7 +52,8 @@ self.onmessage = ({ data: msg }) => {
   }
   if (msg.type === 'cell') {
     try {
-      self.postMessage({ type: 'done', id, c: msg.c, cell: mapCell(scenario, msg.definition, msg.c) });
+      const cells = jobHandle(msg, () => new MapCells(scenario, msg.definition));
+      self.postMessage({ type: 'done', id, c: msg.c, cell: cells.run(msg.c) });
     } catch (err) {
       self.postMessage({ type: 'failed', id, c: msg.c, message: text(err) });
     }
@@ -78,11 +94,12 @@ self.onmessage = ({ data: msg }) => {
     const started = performance.now();
     const result = runScheme(scenario, scheme, progress, chunk, Math.max(1, Math.floor(points / 80)));
     const metrics = result.metrics();
+    const end = result.end();
     const rows = result.metricRows();
     const columns = result.columns();
     result.free();
     const ms = performance.now() - started;
-    self.postMessage({ type: 'done', id, scheme, metrics, rows, columns, ms }, Object.values(columns).map((a) => a.buffer));
+    self.postMessage({ type: 'done', id, scheme, metrics, end, rows, columns, ms }, Object.values(columns).map((a) => a.buffer));
   } catch (err) {
     self.postMessage({ type: 'failed', id, scheme, message: text(err) });
   }

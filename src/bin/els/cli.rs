@@ -200,10 +200,10 @@ pub struct RatesArgs {
     #[arg(long = "scheme", value_name = "NAME")]
     pub schemes: Vec<String>,
     /// Slowest sampling rate in Hz (the study takes the 1-2-5 series).
-    #[arg(long, value_name = "HZ", default_value_t = 100.0)]
+    #[arg(long, value_name = "HZ", default_value_t = els_playground::rates::RANGE.0)]
     pub from: f64,
     /// Fastest sampling rate in Hz.
-    #[arg(long, value_name = "HZ", default_value_t = 100_000.0)]
+    #[arg(long, value_name = "HZ", default_value_t = els_playground::rates::RANGE.1)]
     pub to: f64,
     /// Output folder.
     #[arg(long, value_name = "DIR")]

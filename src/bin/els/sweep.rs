@@ -9,8 +9,8 @@ use std::path::Path;
 use std::time::{Duration, Instant};
 
 use els_playground::plot::{self, MapMark, Theme};
-use els_playground::sweep::{Axis, Cell, Metric, NotAllowed, Outcome, Sweep, SweepError};
-use els_playground::{simulate, Scenario, Scheme};
+use els_playground::sweep::{Axis, Cell, Metric, NotAllowed, Sweep, SweepError};
+use els_playground::Scheme;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -127,31 +127,30 @@ fn ran(sweep: &Sweep, scheme: Scheme, cells: &[Cell], wall: Duration) -> String 
     )
 }
 
-/// The cells `range` of `sweep` under `scheme`, every scenario checked first (with
-/// the scheme's own precondition; a cell that fails is kept as not allowed), on
-/// every core; `done` takes each batch of cells in cell order.
+/// The cells `range` of `sweep` under `scheme`, each run as the library runs a
+/// cell (checked first, a cell that fails kept as not allowed), on every core;
+/// `done` takes each batch of cells in cell order.
 fn run_cells(
     sweep: &Sweep,
     scheme: Scheme,
     range: Range<usize>,
     mut done: impl FnMut(&[Cell]) -> Result<(), String>,
 ) -> Result<Vec<Cell>, String> {
-    let checked: Vec<Result<Scenario, NotAllowed>> = range
-        .clone()
-        .into_par_iter()
-        .map(|c| sweep.check(c, scheme).map_err(|r| r.why))
-        .collect();
-    let per_batch = (RUNS_PER_BATCH / sweep.seeds as usize).max(1);
+    // A batch holds about RUNS_PER_BATCH runs, and a cell for every thread.
+    let per_batch = (RUNS_PER_BATCH / sweep.seeds as usize).max(rayon::current_num_threads());
     let show = std::io::stderr().is_terminal();
     let mut cells = Vec::with_capacity(range.len());
     for start in range.clone().step_by(per_batch) {
         let end = (start + per_batch).min(range.end);
-        let batch = run_batch(
-            sweep,
-            scheme,
-            start..end,
-            &checked[start - range.start..end - range.start],
-        )?;
+        let batch: Vec<Cell> = (start..end)
+            .into_par_iter()
+            .map(|c| {
+                sweep
+                    .run_cell(c, scheme)
+                    .map(|(cell, _)| cell)
+                    .map_err(|e| format!("at {}, seed {}: {}", at(sweep, c), e.seed, e.error))
+            })
+            .collect::<Result<_, String>>()?;
         done(&batch)?;
         cells.extend(batch);
         if show {
@@ -162,40 +161,6 @@ fn run_cells(
         eprintln!();
     }
     Ok(cells)
-}
-
-/// The cells `batch`, whose checked scenarios are `checked`: every seed of each
-/// allowed cell run on every core, the others kept as not allowed.
-fn run_batch(
-    sweep: &Sweep,
-    scheme: Scheme,
-    batch: Range<usize>,
-    checked: &[Result<Scenario, NotAllowed>],
-) -> Result<Vec<Cell>, String> {
-    let seeds = sweep.seeds as usize;
-    let jobs: Vec<(usize, &Scenario)> = batch
-        .clone()
-        .zip(checked)
-        .filter_map(|(c, s)| s.as_ref().ok().map(|s| (c, s)))
-        .collect();
-    let outcomes: Vec<Outcome> = (0..jobs.len() * seeds)
-        .into_par_iter()
-        .map(|job| {
-            let ((c, cell), k) = (jobs[job / seeds], job % seeds);
-            let s = sweep.seeded(cell, k as u64);
-            let run = simulate(&s, scheme)
-                .map_err(|e| format!("at {}, seed {}: {e}", at(sweep, c), s.disturbance.seed))?;
-            Ok(sweep.outcome(&run))
-        })
-        .collect::<Result<_, String>>()?;
-    let mut runs = outcomes.chunks(seeds);
-    Ok(batch
-        .zip(checked)
-        .map(|(c, s)| match s {
-            Ok(_) => sweep.cell(c, runs.next().unwrap_or_default()),
-            Err(why) => sweep.refused(c, *why),
-        })
-        .collect())
 }
 
 /// Cell `c`'s values, as `task.delta = 0.3, plant.m1 = 2`.

@@ -1,6 +1,6 @@
-//! The runs the page shows, current and pinned, with an ensemble's bands: kept in
-//! WASM for drawing charts ([`view`]), reading values off them and exporting CSV;
-//! the bands are fed member by member ([`bands`]).
+//! The runs the page shows, current and pinned, with an ensemble of the current
+//! scenario: kept in WASM for drawing charts ([`view`]), reading values off them
+//! and exporting CSV; the ensemble is fed member by member ([`ensemble`]).
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -10,14 +10,14 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::{read_scenario, read_scheme, to_js};
-use crate::ensemble::{BandSeries, Bands};
+use crate::ensemble::{BandSeries, Reduction};
 use crate::plot;
 use crate::report::RunEnd;
 use crate::scenario::Scenario;
 use crate::scheme::Scheme;
 use crate::sim::{Signal, Status, Trace};
 
-mod bands;
+mod ensemble;
 mod view;
 
 /// A chart drawn as SVG, with where its plotting area and its legend lie (in SVG
@@ -61,55 +61,30 @@ pub struct Charts {
     /// How the finished current runs ended (a run still in progress has none).
     ends: Vec<(Scheme, RunEnd)>,
     pins: Vec<Pin>,
-    /// The bands of an ensemble of the current scenario, per scheme.
-    bands: Vec<(Scheme, Bands)>,
+    /// An ensemble of the current scenario, reduced as its members come.
+    ensemble: Option<Reduction>,
     /// The band series drawn so far since the bands last changed.
     band_series: RefCell<Vec<(Scheme, String, Rc<BandSeries>)>>,
 }
 
-/// How a run ended, from its metrics object (`RunResult.metrics()`: `status`,
-/// `stop_t`, `stop_joint`, `chattering` and `stats.dt`); None when undefined (a
-/// run still in progress).
-fn read_end(metrics: &JsValue) -> Result<Option<RunEnd>, JsError> {
-    #[derive(serde::Deserialize)]
-    struct Step {
-        dt: f64,
-    }
+/// How a run ended, from `RunResult.end()`'s { status (the status as data),
+/// chattering, step }; None when undefined (a run still in progress).
+fn read_end(end: &JsValue) -> Result<Option<RunEnd>, JsError> {
     #[derive(serde::Deserialize)]
     struct Ended {
-        status: String,
-        stop_t: Option<f64>,
-        stop_joint: Option<usize>,
+        status: Status,
         chattering: Vec<f64>,
-        stats: Step,
+        step: f64,
     }
-    if metrics.is_undefined() || metrics.is_null() {
+    if end.is_undefined() || end.is_null() {
         return Ok(None);
     }
-    let e: Ended = serde_wasm_bindgen::from_value(metrics.clone())
-        .map_err(|e| JsError::new(&format!("metrics: {e}")))?;
-    let t = || {
-        e.stop_t
-            .ok_or_else(|| JsError::new(&format!("metrics: a {} run needs stop_t", e.status)))
-    };
-    let status = match e.status.as_str() {
-        "ok" => Status::Ok,
-        "barrier" => Status::Barrier {
-            t: t()?,
-            joint: e.stop_joint.unwrap_or(0),
-        },
-        "diverged" => Status::Diverged { t: t()? },
-        "step_budget" => Status::StepBudget { t: t()? },
-        other => {
-            return Err(JsError::new(&format!(
-                "metrics: unknown status {other:?}; expected ok, barrier, diverged or step_budget"
-            )))
-        }
-    };
+    let e: Ended =
+        serde_wasm_bindgen::from_value(end.clone()).map_err(|e| JsError::new(&format!("end: {e}")))?;
     Ok(Some(RunEnd {
-        status,
+        status: e.status,
         chattering: e.chattering,
-        step: e.stats.dt,
+        step: e.step,
     }))
 }
 
@@ -138,7 +113,7 @@ impl Charts {
             traces: Vec::new(),
             ends: Vec::new(),
             pins: Vec::new(),
-            bands: Vec::new(),
+            ensemble: None,
             band_series: RefCell::new(Vec::new()),
         })
     }
@@ -153,7 +128,7 @@ impl Charts {
         }
         // The bands belong to an ensemble of one scenario; they stay while it does.
         if scenario != self.scenario {
-            self.clear_bands();
+            self.clear_ensemble();
         }
         self.scenario = scenario;
         self.traces.clear();
@@ -162,13 +137,13 @@ impl Charts {
     }
 
     /// Adds or replaces the run of `scheme` from an object of trace columns (as
-    /// `RunResult.columns()` gives them) and, once it has finished, its `metrics`
-    /// (as `RunResult.metrics()` gives them: how it ended); undefined while it runs.
+    /// `RunResult.columns()` gives them) and, once it has finished, how it ended
+    /// (as `RunResult.end()` gives it); undefined while it runs.
     #[wasm_bindgen(js_name = setRun)]
-    pub fn set_run(&mut self, scheme: &str, columns: &JsValue, metrics: JsValue) -> Result<(), JsError> {
+    pub fn set_run(&mut self, scheme: &str, columns: &JsValue, end: JsValue) -> Result<(), JsError> {
         let scheme = read_scheme(scheme)?;
         let trace = read_trace(scheme, columns)?;
-        let end = read_end(&metrics)?;
+        let end = read_end(&end)?;
         put(&mut self.traces, scheme, trace);
         self.ends.retain(|(s, _)| *s != scheme);
         if let Some(end) = end {
@@ -232,6 +207,13 @@ impl Charts {
             })
             .collect();
         to_js(&list)
+    }
+
+    /// What the animation draws the plant with: { kind: "arm", links: [m, …] } or
+    /// { kind: "vessel", size (the path's half-size, m) }.
+    #[wasm_bindgen(js_name = plantView)]
+    pub fn plant_view(&self) -> Result<JsValue, JsError> {
+        to_js(&self.scenario.plant.view())
     }
 
     /// The CSV of the run of `scheme`.

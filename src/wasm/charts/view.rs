@@ -6,12 +6,13 @@ use js_sys::Reflect;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use super::bands::BandCurves;
+use super::ensemble::BandCurves;
 use super::{Chart, Charts};
 use crate::plot::{self, Scale};
 use crate::scenario::Scenario;
 use crate::scheme::Scheme;
 use crate::sim::{Curves, Signal};
+use crate::text::reading;
 use crate::wasm::{read_theme, to_js};
 
 /// What one chart shows: its signal, the runs' curves and the ensembles' bands.
@@ -121,7 +122,8 @@ impl Charts {
 
     /// The curves of the chart of `signal` as a table of `rows` rows evenly spread over
     /// `t_range` (the whole run when undefined), each curve read at its sample nearest
-    /// the row's time: { columns: [t, curve names…], rows: [[t, value or null…]] }.
+    /// the row's time: { columns: [t, curve names…], rows: [[t, value or null…]],
+    /// texts (the same as the table shows them) }.
     pub fn table(
         &self,
         signal: &str,
@@ -133,6 +135,8 @@ impl Charts {
         struct Table {
             columns: Vec<String>,
             rows: Vec<Vec<Option<f64>>>,
+            /// The rows as the table shows them ("–" where a curve has no sample).
+            texts: Vec<Vec<String>>,
         }
         if !(2..=2000).contains(&rows) {
             return Err(JsError::new("rows: must be 2-2000"));
@@ -142,18 +146,26 @@ impl Charts {
         let columns = std::iter::once("t [s]".to_string())
             .chain(panel.lines.iter().map(|l| l.name.clone()))
             .collect();
-        let rows = panel
+        let rows: Vec<Vec<Option<f64>>> = panel
             .table(t_range, rows as usize)
             .into_iter()
             .map(|(t, values)| std::iter::once(Some(t)).chain(values).collect())
             .collect();
-        to_js(&Table { columns, rows })
+        let texts = rows
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .map(|v| v.map_or_else(|| "–".into(), reading))
+                    .collect()
+            })
+            .collect();
+        to_js(&Table { columns, rows, texts })
     }
 
     /// Every curve of `signal` for `schemes` (all when undefined) read at time `t`:
-    /// [{ label, color, dashed, value }] with value null where a curve has no
-    /// sample there (a run that stopped earlier); a pinned curve's label names its
-    /// scheme and its pin.
+    /// { time (in words), readings: [{ label, color, dashed, value, text }] } with
+    /// value null where a curve has no sample there (a run that stopped earlier); a
+    /// pinned curve's label names its scheme and its pin.
     pub fn readout(&self, signal: &str, t: f64, schemes: JsValue) -> Result<JsValue, JsError> {
         #[derive(Serialize)]
         struct Reading {
@@ -161,6 +173,14 @@ impl Charts {
             color: String,
             dashed: bool,
             value: Option<f64>,
+            /// "Direct (30): 0.1235", as the readout shows it.
+            text: String,
+        }
+        #[derive(Serialize)]
+        struct Readout {
+            /// "t = 1.25 s".
+            time: String,
+            readings: Vec<Reading>,
         }
         let view = self.view(signal, &schemes)?;
         let panel = view.panel(&self.scenario);
@@ -170,6 +190,7 @@ impl Charts {
             .map(|(line, value)| {
                 let c = line.color;
                 Reading {
+                    text: format!("{}: {}", line.name, value.map_or_else(|| "–".into(), reading)),
                     label: line.name.clone(),
                     color: format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2),
                     dashed: line.dashed,
@@ -177,7 +198,10 @@ impl Charts {
                 }
             })
             .collect();
-        to_js(&list)
+        to_js(&Readout {
+            time: format!("t = {} s", reading(t)),
+            readings: list,
+        })
     }
 
     /// Draws `signal` for the runs in `schemes` (all when undefined) as SVG of
