@@ -6,6 +6,7 @@ import { after } from 'node:test';
 import { holdBrowser } from './harness.mjs';
 import './a11y.test.mjs';
 import './course.test.mjs';
+import './embed.test.mjs';
 import './explorer.test.mjs';
 import './hardening.test.mjs';
 import './live.test.mjs';

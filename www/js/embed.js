@@ -2,10 +2,13 @@
 // page may ask. Outgoing (to the parent, at the origin `origin=` names, or any):
 // `els-playground:height` (and LMSs' `lti.frameResize`) whenever the content's
 // height changes, `ready`, `run-started`, `run-finished` with the metrics, `state`
-// in answer to `get-state`, and `error`. Incoming (from the parent only, and only
-// from an allowed origin): `set` (fields, schemes, preset), `run` and `get-state`.
-// Nothing received is evaluated or inserted as HTML; a malformed message gets an
-// `error` event, never an exception. Documented in docs/embedding.md.
+// in answer to `get-state`, and `error` (a request it could not follow, or a field
+// whose invalid value the page shows). Incoming (from the parent only, and only
+// from an allowed origin): `set` (fields, schemes, preset), `run` and `get-state`;
+// `set` and `run` take effect on the next animation frame, so a burst of them is
+// one run of the last state. Nothing received is evaluated or inserted as HTML; a
+// malformed message gets an `error` event, never an exception. Documented in
+// docs/embedding.md.
 
 const PREFIX = 'els-playground:';
 
@@ -66,52 +69,103 @@ export class EmbedApi {
     }
     const kind = data.type.slice(PREFIX.length);
     if (kind === 'set') this.applyRequest(data);
-    else if (kind === 'run') this.session.refresh();
-    else if (kind === 'get-state') this.emit('state', { id: data.id ?? null, ...this.session.snapshot() });
-    else this.emit('error', { message: `unknown request ${JSON.stringify(data.type).slice(0, 80)}; use set, run or get-state` });
+    else if (kind === 'run') this.schedule(true);
+    else if (kind === 'get-state') {
+      // A change still waiting for its frame is taken first, so the answer is current.
+      this.flush();
+      this.emit('state', { id: data.id ?? null, ...this.session.snapshot() });
+    } else this.emit('error', { message: `unknown request ${JSON.stringify(data.type).slice(0, 80)}; use set, run or get-state` });
   }
 
-  /** `set`: a preset, then fields ({ path: value }), then schemes ([names]); anything
-   *  unknown is reported and the rest applied. */
+  /** Runs the scenario (when `run`) and posts the requests' errors on the next
+   *  animation frame: a burst of requests is one refresh, of the state the last of
+   *  them left, and one event per distinct error. */
+  schedule(run) {
+    this.dirty ||= run;
+    this.frame ??= requestAnimationFrame(() => this.flush());
+  }
+
+  /** A request's `message` that could not be followed (about the field at
+   *  `field`, if any), posted with the next frame, with the number of requests it
+   *  stands for when more than one. */
+  refuse(message, field) {
+    this.refusals ??= new Map();
+    const event = this.refusals.get(message) ?? { ...(field && { field }), message, count: 0 };
+    event.count += 1;
+    this.refusals.set(message, event);
+    this.schedule(false);
+  }
+
+  /** Takes what waits for its frame now. */
+  flush() {
+    if (this.frame === undefined || this.frame === null) return;
+    cancelAnimationFrame(this.frame);
+    this.frame = null;
+    for (const { count, ...event } of this.refusals?.values() ?? []) this.emit('error', count > 1 ? { ...event, count } : event);
+    this.refusals = null;
+    if (!this.dirty) return;
+    this.dirty = false;
+    this.toolbar.checkSchemeBoxes();
+    this.session.refresh();
+  }
+
+  /** An `error` event for each field whose invalid value the page now shows (once
+   *  per message); `errors` maps field paths to the messages shown. */
+  reportInvalid(errors) {
+    const reported = this.reported ?? new Map();
+    this.reported = new Map(Object.entries(errors));
+    for (const [field, message] of this.reported) {
+      if (reported.get(field) !== message) this.emit('error', { field, message });
+    }
+  }
+
+  /** `set`: a preset, then fields ({ path: value }), then schemes ([names]),
+   *  refused whole (nothing applied or run) when one of them is not of its form;
+   *  unknown names and locked fields are reported and the rest applied. What the
+   *  course page may change the scenario model says (`mayChange`). */
   applyRequest({ preset, fields, schemes }) {
-    const { model, session } = this;
+    const { model } = this;
     const { state } = model;
+    const form = [];
+    if (preset !== undefined && typeof preset !== 'string') form.push('preset must be the name of a preset');
+    if (fields !== undefined && (typeof fields !== 'object' || fields === null || ![Object.prototype, null].includes(Object.getPrototypeOf(fields)))) {
+      form.push('fields must be an object of field paths and values, such as { "direct.k": 5 }');
+    }
+    if (schemes !== undefined && (!Array.isArray(schemes) || schemes.some((s) => typeof s !== 'string'))) form.push('schemes must be a list of scheme names');
+    if (form.length) {
+      this.refuse(`the set request was refused: ${form.join('; ')}`);
+      return;
+    }
     const problems = [];
+    let changed = false;
     if (preset !== undefined) {
-      const known = model.entry().presets.some((p) => p.name === preset);
-      if (known) {
+      if (model.entry().presets.some((p) => p.name === preset)) {
+        // Every field the course page locked keeps its value.
+        state.overrides = model.hold(preset, {}, 'course').overrides;
         state.preset = preset;
-        state.overrides = {};
+        changed = true;
       } else problems.push(`preset ${JSON.stringify(preset).slice(0, 60)} is not one of this plant's`);
     }
-    if (fields !== undefined) {
-      if (typeof fields !== 'object' || fields === null || Array.isArray(fields)) problems.push('fields must be an object of field paths and values');
+    for (const [path, value] of Object.entries(fields ?? {})) {
+      const spec = model.fieldByPath.get(path);
+      if (!spec) problems.push(`unknown field ${JSON.stringify(path).slice(0, 60)}`);
+      else if (!model.mayChange(path, 'course')) this.refuse(`${spec.label} is locked (locked=): it keeps ${model.texts()[path]}`, path);
       else {
-        for (const [path, value] of Object.entries(fields)) {
-          const spec = model.fieldByPath.get(path);
-          if (!spec) {
-            problems.push(`unknown field ${JSON.stringify(path).slice(0, 60)}`);
-            continue;
-          }
-          const text = Array.isArray(value) ? value.map(String).join(',') : String(value);
-          state.overrides[path] = text.slice(0, 200);
-        }
+        const text = Array.isArray(value) ? value.map(String).join(',') : String(value);
+        state.overrides[path] = text.slice(0, 200);
+        // Set again, an invalid value is reported again.
+        this.reported?.delete(path);
+        changed = true;
       }
     }
     if (schemes !== undefined) {
       const names = model.schemes.map((s) => s.name);
-      if (!Array.isArray(schemes)) problems.push('schemes must be a list of scheme names');
-      else {
-        const unknown = schemes.filter((s) => !names.includes(s));
-        if (unknown.length) problems.push(`unknown scheme(s) ${unknown.map(String).join(', ').slice(0, 80)}`);
-        state.schemes = names.filter((n) => schemes.includes(n));
-        this.toolbar.checkSchemeBoxes();
-      }
+      const unknown = schemes.filter((s) => !names.includes(s));
+      if (unknown.length) problems.push(`unknown scheme(s) ${unknown.join(', ').slice(0, 80)}`);
+      state.schemes = names.filter((n) => schemes.includes(n));
+      changed = true;
     }
-    if (problems.length) this.emit('error', { message: problems.join('; ') });
-    session.refresh();
-    // A field the parent set that is not valid is reported by name too.
-    const invalid = Object.entries(session.errors);
-    if (invalid.length) this.emit('error', { message: invalid.map(([, m]) => m).join('; '), fields: invalid.map(([p]) => p) });
+    if (problems.length) this.refuse(problems.join('; '));
+    if (changed) this.schedule(true);
   }
 }

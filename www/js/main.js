@@ -39,7 +39,10 @@ function start(module) {
   // A link's ensemble and map run once the first runs are done.
   let linked = null;
   const session = new RunSession(model, runner, {
-    inputs: (errors) => toolbar.showInputs(errors),
+    inputs: (errors) => {
+      toolbar.showInputs(errors);
+      embed.reportInvalid(errors);
+    },
     invalid: () => pins.render(),
     scenario: (scenario) => ensemble.checkScenario(scenario),
     charts: (fresh) => (fresh ? pins.showAll() : pins.relabel()),

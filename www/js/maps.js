@@ -51,7 +51,13 @@ export class MapPanel {
   /** The field and scheme choices of the current plant, and the form from the link
    *  or the module's default map. */
   fillChoices() {
-    this.axes = new Map(mapAxes(this.session.scenarioUsed ?? this.model.preset().scenario).map((a) => [a.value, a]));
+    const scenario = this.session.scenarioUsed ?? this.model.preset().scenario;
+    // In an embed the menus list only what the student may change.
+    const all = mapAxes(scenario);
+    this.withheld = new Set(all.map((a) => a.value));
+    const allowed = all.filter((a) => this.fieldsOf(scenario, a).every((path) => this.model.mayChange(path, 'student')));
+    this.axes = new Map(allowed.map((a) => [a.value, a]));
+    for (const a of allowed) this.withheld.delete(a.value);
     for (const axis of ['x', 'y']) {
       const select = $(`map-${axis}-field`);
       select.replaceChildren();
@@ -60,7 +66,42 @@ export class MapPanel {
     }
     $('map-scheme').replaceChildren(...this.model.schemes.map((s) => new Option(s.label, s.name)));
     const parts = readDefinition(this.model.state.map);
-    this.fillForm(parts.length ? parts : this.form.default);
+    const refused = this.refused(parts);
+    if (refused.length) {
+      // A link's map over a field the student may not change is not run.
+      $('map-error').textContent = `${refused.join(' and ')}: set by the course page, so this map cannot vary it; choose a field the menus offer.`;
+      this.model.state.map = null;
+    }
+    // The module's default map, without the fields not offered here.
+    const fallback = this.form.default.filter(([k, v]) => k !== 'vary' || this.axes.has(v));
+    if (!fallback.some(([k]) => k === 'vary') && this.axes.size) fallback.unshift(['vary', this.axes.keys().next().value]);
+    this.fillForm(parts.length && !refused.length ? parts : fallback);
+  }
+
+  /** The fields a definition's `parts` vary that the menus withhold in an embed, by label. */
+  refused(parts) {
+    return parts
+      .filter(([k]) => k === 'vary')
+      .map(([, v]) => (v.includes('=') ? v.slice(0, v.indexOf('=')) : v))
+      .filter((path) => this.withheld.has(path))
+      .map((path) => this.model.fieldByPath.get(path.replace(/\[\d+\]$/, ''))?.label ?? path);
+  }
+
+  /** The field paths a map along `axis` (a `mapAxes` choice) sets: its own, or
+   *  for an axis that is no field (the initial error's share of its bound) those its
+   *  first cell sets, as the module says; none is known when it cannot say. */
+  fieldsOf(scenario, axis) {
+    const path = axis.value.replace(/\[\d+\]$/, '');
+    if (this.model.fieldByPath.has(path)) return [path];
+    let job;
+    try {
+      job = new MapJob(scenario, { vary: [`${axis.value}=${axis.from}:${axis.to}:2`], scheme: this.model.schemes[0].name, metric: this.form.outcomes[0].name, seeds: 1 });
+      return job.cellFields(0).map((f) => f.path);
+    } catch {
+      return [null];
+    } finally {
+      job?.free();
+    }
   }
 
   fillForm(parts) {
@@ -315,10 +356,12 @@ export class MapPanel {
     for (const { path, value } of map.job.cellFields(c)) {
       overrides[path] = fieldText(this.model.fieldByPath.get(path), value);
     }
-    this.model.load(map.base.preset, overrides);
+    // What the student may not change keeps its value (the model decides).
+    const kept = this.model.load(map.base.preset, overrides);
     this.session.refresh();
     const paths = map.job.axes().map((a) => a.path);
-    $('map-readout').textContent = `Loaded ${paths.join(' and ')} of that cell into the view above (Back returns).`;
+    const held = kept.length ? ` ${this.model.keptText(kept)}` : '';
+    $('map-readout').textContent = `Loaded ${paths.join(' and ')} of that cell into the view above (Back returns).${held}`;
     $('plots').scrollIntoView({ block: 'start' });
   }
 }

@@ -1,10 +1,16 @@
 // The scenario model: the module's catalog (plants, presets, fields, schemes and the
 // signals each plant's charts show), which plant and preset the page is on, the
 // fields the user changed (as text, validated like typed input), the scenario they
-// make, and its permalink. It knows nothing of the DOM but the URL.
+// make, and its permalink. It knows nothing of the DOM but the URL. In an embed it
+// also decides, for every path that changes fields, which fields that path may
+// change (`mayChange`, `hold`).
 import { forms, validateScenario, schemes as schemeList, plants as plantList, fields as fieldList, presets as presetList, Charts } from '../pkg/els_playground.js';
 import { fieldText, parseField, withLabels } from './controls.js';
 import { getPath, setPath, readState, writeHash } from './state.js';
+
+/** The parts of a link that set up a lesson in an embed: fixed for the frame's life,
+ *  whatever Back, Forward or a new hash says. */
+const LESSON = ['embed', 'plots', 'controls', 'locked', 'origins'];
 
 export class ScenarioModel {
   /** Reads the catalog from the module and the state from the page's URL. */
@@ -103,8 +109,10 @@ export class ScenarioModel {
     return Object.fromEntries(this.fields.map((f) => [f.path, fieldText(f, getPath(scenario, f.path))]));
   }
 
-  /** Takes a field's new text; null returns it to the preset's value. */
+  /** Takes a field's new text; null returns it to the preset's value. A field the
+   *  student may not change is left as it is. */
   edit(path, text) {
+    if (!this.mayChange(path, 'student')) return;
     const spec = this.fieldByPath.get(path);
     const presetText = fieldText(spec, getPath(this.preset().scenario, path));
     if (text === null || text === presetText) delete this.state.overrides[path];
@@ -145,38 +153,107 @@ export class ScenarioModel {
   /** Switches to the preset `name`, dropping the changed fields; when there were
    *  some, the switch is a new history entry, so that Back brings them back. */
   leavePreset(name) {
-    const dropped = Object.keys(this.state.overrides).length;
+    // In an embed the fields the student may not change keep their values (a
+    // switch of plant has other fields: nothing to keep).
+    const same = this.presets.find((p) => p.name === name).plant === this.plant.name;
+    const { overrides, kept } = same ? this.hold(name, {}, 'student') : { overrides: {}, kept: [] };
+    const dropped = Object.keys(this.state.overrides).filter((p) => !(p in overrides)).length;
     this.state.preset = name;
-    this.state.overrides = {};
+    this.state.overrides = overrides;
+    this.keptNote(kept);
     if (dropped) {
       this.pushNextUrl = true;
       this.droppedNote = `${dropped} changed field(s) were dropped with the switch to ${name}; the browser's Back button brings them back.`;
     }
   }
 
-  /** The note of the last preset switch that dropped changed fields, once. */
+  /** The note of the last change that dropped changed fields or kept locked ones, once. */
   takeDroppedNote() {
-    const text = this.droppedNote;
+    const text = [this.droppedNote, this.heldNote].filter(Boolean).join(' ') || null;
     this.droppedNote = null;
+    this.heldNote = null;
     return text;
   }
 
-  /** Opens the preset `name` with `overrides` as a new history entry (Back returns). */
+  /** Opens the preset `name` with `overrides` as a new history entry (Back returns),
+   *  as the student may: returns the paths of the fields that kept their values. */
   load(name, overrides) {
+    const held = this.hold(name, overrides, 'student');
     this.state.preset = name;
-    this.state.overrides = overrides;
+    this.state.overrides = held.overrides;
     this.pushNextUrl = true;
+    this.keptNote(held.kept);
+    return held.kept;
+  }
+
+  /** True when a change made `by` the student (the controls, a map cell, a pin,
+   *  Back or Forward) or `by` the course page (the embed API's `set`) may change the
+   *  field at `path` (an element `task.q0[1]` is its field's). Outside an embed
+   *  anything may change; in one, nothing may change a field `locked=` names, the
+   *  student may change only the fields `controls=` names, and the course page any
+   *  other field. */
+  mayChange(path, by) {
+    const { embed, controls, locked } = this.state;
+    if (!embed) return true;
+    const field = path.replace(/\[\d+\]$/, '');
+    if (locked?.includes(field)) return false;
+    return by === 'course' || Boolean(controls?.includes(field));
+  }
+
+  /** `overrides` on the preset `name` (of this plant) as a change `by` (see
+   *  `mayChange`) may make them, every field it may not change keeping the text it
+   *  has in `current` (the page's now): { overrides, kept } with kept the paths of
+   *  the fields that would have changed. */
+  hold(name, overrides, by, current = this.texts()) {
+    const scenario = this.presets.find((p) => p.name === name).scenario;
+    const out = { ...overrides };
+    const kept = [];
+    for (const f of this.fields) {
+      if (this.mayChange(f.path, by)) continue;
+      const presetText = fieldText(f, getPath(scenario, f.path));
+      if ((out[f.path] ?? presetText) !== current[f.path]) kept.push(f.path);
+      if (current[f.path] === presetText) delete out[f.path];
+      else out[f.path] = current[f.path];
+    }
+    return { overrides: out, kept };
+  }
+
+  /** "κ_c, output bound is set by the course page: it keeps 1.22,1.22." for the
+   *  fields at `paths`. */
+  keptText(paths) {
+    const texts = this.texts();
+    return paths.map((p) => `${this.fieldByPath.get(p).label} is set by the course page: it keeps ${texts[p]}.`).join(' ');
+  }
+
+  /** Keeps the words for the fields at `paths` that a change left as they were, for
+   *  the next "Up to date." line. */
+  keptNote(paths) {
+    if (paths.length) this.heldNote = this.keptText(paths);
   }
 
   /** Takes the scenario from the URL again (after Back or Forward), keeping the pins;
    *  true when that changed the plant. */
   restoreFromUrl() {
-    const pins = this.state.pins;
+    const before = this.state;
     const plantBefore = this.plant.name;
+    const texts = this.texts();
     this.state = readState(location, this.stateNames);
-    this.state.pins = pins;
+    this.state.pins = before.pins;
+    if (before.embed) for (const key of LESSON) this.state[key] = before[key];
     this.resolvePreset();
-    return this.plant.name !== plantBefore;
+    if (!before.embed) return this.plant.name !== plantBefore;
+    // In an embed a new hash changes only what the student may change: the plant
+    // stays, and so do the fields the course page set or locked.
+    if (this.plant.name !== plantBefore) {
+      this.state = before;
+      this.usePlant(plantBefore);
+      this.heldNote = `The plant is set by the course page: it stays ${this.plant.label}.`;
+      return false;
+    }
+    const held = this.hold(this.state.preset, this.state.overrides, 'student', texts);
+    this.state.overrides = held.overrides;
+    this.keptNote(held.kept);
+    return false;
   }
 
   /** Puts the state in the URL: in place, or as a new history entry once after a

@@ -38,6 +38,8 @@ export class Pins {
       pin.id = this.nextId++;
       pin.plant = this.model.presets.find((p) => p.name === pin.preset).plant;
       pin.results = null; // simulated after the first run
+      // In an embed a link's pin differs only in what the student may change.
+      if (pin.plant === this.model.plant.name) pin.overrides = this.model.hold(pin.preset, pin.overrides, 'student').overrides;
     }
     $('pin').addEventListener('click', () => this.pinCurrent());
     this.render();
