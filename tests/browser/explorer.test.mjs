@@ -282,4 +282,21 @@ describe('map view', () => {
     assert.equal(await page.locator('#map-section').getAttribute('data-state'), 'idle');
     await page.close();
   });
+
+  test('the field menus follow the plant, and a chosen field\'s range starts around its current value', async () => {
+    const page = await openPage(context, `${base}#preset=kappa-c&schemes=direct&sim.t_f=1`);
+    let before = await runs(page);
+    await setField(page, 'direct.k', '20');
+    await finished(page, before);
+    await page.selectOption('#map-x-field', 'direct.k');
+    assert.deepEqual([await page.inputValue('#map-x-from'), await page.inputValue('#map-x-to')], ['5', '80']);
+    before = await runs(page);
+    await page.selectOption('#plant', 'vessel');
+    const options = await page.locator('#map-x-field option').allInnerTexts();
+    assert.ok(options.some((o) => /, x position$/.test(o)) && options.some((o) => /, heading$/.test(o)), `the vessel's DOFs: ${options.slice(0, 6)}`);
+    assert.ok(!options.some((o) => /joint 1/.test(o)), 'no joint of the arm');
+    await finished(page, before);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
 });

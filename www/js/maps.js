@@ -51,7 +51,7 @@ export class MapPanel {
   /** The field and scheme choices of the current plant, and the form from the link
    *  or the module's default map. */
   fillChoices() {
-    const scenario = this.session.scenarioUsed ?? this.model.preset().scenario;
+    const scenario = this.currentScenario();
     // In an embed the menus list only what the student may change.
     const all = mapAxes(scenario);
     this.withheld = new Set(all.map((a) => a.value));
@@ -128,10 +128,19 @@ export class MapPanel {
     }
   }
 
-  /** The range a newly chosen field starts from, as the module gives it. */
+  /** The main view's scenario, or the preset's while another plant has just been
+   *  chosen and not yet run. */
+  currentScenario() {
+    const used = this.session.scenarioUsed;
+    return used?.plant?.model === this.model.plant.name ? used : this.model.preset().scenario;
+  }
+
+  /** The range a newly chosen field starts from, around its current value, as the
+   *  module gives it. */
   defaultAxisRange(axis) {
-    const choice = this.axes.get($(`map-${axis}-field`).value);
-    if (!choice) return;
+    const value = $(`map-${axis}-field`).value;
+    if (!this.axes.has(value)) return;
+    const choice = mapAxes(this.currentScenario()).find((a) => a.value === value);
     $(`map-${axis}-from`).value = choice.from;
     $(`map-${axis}-to`).value = choice.to;
     $(`map-${axis}-n`).value = String(choice.points);
