@@ -7,7 +7,7 @@ mod summary;
 mod table;
 
 pub use look_for::{look_for, RunEnd};
-pub use summary::{metrics_json, Summary};
+pub use summary::{metrics_json, summaries_json, Summary};
 pub use table::{comparison_table, metric_rows, Cell, Row};
 
 use crate::scheme::PaperMetrics;

@@ -1,12 +1,14 @@
 //! One scheme's run for the page's workers: progress and trace rows streamed to
 //! JS as it goes, and the finished run's metrics, table rows and trace columns.
 
+use std::collections::BTreeMap;
+
 use js_sys::{Float64Array, Function, Object, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::{read_scenario, read_scheme, scenario_error, to_js};
-use crate::report::Summary;
+use crate::report::{summaries_json, Summary};
 use crate::sim::{simulate_watched, Run, Status, Trace, Watch};
 
 /// What a run tells JS as it goes: its progress, and its new trace rows.
@@ -64,6 +66,18 @@ pub fn run_scheme(
     };
     let run = simulate_watched(&scenario, scheme, &mut watch).map_err(scenario_error)?;
     Ok(RunResult { run })
+}
+
+/// metrics.json, byte for byte as `els run` writes it, of `metrics`: an object of
+/// scheme name → that scheme's `RunResult.metrics()`, as the page keeps them.
+#[wasm_bindgen(js_name = metricsJson)]
+pub fn metrics_json(metrics: JsValue) -> Result<String, JsValue> {
+    let by_scheme: BTreeMap<String, Summary<'static>> = serde_wasm_bindgen::from_value(metrics)
+        .map_err(|e| JsError::new(&format!("metrics: not the metrics of runs: {e}")))?;
+    for name in by_scheme.keys() {
+        read_scheme(name)?;
+    }
+    Ok(summaries_json(by_scheme))
 }
 
 /// One finished run.

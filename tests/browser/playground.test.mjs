@@ -207,14 +207,19 @@ describe('playground', () => {
     const csvFile = await (await csvDownload).path();
     const csv = readFileSync(csvFile, 'utf8');
     const out = mkdtempSync(join(tmpdir(), 'els-native-'));
-    execFileSync(join(repo, 'target/release/els'), ['run', '--config', join(repo, 'scenarios/kappa-c.json'), '--scheme', 'direct', '--out', out]);
+    const shown = ['direct', 'indirect', 'smc'];
+    execFileSync(join(repo, 'target/release/els'), ['run', '--config', join(repo, 'scenarios/kappa-c.json'), ...shown.flatMap((s) => ['--scheme', s]), '--out', out]);
     assert.ok(csv === readFileSync(join(out, 'direct.csv'), 'utf8'), 'Chromium CSV equals native CSV byte for byte');
     const jsonDownload = page.waitForEvent('download');
     await page.locator('[data-export="json"]').click();
-    const json = JSON.parse(readFileSync(await (await jsonDownload).path(), 'utf8'));
+    const text = readFileSync(await (await jsonDownload).path(), 'utf8');
+    const json = JSON.parse(text);
     assert.deepEqual(json.scenario.task.kappa_d, [0, 0]);
-    assert.deepEqual(Object.keys(json.metrics), ['direct', 'indirect', 'smc']);
+    assert.deepEqual(Object.keys(json.metrics), shown);
     assert.equal(json.metrics.direct.status, 'ok');
+    // The export's metrics are metrics.json byte for byte, indented one level.
+    const native = readFileSync(join(out, 'metrics.json'), 'utf8');
+    assert.ok(text.includes(`\n  "metrics": ${native.replaceAll('\n', '\n  ')},\n`), 'the export\'s metrics equal native metrics.json byte for byte');
     const svgDownload = page.waitForEvent('download');
     await page.locator('figure.plot[data-signal=error1] button', { hasText: 'SVG' }).click();
     assert.match(readFileSync(await (await svgDownload).path(), 'utf8'), /^<svg/);
