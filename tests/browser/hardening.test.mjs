@@ -2,7 +2,7 @@
 // a message; no script runs and no markup is inserted.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, openPage } from './harness.mjs';
+import { start, openPage, finished, setField } from './harness.mjs';
 
 const XSS = '<img src=x onerror="window.__pwned=1">';
 
@@ -64,6 +64,27 @@ describe('hardening', () => {
     assert.match(await page.locator('.field[data-path="task.q0"] .error').textContent(), /is not a number/);
     await inert(page);
     await page.close();
+  });
+  test('a very long typed value is cut, quoted short and never widens the page', async () => {
+    for (const width of [1400, 390]) {
+      const page = await openPage(env.context);
+      await page.setViewportSize({ width, height: width === 1400 ? 1000 : 844 });
+      await page.goto(env.base);
+      await finished(page, 0);
+      if (width === 390) await page.locator('#open-controls').click();
+      await setField(page, 'direct.k', '9'.repeat(5000));
+      await page.waitForFunction(() => document.body.dataset.state === 'invalid');
+      const error = page.locator('.field[data-path="direct.k"] .error');
+      await error.waitFor();
+      const message = await error.textContent();
+      assert.match(message, /^k\b.*: must be > 0 and ≤ 1000000/, message);
+      assert.ok(message.length < 100, `the message quotes ${message.length} characters`);
+      assert.ok((await page.locator('.field[data-path="direct.k"] input').inputValue()).length <= 200, 'the input holds at most a link value');
+      const wide = await page.evaluate(() => [document.documentElement.scrollWidth, window.innerWidth]);
+      assert.ok(wide[0] <= wide[1], `at ${width} px the page is ${wide[0]} px wide`);
+      assert.deepEqual(page.errors, []);
+      await page.close();
+    }
   });
 });
 

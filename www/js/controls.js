@@ -1,5 +1,12 @@
 // The scenario controls, built from the field metadata the WASM module gives
 // (label, unit, kind, range, default), never from a copy of the defaults.
+import { MAX_PARAM } from './state.js';
+
+/** Longest part of a value a message quotes, in characters. */
+const QUOTED = 24;
+
+/** `text`, or its start with an ellipsis when it is longer than a message quotes. */
+const excerpt = (text) => (text.length > QUOTED ? `${text.slice(0, QUOTED - 1)}…` : text);
 
 function describeLimit(limit, below) {
   if (!limit) return '';
@@ -32,9 +39,9 @@ export function fieldText(spec, value) {
 
 function parseNumber(spec, text, name) {
   const t = text.trim();
-  if (!/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(t)) return { error: `${name}: "${t}" is not a number` };
+  if (!/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(t)) return { error: `${name}: "${excerpt(t)}" is not a number` };
   const v = Number(t);
-  if (!Number.isFinite(v) || !inRange(spec, v)) return { error: `${name} = ${t}: ${rangeText(spec)}` };
+  if (!Number.isFinite(v) || !inRange(spec, v)) return { error: `${name} = ${excerpt(t)}: ${rangeText(spec)}` };
   return { value: v };
 }
 
@@ -115,7 +122,8 @@ export function buildControls(container, fields, dofs, onEdit, source) {
       if (options) text = controls[0].value;
       else if (spec.kind === 'bool') text = String(controls[0].checked);
       else text = controls.map((c) => c.value).join(',');
-      onEdit(spec.path, text);
+      // Cut as a link's value is: a pasted page of digits is not a value.
+      onEdit(spec.path, text.slice(0, MAX_PARAM));
     };
     if (options) {
       const select = element('select', { id: idOf(spec.path) });
@@ -133,6 +141,7 @@ export function buildControls(container, fields, dofs, onEdit, source) {
           inputmode: 'decimal',
           autocomplete: 'off',
           spellcheck: 'false',
+          maxlength: MAX_PARAM,
           id: idOf(spec.path, spec.per_joint ? i : ''),
           'aria-label': spec.per_joint ? `${spec.label}, ${dofs[i].name}` : spec.label,
         });

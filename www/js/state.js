@@ -13,7 +13,8 @@
 
 export const SECTIONS = ['arm', 'metrics', 'status', 'rates', 'ensemble', 'map'];
 export const MAX_PINS = 6;
-const MAX_PARAM = 200;
+/** Longest value a link (and a typed field) may hold, in characters. */
+export const MAX_PARAM = 200;
 const MAX_PIN = 2000;
 const MAX_PARAMS = 100;
 
