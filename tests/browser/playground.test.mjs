@@ -230,6 +230,28 @@ describe('playground', () => {
     await page.close();
   });
 
+  test('a link\'s warnings stay after the first run until dismissed or a change', async () => {
+    for (const [link, warning, says] of [['?foo=bar', '#link-warning', /foo/], ['?preset=nonsense', '#link-warning', /preset=nonsense/], ['?window=abc', '#window-error', /Time window: the start "abc"/]]) {
+      const page = await openPage(env.context, `${env.base}${link}`);
+      assert.equal(await page.locator('#run-state').innerText(), 'Up to date.');
+      assert.ok(await page.locator(warning).isVisible(), `${link}: the warning is shown after the first run`);
+      assert.match(await page.locator(warning).innerText(), says);
+      if (link === '?window=abc') {
+        assert.equal(await page.locator('#t-from').inputValue(), 'abc');
+        await page.locator('#t-full').click();
+        assert.equal(await page.locator(warning).isVisible(), false, 'a readable window clears its message');
+      } else if (link === '?foo=bar') {
+        await page.locator('#link-warning-close').click();
+        assert.equal(await page.locator(warning).isVisible(), false, 'dismissed');
+      } else {
+        await setField(page, 'direct.k', '20');
+        assert.equal(await page.locator(warning).isVisible(), false, 'a change clears it');
+      }
+      assert.deepEqual(page.errors, []);
+      await page.close();
+    }
+  });
+
   test('the side-by-side view draws one column per scheme on the same axes', async () => {
     const page = await openPage(env.context, `${env.base}#preset=kappa-c&schemes=direct,smc&view=side`);
     const figures = await page.locator('figure.plot').evaluateAll((fs) => fs.map((f) => `${f.dataset.signal}/${f.dataset.scheme}`));

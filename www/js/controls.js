@@ -6,7 +6,7 @@ import { MAX_PARAM } from './state.js';
 const QUOTED = 24;
 
 /** `text`, or its start with an ellipsis when it is longer than a message quotes. */
-const excerpt = (text) => (text.length > QUOTED ? `${text.slice(0, QUOTED - 1)}…` : text);
+export const excerpt = (text) => (text.length > QUOTED ? `${text.slice(0, QUOTED - 1)}…` : text);
 
 function describeLimit(limit, below) {
   if (!limit) return '';

@@ -8,7 +8,7 @@
 // module plus its markup, built and wired here. Nothing from the URL, a file or a
 // run is ever inserted as HTML.
 import init from '../pkg/els_playground.js';
-import { $, fatal, note } from './dom.js';
+import { $, fatal } from './dom.js';
 import { Runner } from './runner.js';
 import { ScenarioModel } from './model.js';
 import { RunSession } from './session.js';
@@ -89,7 +89,6 @@ function start(module) {
   ensemble.build();
   map.build();
   linked = { ensemble: Boolean(model.state.ensemble), map: Boolean(model.state.map) };
-  if (model.state.ignored.length) note(`Ignored unknown link parameters: ${model.state.ignored.join(', ')}`);
   embed.build();
   session.refresh();
   new ResizeObserver(() => view.onResize()).observe($('plots'));

@@ -1,11 +1,22 @@
 // The toolbar and the controls: plant, preset, view, time window and permalink,
 // the scheme toggles, the field controls with the preset's note and the input
-// errors, and what an embed shows of them.
-import { buildControls } from './controls.js';
+// errors, the warnings a link gave, and what an embed shows of them.
+import { buildControls, excerpt } from './controls.js';
 import { $, note } from './dom.js';
 
 /** Quiet time after the last keystroke before input errors are announced, in ms. */
 const ANNOUNCE_MS = 900;
+
+/** What is wrong with a time window typed as `from` and `to` (seconds; an empty
+ *  start is 0, an empty end the run's), or null when it can be read. */
+function windowProblem(from, to) {
+  const seconds = (t) => (t === '' ? null : Number(t));
+  const a = seconds(from) ?? 0;
+  const b = seconds(to);
+  if (!Number.isFinite(a) || a < 0) return `Time window: the start "${excerpt(from)}" must be a number of seconds ≥ 0; the charts show the whole run.`;
+  if (b !== null && !(Number.isFinite(b) && b > a)) return `Time window: the end "${excerpt(to)}" must be a number of seconds after the start; the charts show the whole run.`;
+  return null;
+}
 
 export class Toolbar {
   /**
@@ -30,6 +41,7 @@ export class Toolbar {
       plant.append(o);
     }
     plant.addEventListener('change', () => {
+      this.dismissLinkWarning();
       model.switchPlant(plant.value);
       this.buildFieldControls();
       this.limitControls();
@@ -38,6 +50,7 @@ export class Toolbar {
     });
     const select = $('preset');
     select.addEventListener('change', () => {
+      this.dismissLinkWarning();
       model.leavePreset(select.value);
       this.session.refresh();
     });
@@ -47,6 +60,7 @@ export class Toolbar {
     for (const radio of document.querySelectorAll('input[name=view]')) {
       radio.checked = radio.value === model.state.view;
       radio.addEventListener('change', () => {
+        this.dismissLinkWarning();
         model.state.view = radio.value;
         model.writeUrl();
         this.on.view();
@@ -54,9 +68,14 @@ export class Toolbar {
     }
     const from = $('t-from');
     const to = $('t-to');
-    if (model.state.window) [from.value, to.value] = model.state.window.split(',');
+    if (model.state.window) {
+      [from.value = '', to.value = ''] = model.state.window.split(',');
+      this.checkWindow();
+    }
     const applyWindow = () => {
+      this.dismissLinkWarning();
       model.state.window = from.value.trim() || to.value.trim() ? `${from.value.trim() || '0'},${to.value.trim()}` : null;
+      this.checkWindow();
       model.writeUrl();
       this.on.view();
     };
@@ -67,6 +86,8 @@ export class Toolbar {
       to.value = '';
       applyWindow();
     });
+    $('link-warning-close').addEventListener('click', () => this.dismissLinkWarning());
+    this.showLinkWarning();
     // On a phone the fields open as a sheet over the lower half, the charts above it.
     const sheet = (open) => {
       document.body.classList.toggle('sheet-open', open);
@@ -92,12 +113,41 @@ export class Toolbar {
     });
   }
 
+  /** Says what the link asked for that the page ignored, until it is dismissed or
+   *  the reader changes something. */
+  showLinkWarning() {
+    const { ignored } = this.model.state;
+    $('link-warning-text').textContent = `Ignored unknown link parameters: ${ignored.join(', ')}`;
+    $('link-warning').hidden = ignored.length === 0;
+  }
+
+  dismissLinkWarning() {
+    $('link-warning').hidden = true;
+  }
+
+  /** Shows at the time window what is wrong with its texts; a window that cannot
+   *  be read is dropped, so that the charts show the whole run. */
+  checkWindow() {
+    const from = $('t-from');
+    const to = $('t-to');
+    const problem = windowProblem(from.value.trim(), to.value.trim());
+    const error = $('window-error');
+    error.hidden = !problem;
+    error.textContent = problem ?? '';
+    for (const input of [from, to]) {
+      input.setAttribute('aria-invalid', String(Boolean(problem)));
+      input.setAttribute('aria-describedby', error.id);
+    }
+    if (problem) this.model.state.window = null;
+  }
+
   /** Takes the scenario from the URL again (after Back or Forward), keeping the pins. */
   restoreFromUrl() {
     if (this.model.restoreFromUrl()) this.buildFieldControls();
     else this.fillPresets();
     this.limitControls();
     this.checkSchemeBoxes();
+    this.showLinkWarning();
     this.session.refresh();
   }
 
@@ -105,6 +155,7 @@ export class Toolbar {
     const { model } = this;
     const source = model.plant.in_the_paper ? 'paper' : 'default';
     const edit = (path, text) => {
+      this.dismissLinkWarning();
       model.edit(path, text);
       this.session.refresh();
     };
@@ -138,6 +189,7 @@ export class Toolbar {
       input.value = s.name;
       input.checked = model.state.schemes.includes(s.name);
       input.addEventListener('change', () => {
+        this.dismissLinkWarning();
         model.state.schemes = model.schemes.map((x) => x.name).filter((n) => box.querySelector(`input[value="${n}"]`).checked);
         this.session.refresh();
       });
