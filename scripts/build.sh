@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # npm run build: the finished static site in dist/ (page, scripts, WASM, presets,
-# docs), ready to copy to any static host.
+# docs), ready to copy to any static host. The module is named by its content hash
+# (pkg/els_playground_bg.<16 hex>.wasm, main.js pointed at it), so a host may cache
+# it for good; every compressible file gets a brotli (.br) and a gzip (.gz) copy
+# beside it for hosts that serve those (scripts/serve.mjs does).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -11,4 +14,27 @@ cp -r www/. dist/
 rm -f dist/pkg/.gitignore
 cp -r scenarios dist/scenarios
 mkdir -p dist/docs && cp -r docs/. dist/docs/
-echo "[build] static site written to dist/ ($(du -sh dist | cut -f1)); serve it with: node scripts/serve.mjs dist"
+hash=$(sha256sum dist/pkg/els_playground_bg.wasm | cut -c1-16)
+mv dist/pkg/els_playground_bg.wasm "dist/pkg/els_playground_bg.$hash.wasm"
+grep -q "'../pkg/els_playground_bg.wasm'" dist/js/main.js \
+  || { echo "[build] dist/js/main.js does not name ../pkg/els_playground_bg.wasm: cannot point it at the hashed module" >&2; exit 1; }
+sed -i "s|'../pkg/els_playground_bg.wasm'|'../pkg/els_playground_bg.$hash.wasm'|" dist/js/main.js
+node --input-type=module - dist <<'JS'
+import { readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { extname, join } from 'node:path';
+import { brotliCompressSync, constants, gzipSync } from 'node:zlib';
+import { COMPRESSIBLE } from './scripts/serve.mjs';
+const walk = (dir) => readdirSync(dir, { withFileTypes: true })
+  .flatMap((e) => (e.isDirectory() ? walk(join(dir, e.name)) : [join(dir, e.name)]));
+let raw = 0, br = 0, gz = 0;
+for (const file of walk(process.argv[2]).filter((f) => COMPRESSIBLE.has(extname(f)))) {
+  const body = readFileSync(file);
+  const b = brotliCompressSync(body, { params: { [constants.BROTLI_PARAM_QUALITY]: 11, [constants.BROTLI_PARAM_SIZE_HINT]: body.length } });
+  const g = gzipSync(body, { level: 9 });
+  writeFileSync(`${file}.br`, b);
+  writeFileSync(`${file}.gz`, g);
+  [raw, br, gz] = [raw + body.length, br + b.length, gz + g.length];
+}
+console.log(`[build] .br and .gz beside every compressible file: ${raw} B raw, ${br} B brotli, ${gz} B gzip`);
+JS
+echo "[build] static site written to dist/ ($(du -sh dist | cut -f1)); module pkg/els_playground_bg.$hash.wasm; serve it with: node scripts/serve.mjs dist"
