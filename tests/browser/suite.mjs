@@ -7,6 +7,7 @@ import { holdBrowser } from './harness.mjs';
 import './a11y.test.mjs';
 import './course.test.mjs';
 import './explorer.test.mjs';
+import './first-load.test.mjs';
 import './hardening.test.mjs';
 import './live.test.mjs';
 import './playground.test.mjs';

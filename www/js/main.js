@@ -7,6 +7,11 @@
 // panels (robustness.js, maps.js) and the embed API (embed.js). A new panel is one
 // module plus its markup, built and wired here. Nothing from the URL, a file or a
 // run is ever inserted as HTML.
+//
+// The rate study and the explorer are not part of the first screen: their scripts
+// are imported once the default charts are drawn (when the page is idle, or at once
+// when their section scrolls near), or at start when a permalink asks for an
+// ensemble or a map (see LazyPanel).
 import init from '../pkg/els_playground.js';
 import { $, fatal, note } from './dom.js';
 import { Runner } from './runner.js';
@@ -15,11 +20,69 @@ import { RunSession } from './session.js';
 import { Toolbar } from './toolbar.js';
 import { Pins } from './pins.js';
 import { RunView } from './view.js';
-import { RateStudy } from './rates.js';
-import { PanelPool } from './explorer.js';
-import { EnsemblePanel } from './robustness.js';
-import { MapPanel } from './maps.js';
 import { EmbedApi } from './embed.js';
+
+/** How close to the viewport a lazy panel's section may come before its script is
+ *  imported, and how long an idle page may wait before importing it anyway. */
+const NEAR = '600px';
+const IDLE_MS = 2000;
+/** Runs `call` when the page is idle (Safari has no requestIdleCallback: soon). */
+const whenIdle = (call) => (window.requestIdleCallback ? requestIdleCallback(call, { timeout: IDLE_MS }) : setTimeout(call, 0));
+
+/**
+ * A panel whose script is not part of the first screen: `make()` imports it and
+ * returns the panel, which is then built. Until it is, its section is inert (its
+ * form cannot work yet: its menus are the script's to fill) and calls to the panel
+ * wait for it (`when`), or are dropped when nothing has asked for it: a panel
+ * built later starts from the page's state as it is then.
+ */
+class LazyPanel {
+  constructor(section, make) {
+    this.section = $(section);
+    this.make = make;
+    this.panel = null;
+    this.loading = null;
+    this.section.inert = true;
+    this.section.setAttribute('aria-busy', 'true');
+  }
+
+  /** The built panel, imported and built now if it is not yet (a promise). */
+  load() {
+    this.loading ??= this.make().then((panel) => {
+      panel.build();
+      this.panel = panel;
+      this.section.inert = false;
+      this.section.removeAttribute('aria-busy');
+      return panel;
+    });
+    return this.loading;
+  }
+
+  /** Runs `call(panel)` now if the panel is built, once it is if it is on its way. */
+  when(call) {
+    if (this.panel) call(this.panel);
+    else this.loading?.then(call, () => {}); // a failed import is reported where it was asked for
+  }
+
+  /** After the first screen: imports the script when the section comes near the
+   *  viewport or the page is idle, whichever is first (a hidden section waits to
+   *  be shown and scrolled to). */
+  prefetch() {
+    if (this.loading || this.watching) return;
+    this.watching = new IntersectionObserver((entries) => {
+      if (entries.some((e) => e.isIntersecting)) this.fetchNow();
+    }, { rootMargin: NEAR });
+    this.watching.observe(this.section);
+    whenIdle(() => {
+      if (!this.section.hidden) this.fetchNow();
+    });
+  }
+
+  fetchNow() {
+    this.watching.disconnect();
+    this.load().catch((err) => fatal(`A part of the page (#${this.section.id}) failed to load: ${err.message ?? err}`));
+  }
+}
 
 async function loadModule() {
   const url = new URL('../pkg/els_playground_bg.wasm', import.meta.url);
@@ -33,7 +96,7 @@ async function loadModule() {
 }
 
 /** Builds the page's parts on the compiled `module`, wires them and runs the scenario. */
-function start(module) {
+async function start(module) {
   const model = new ScenarioModel();
   const runner = new Runner(module, Math.min(navigator.hardwareConcurrency || 2, 5));
   // A link's ensemble and map run once the first runs are done.
@@ -41,7 +104,7 @@ function start(module) {
   const session = new RunSession(model, runner, {
     inputs: (errors) => toolbar.showInputs(errors),
     invalid: () => pins.render(),
-    scenario: (scenario) => ensemble.checkScenario(scenario),
+    scenario: (scenario) => ensemble.when((panel) => panel.checkScenario(scenario)),
     charts: (fresh) => (fresh ? pins.showAll() : pins.relabel()),
     started: (schemes) => {
       embed.emit('run-started', { schemes });
@@ -54,29 +117,40 @@ function start(module) {
       pins.render();
       await pins.simulate();
       pins.render();
+      if (!session.done) return;
+      for (const lazy of [rates, ensemble, map]) lazy.prefetch();
       // The ensemble and the map a permalink defined run once.
-      if (!session.done || !linked) return;
+      if (!linked) return;
       const { ensemble: runEnsemble, map: runMap } = linked;
       linked = null;
-      if (runEnsemble) ensemble.run();
-      if (runMap) map.run();
+      if (runEnsemble) (await ensemble.load()).run();
+      if (runMap) (await map.load()).run();
     },
   });
   const pins = new Pins(model, session, () => view.draw());
   const view = new RunView(model, session, pins, () => {
-    rates.showReport();
-    map.draw();
+    rates.when((panel) => panel.showReport());
+    map.when((panel) => panel.draw());
   });
   const toolbar = new Toolbar(model, session, {
     plantShown: (plant) => view.player.showPlant(plant),
-    plantChanged: () => map.plantChanged(),
+    plantChanged: () => map.when((panel) => panel.plantChanged()),
     view: () => view.draw(),
   });
-  const rates = new RateStudy(session);
+  const rates = new LazyPanel('rate-section', async () => {
+    const { RateStudy } = await import('./rates.js');
+    return new RateStudy(session);
+  });
   // The ensemble and the map have a worker pool each, so that the main runs, an
   // ensemble and a map never cancel each other.
-  const ensemble = new EnsemblePanel(model, session, new PanelPool(module, runner.size), () => view.draw());
-  const map = new MapPanel(model, session, new PanelPool(module, runner.size));
+  const ensemble = new LazyPanel('ens-section', async () => {
+    const [{ PanelPool }, { EnsemblePanel }] = await Promise.all([import('./explorer.js'), import('./robustness.js')]);
+    return new EnsemblePanel(model, session, new PanelPool(module, runner.size), () => view.draw());
+  });
+  const map = new LazyPanel('map-section', async () => {
+    const [{ PanelPool }, { MapPanel }] = await Promise.all([import('./explorer.js'), import('./maps.js')]);
+    return new MapPanel(model, session, new PanelPool(module, runner.size));
+  });
   const embed = new EmbedApi(model, session, toolbar);
 
   toolbar.build();
@@ -85,10 +159,9 @@ function start(module) {
   toolbar.applyEmbed();
   view.player.build();
   pins.build();
-  rates.build();
-  ensemble.build();
-  map.build();
+  // A link's ensemble or map: its panel is part of this first screen.
   linked = { ensemble: Boolean(model.state.ensemble), map: Boolean(model.state.map) };
+  await Promise.all([linked.ensemble && ensemble.load(), linked.map && map.load()]);
   if (model.state.ignored.length) note(`Ignored unknown link parameters: ${model.state.ignored.join(', ')}`);
   embed.build();
   session.refresh();
@@ -105,7 +178,7 @@ async function boot() {
     return;
   }
   try {
-    start(module);
+    await start(module);
   } catch (err) {
     fatal(`The playground failed to start: ${err.message ?? err}`);
   }
