@@ -8,6 +8,7 @@ import './a11y.test.mjs';
 import './course.test.mjs';
 import './embed.test.mjs';
 import './explorer.test.mjs';
+import './first-load.test.mjs';
 import './hardening.test.mjs';
 import './live.test.mjs';
 import './playground.test.mjs';
