@@ -15,7 +15,8 @@ const total = (list) => list.reduce((sum, r) => sum + r.bytes, 0);
 
 describe('first screen', () => {
   let env, server, base;
-  // What the server answered, as { path, encoding, bytes (the body sent), at }.
+  // What the server answered, as { path, encoding, bytes (the body sent), at, plain
+  // (whether the request accepted no encoding) }.
   let answered = [];
   before(async () => {
     env = await start();
@@ -26,6 +27,7 @@ describe('first screen', () => {
       encoding: res.statusCode === 304 ? 'not modified' : res.getHeader('content-encoding') ?? 'identity',
       bytes: res.statusCode === 200 ? Number(res.getHeader('content-length')) : 0,
       at: Date.now(),
+      plain: req.headers['accept-encoding'] === 'identity',
     })));
     base = `http://127.0.0.1:${server.address().port}/`;
   });
@@ -44,7 +46,9 @@ describe('first screen', () => {
       const m = performance.getEntriesByName('els:complete')[0];
       return performance.timeOrigin + m.startTime + m.duration;
     });
-    return { context, page, first: answered.filter((r) => r.at <= drawnAt) };
+    // Only this context's requests: another page may still be fetching meanwhile.
+    const plain = headers['accept-encoding'] === 'identity';
+    return { context, page, first: answered.filter((r) => r.at <= drawnAt && r.plain === plain) };
   }
 
   test('requests no explorer or rate-study script, compressed; the explorer arrives after it and works', async () => {

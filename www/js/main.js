@@ -126,8 +126,10 @@ async function start(module) {
       if (!linked) return;
       const { ensemble: runEnsemble, map: runMap } = linked;
       linked = null;
-      if (runEnsemble) (await ensemble.load()).run();
-      if (runMap) (await map.load()).run();
+      // A panel may have refused its link's definition as it was built (a map over
+      // a field the course page set): then it is not run.
+      if (runEnsemble && model.state.ensemble) (await ensemble.load()).run();
+      if (runMap && model.state.map) (await map.load()).run();
     },
   });
   const pins = new Pins(model, session, () => view.draw());
