@@ -20,6 +20,8 @@ pub fn syntax() -> String {
 /// The name of the derived axis that sets the initial error as a fraction of its
 /// bound (see [`AxisKind::ErrorFraction`]).
 pub const ERROR_FRACTION: &str = "e0/kappa";
+/// The field an [`ERROR_FRACTION`] axis sets: the initial position.
+pub const ERROR_FRACTION_SETS: &str = "task.q0";
 /// The fractions an [`ERROR_FRACTION`] axis may take.
 pub const ERROR_FRACTIONS: std::ops::RangeInclusive<f64> = 0.0..=10.0;
 
@@ -52,6 +54,14 @@ pub struct Axis {
 }
 
 impl Axis {
+    /// The scenario field whose value (whole, for a per-DOF field) the axis sets.
+    pub fn sets(&self) -> &'static str {
+        match self.kind {
+            AxisKind::Field => self.field.path,
+            AxisKind::ErrorFraction => ERROR_FRACTION_SETS,
+        }
+    }
+
     /// Reads `PATH=FROM:TO:N[:log]` against the fields of `base`: a numeric field,
     /// FROM < TO both inside its range, N points, log spacing only above 0. PATH
     /// may also be `e0/kappa` ([`AxisKind::ErrorFraction`]), FROM and TO within

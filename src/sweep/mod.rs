@@ -17,7 +17,7 @@ mod csv;
 mod metric;
 mod order;
 
-pub use axis::{syntax, Axis, AxisKind, ERROR_FRACTION, ERROR_FRACTIONS, POINTS};
+pub use axis::{syntax, Axis, AxisKind, ERROR_FRACTION, ERROR_FRACTIONS, ERROR_FRACTION_SETS, POINTS};
 pub use cell::{Cell, NotAllowed, Outcome, Refusal, SeedError};
 pub use metric::{Metric, PerDof, MENU, METRICS};
 pub use order::{coarse_to_fine, levels, stand_in};
@@ -118,10 +118,7 @@ impl Sweep {
             serde_json::to_value(self.unchecked_at(&self.point(c))?).expect("a scenario always serialises");
         let mut out: Vec<(&'static str, serde_json::Value)> = Vec::new();
         for axis in &self.axes {
-            let path = match axis.kind {
-                AxisKind::Field => axis.field.path,
-                AxisKind::ErrorFraction => "task.q0",
-            };
+            let path = axis.sets();
             if out.iter().all(|(p, _)| *p != path) {
                 let value = tree
                     .pointer(&format!("/{}", path.replace('.', "/")))

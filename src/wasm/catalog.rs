@@ -297,7 +297,8 @@ pub fn forms() -> Result<JsValue, JsError> {
 }
 
 /// The fields a map of `scenario` can vary, as its field menus list them: [{
-/// value (as `vary` takes it), label, from, to, points, log }] with the range a
+/// value (as `vary` takes it), label, sets (the scenario field a cell sets), from,
+/// to, points, log }] with the range a
 /// new choice starts from. First the initial error as a share of its bound
 /// (`e0/kappa`, 0.05 to 0.95), then every numeric field of the plant, a per-DOF
 /// field once per degree of freedom and once whole; a field's range runs from a
@@ -311,6 +312,8 @@ pub fn map_axes(scenario: JsValue) -> Result<JsValue, JsValue> {
     struct AxisChoice {
         value: String,
         label: String,
+        /// The scenario field a cell along it sets (whole, for a per-DOF field).
+        sets: &'static str,
         from: String,
         to: String,
         points: u64,
@@ -319,11 +322,12 @@ pub fn map_axes(scenario: JsValue) -> Result<JsValue, JsValue> {
     const POINTS: u64 = 16;
     let scenario = read_scenario(scenario)?;
     let tree = serde_json::to_value(&scenario).map_err(|e| JsError::new(&e.to_string()))?;
-    let around = |value: String, label: String, v: f64| {
+    let around = |value: String, label: String, sets: &'static str, v: f64| {
         let positive = v > 0.0;
         AxisChoice {
             value,
             label,
+            sets,
             from: sig3(if positive { v / 4.0 } else { v - 1.0 }),
             to: sig3(if positive { v * 4.0 } else { v + 1.0 }),
             points: POINTS,
@@ -337,6 +341,7 @@ pub fn map_axes(scenario: JsValue) -> Result<JsValue, JsValue> {
             "initial error as a share of its bound ({})",
             crate::sweep::ERROR_FRACTION
         ),
+        sets: crate::sweep::ERROR_FRACTION_SETS,
         from: "0.05".into(),
         to: "0.95".into(),
         points: POINTS,
@@ -349,7 +354,7 @@ pub fn map_axes(scenario: JsValue) -> Result<JsValue, JsValue> {
         let value = tree.pointer(&format!("/{}", spec.path.replace('.', "/")));
         if !spec.per_joint {
             let v = value.and_then(serde_json::Value::as_f64).unwrap_or(0.0);
-            list.push(around(spec.path.into(), spec.label.into(), v));
+            list.push(around(spec.path.into(), spec.label.into(), spec.path, v));
             continue;
         }
         let at = |i: usize| {
@@ -362,6 +367,7 @@ pub fn map_axes(scenario: JsValue) -> Result<JsValue, JsValue> {
             list.push(around(
                 format!("{}[{i}]", spec.path),
                 format!("{}, {}", spec.label, d.name),
+                spec.path,
                 at(i),
             ));
         }
@@ -369,6 +375,7 @@ pub fn map_axes(scenario: JsValue) -> Result<JsValue, JsValue> {
         list.push(around(
             spec.path.into(),
             format!("{}, every {every}", spec.label),
+            spec.path,
             at(0),
         ));
     }

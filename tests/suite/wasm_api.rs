@@ -324,3 +324,16 @@ fn a_map_cell_runs_or_says_why_it_is_not_allowed() {
     .unwrap();
     assert_eq!(field_of(&err), "map.metric");
 }
+
+#[test]
+fn each_map_axis_says_which_field_its_cells_set() {
+    let axes = Array::from(&els_playground::wasm::map_axes(short()).unwrap());
+    let find = |value: &str| {
+        axes.iter()
+            .find(|a| get(a, "value").as_string().as_deref() == Some(value))
+            .unwrap_or_else(|| panic!("no axis {value}"))
+    };
+    assert_eq!(get(&find("e0/kappa"), "sets").as_string().unwrap(), "task.q0");
+    assert_eq!(get(&find("task.q0[1]"), "sets").as_string().unwrap(), "task.q0");
+    assert_eq!(get(&find("direct.k"), "sets").as_string().unwrap(), "direct.k");
+}

@@ -55,7 +55,7 @@ export class MapPanel {
     // In an embed the menus list only what the student may change.
     const all = mapAxes(scenario);
     this.withheld = new Set(all.map((a) => a.value));
-    const allowed = all.filter((a) => this.fieldsOf(scenario, a).every((path) => this.model.mayChange(path, 'student')));
+    const allowed = all.filter((a) => this.model.mayChange(a.sets, 'student'));
     this.axes = new Map(allowed.map((a) => [a.value, a]));
     for (const a of allowed) this.withheld.delete(a.value);
     for (const axis of ['x', 'y']) {
@@ -85,23 +85,6 @@ export class MapPanel {
       .map(([, v]) => (v.includes('=') ? v.slice(0, v.indexOf('=')) : v))
       .filter((path) => this.withheld.has(path))
       .map((path) => this.model.fieldByPath.get(path.replace(/\[\d+\]$/, ''))?.label ?? path);
-  }
-
-  /** The field paths a map along `axis` (a `mapAxes` choice) sets: its own, or
-   *  for an axis that is no field (the initial error's share of its bound) those its
-   *  first cell sets, as the module says; none is known when it cannot say. */
-  fieldsOf(scenario, axis) {
-    const path = axis.value.replace(/\[\d+\]$/, '');
-    if (this.model.fieldByPath.has(path)) return [path];
-    let job;
-    try {
-      job = new MapJob(scenario, { vary: [`${axis.value}=${axis.from}:${axis.to}:2`], scheme: this.model.schemes[0].name, metric: this.form.outcomes[0].name, seeds: 1 });
-      return job.cellFields(0).map((f) => f.path);
-    } catch {
-      return [null];
-    } finally {
-      job?.free();
-    }
   }
 
   fillForm(parts) {
