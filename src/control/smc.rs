@@ -43,17 +43,21 @@ impl Default for SmcGains {
 }
 
 /// sig(x)^γ = |x|^γ sgn(x), per component.
-///
-/// |x|^γ is taken as 2^(γ log2 |x|): within a few ulp of `pow` and less than half its
-/// cost, which matters because four of these are the sliding-mode law's costliest terms.
 pub fn sig<const N: usize>(x: &Vector<N>, gamma: f64) -> Vector<N> {
     x.map(|v| {
         if v == 0.0 {
             0.0
         } else {
-            libm::exp2(gamma * libm::log2(v.abs())).copysign(v)
+            power(v.abs(), gamma).copysign(v)
         }
     })
+}
+
+/// x^γ for x > 0, taken as 2^(γ log2 x): within a few ulp of `pow` and less than
+/// half its cost, which matters because these are the sliding-mode law's costliest
+/// terms.
+pub fn power(x: f64, gamma: f64) -> f64 {
+    libm::exp2(gamma * libm::log2(x))
 }
 
 /// The sliding-mode scheme. State: Ŵ ∈ R^{ℓ×n}, stored row by row (node j, degree

@@ -53,6 +53,52 @@ impl Actuator {
         })
     }
 
+    /// d(applied)/d(commanded) for component `i` at the command `tau_c`: 1 inside
+    /// the saturation and 0 beyond it, or the erf model's exp(-(√π c / 2τ_m)²).
+    pub fn slope<const N: usize>(&self, tau_c: &Vector<N>, i: usize) -> f64 {
+        let (c, m) = (tau_c[i], self.tau_m[i]);
+        match self.model {
+            ActuatorModel::Saturation => {
+                if c.abs() < m {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+            ActuatorModel::Erf => {
+                let x = core::f64::consts::PI.sqrt() * c / (2.0 * m);
+                libm::exp(-x * x)
+            }
+        }
+    }
+
+    /// The command that makes component `i` apply the torque `tau`, when one does
+    /// (|tau| < τ_m): the inverse of [`Actuator::apply`].
+    pub fn command_for(&self, tau: f64, i: usize) -> Option<f64> {
+        let m = self.tau_m[i];
+        if tau.is_nan() || tau.abs() >= m {
+            return None;
+        }
+        match self.model {
+            ActuatorModel::Saturation => Some(tau),
+            ActuatorModel::Erf => {
+                // m erf(k c) is increasing and concave on the side of tau's sign:
+                // Newton's method from 0 climbs to the root without overshooting.
+                let k = core::f64::consts::PI.sqrt() / (2.0 * m);
+                let (target, mut c) = (tau.abs(), 0.0_f64);
+                for _ in 0..100 {
+                    let f = m * libm::erf(k * c) - target;
+                    let next = c - f / libm::exp(-(k * c) * (k * c));
+                    if next <= c || !next.is_finite() {
+                        break;
+                    }
+                    c = next;
+                }
+                Some(c.copysign(tau))
+            }
+        }
+    }
+
     /// Whether the command to joint `i` is at or beyond its limit.
     pub fn saturated<const N: usize>(&self, tau_c: &Vector<N>, i: usize) -> bool {
         tau_c[i].abs() >= self.tau_m[i]

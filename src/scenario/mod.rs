@@ -82,18 +82,24 @@ pub enum Integrator {
     /// dt, landing on every multiple of dt, within `rtol` and `atol`.
     Ros2,
     /// Each scheme's fastest converged method: ROS2 for the smooth neuroadaptive
-    /// laws, forward Euler at dt/40 for the discontinuous sliding-mode law.
+    /// laws, the sliding solution for the discontinuous sliding-mode law.
     Auto,
+    /// What `Auto` runs the sliding-mode law with: its sliding solution, the
+    /// non-smooth terms solved implicitly in each stage of an IMEX Runge-Kutta
+    /// scheme at the fixed step dt. A run's statistics name it; a scenario asks for
+    /// it through `Auto`.
+    Sliding,
 }
 
 impl Integrator {
-    /// The names the field takes, in the order of the variants (as serde writes them).
+    /// The names the field takes, in the order of the variants (as serde writes
+    /// them); `sliding` is a run's resolved method, not a choice.
     pub const NAMES: &'static [&'static str] = &["rk4", "euler", "ros2", "auto"];
 
     /// The method that runs a scheme: `Auto` resolved by whether its law is smooth.
     pub fn for_law(self, discontinuous: bool) -> Integrator {
         match self {
-            Integrator::Auto if discontinuous => Integrator::Euler,
+            Integrator::Auto if discontinuous => Integrator::Sliding,
             Integrator::Auto => Integrator::Ros2,
             chosen => chosen,
         }

@@ -90,6 +90,16 @@ impl Scenario {
             ));
         }
         let s = &self.sim;
+        if s.integrator == Integrator::Sliding {
+            return Err(ScenarioError::Invalid {
+                field: "sim.integrator".into(),
+                value: "sliding".into(),
+                allowed: format!(
+                    "one of {}: the sliding-mode law's sliding solution is what `auto` runs it with",
+                    Integrator::NAMES.join(", ")
+                ),
+            });
+        }
         if s.dt > s.t_f {
             return Err(ScenarioError::invalid(
                 "sim.dt",

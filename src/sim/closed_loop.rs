@@ -85,6 +85,11 @@ impl<const N: usize, P: Plant<N>> ClosedLoop<N, P> {
         x
     }
 
+    /// The plant.
+    pub(super) fn plant(&self) -> &P {
+        &self.plant
+    }
+
     /// The reference and the disturbance at `t`, from the cache when `t` is its time.
     pub(super) fn time_terms(&self, t: f64) -> TimeTerms<N> {
         match self.time_terms.get() {

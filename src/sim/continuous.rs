@@ -12,16 +12,10 @@ use super::{stop, Stats, Status};
 use crate::model::Plant;
 use crate::scenario::{Integrator, Scenario, SimParams};
 
-/// Forward-Euler steps per grid segment for a discontinuous law under
-/// `Integrator::Auto`.
-const AUTO_EULER_SUBSTEPS: u32 = 40;
-
 /// The closed loop, its state and the integrator that advances it.
 pub(super) struct Continuous<const N: usize, P: Plant<N>> {
     sys: ClosedLoop<N, P>,
     integrator: Integrator,
-    /// Integrator steps per grid segment.
-    substeps: u32,
     dt: f64,
     stepper: Box<dyn Stepper<ClosedLoop<N, P>>>,
     x: Vec<f64>,
@@ -37,20 +31,13 @@ impl<const N: usize, P: Plant<N>> Continuous<N, P> {
     pub(super) fn new(sys: ClosedLoop<N, P>, scenario: &Scenario, discontinuous: bool) -> (Self, Grid) {
         let sim = &scenario.sim;
         let integrator = sim.integrator.for_law(discontinuous);
-        // Under `auto` a discontinuous law takes forty Euler steps per grid segment.
-        let substeps = if sim.integrator == Integrator::Auto {
-            AUTO_EULER_SUBSTEPS
-        } else {
-            1
-        };
         let dim = sys.dim();
         let continuous = Self {
-            stepper: stepper::<N, P>(integrator, substeps, dim, sim),
+            stepper: stepper::<N, P>(integrator, dim, sim),
             x: sys.initial_state(scenario),
             k1: vec![0.0; dim],
             sys,
             integrator,
-            substeps,
             dt: sim.dt,
             work: Work::default(),
         };
@@ -63,7 +50,6 @@ impl<const N: usize, P: Plant<N>> Continuous<N, P> {
 /// (2N + 2 states) runs ROS2 on fixed-size matrices.
 fn stepper<const N: usize, P: Plant<N>>(
     integrator: Integrator,
-    substeps: u32,
     dim: usize,
     sim: &SimParams,
 ) -> Box<dyn Stepper<ClosedLoop<N, P>>> {
@@ -75,10 +61,10 @@ fn stepper<const N: usize, P: Plant<N>>(
         }
     };
     match integrator {
-        Integrator::Rk4 => Box::new(FixedStep::new(Rk4::new(dim), dim, substeps)),
-        Integrator::Euler => Box::new(FixedStep::new(Euler, dim, substeps)),
-        // `for_law` has resolved `Auto`.
-        Integrator::Ros2 | Integrator::Auto => ros2(dim),
+        Integrator::Rk4 => Box::new(FixedStep::new(Rk4::new(dim), dim, 1)),
+        Integrator::Euler => Box::new(FixedStep::new(Euler, dim, 1)),
+        // `for_law` has resolved `Auto`; the sliding solution has its own stepper.
+        Integrator::Ros2 | Integrator::Auto | Integrator::Sliding => ros2(dim),
     }
 }
 
@@ -118,11 +104,7 @@ impl<const N: usize, P: Plant<N>> GridStepper<N> for Continuous<N, P> {
     fn stats(&self) -> Stats {
         Stats {
             integrator: self.integrator,
-            dt: if self.integrator == Integrator::Ros2 {
-                self.dt
-            } else {
-                self.dt / f64::from(self.substeps)
-            },
+            dt: self.dt,
             steps: self.work.steps,
             rejected: self.work.rejected,
             rhs_evals: self.work.rhs_evals,

@@ -13,6 +13,7 @@ pub mod metrics;
 mod recorder;
 pub mod rosenbrock;
 pub mod signal;
+mod sliding;
 pub mod trace;
 
 use serde::Serialize;
@@ -27,6 +28,7 @@ use integrator::{Breach, System};
 pub use metrics::Metrics;
 use recorder::{run_on_grid, Recorder};
 pub use signal::{Curves, Signal};
+use sliding::Sliding;
 pub use trace::Trace;
 
 /// How a run ended.
@@ -276,11 +278,15 @@ fn run<const N: usize, P: Plant<N>>(
     watch: &mut dyn Watch,
 ) -> Result<Run, ScenarioError> {
     let sys = ClosedLoop::new(plant, scenario, scheme.controller::<N>(scenario)?);
-    let (status, trace, metrics, stats) = if scenario.digital.is_off() {
-        let (stepper, grid) = Continuous::new(sys, scenario, scheme.discontinuous());
+    let integrator = scenario.sim.integrator.for_law(scheme.discontinuous());
+    let (status, trace, metrics, stats) = if !scenario.digital.is_off() {
+        let (stepper, grid) = Digital::new(sys, scenario);
+        run_on_grid(stepper, Recorder::new(scenario, grid, watch))
+    } else if integrator == Integrator::Sliding {
+        let (stepper, grid) = Sliding::new(sys, scenario, sliding::AUTO_SUBSTEPS);
         run_on_grid(stepper, Recorder::new(scenario, grid, watch))
     } else {
-        let (stepper, grid) = Digital::new(sys, scenario);
+        let (stepper, grid) = Continuous::new(sys, scenario, scheme.discontinuous());
         run_on_grid(stepper, Recorder::new(scenario, grid, watch))
     };
     Ok(Run::new(scenario, scheme, status, trace, metrics, stats))

@@ -60,15 +60,22 @@ fn kappa_c_all_five_run_keep_the_output_constraint_and_stay_bounded() {
         }
     }
     let by = |k: Scheme| runs.iter().find(|r| r.scheme == k).unwrap();
-    // The paper: SMC chatters severely. Ours: its chattering index is more than ten
-    // times that of every neuroadaptive scheme, on both joints, at equal dt.
+    // The paper: SMC chatters severely. Ours: in continuous time its sliding
+    // solution's torque changes within a factor of two as fast as every
+    // neuroadaptive scheme's (the noise's share, on both joints); the chattering is
+    // the sampled controller's, over a hundred times more at 1 kHz.
+    let smc = &by(Scheme::Smc).metrics.chattering;
     for k in [Scheme::Direct, Scheme::Indirect, Scheme::Damwooc, Scheme::Iamwooc] {
         for i in 0..2 {
-            assert!(
-                by(Scheme::Smc).metrics.chattering[i] > 10.0 * by(k).metrics.chattering[i],
-                "{k} joint {i}"
-            );
+            let ratio = smc[i] / by(k).metrics.chattering[i];
+            assert!((0.5..2.0).contains(&ratio), "{k} joint {i}: {ratio}");
         }
+    }
+    let mut sampled = s.clone();
+    sampled.digital.ts = 1e-3;
+    let sampled = run(&sampled, Scheme::Smc);
+    for i in 0..2 {
+        assert!(sampled.metrics.chattering[i] > 100.0 * smc[i], "joint {i}");
     }
     // The paper: SMC's tracking accuracy is poorer than the proposed schemes'.
     // Ours disagrees: with these gains SMC's IAE is over 50 times smaller.
@@ -293,41 +300,65 @@ fn ros2_matches_a_fine_rk4_run_with_a_tenth_of_the_work() {
     }
 }
 
+/// kappa-c over 2 s with noise off, integrated as `integrator` at step `dt`.
+fn smc_short(integrator: els_playground::scenario::Integrator, dt: f64) -> Run {
+    let mut s = preset("kappa-c");
+    s.disturbance.v = vec![0.0; 2];
+    s.sim.t_f = 2.0;
+    s.sim.integrator = integrator;
+    s.sim.dt = dt;
+    run(&s, Scheme::Smc)
+}
+
+/// The largest relative difference over both joints of one metric.
+fn gap(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs() / y.abs())
+        .fold(0.0, f64::max)
+}
+
 #[test]
-fn sliding_mode_law_runs_on_euler_and_beats_rk4_at_equal_work() {
-    // gentle-start (10 s): `auto` takes 40 Euler steps per 1-ms segment. Its IAE is
-    // within 0.1 % of RK4 at 1e-5; RK4 with as many evaluations (dt = 1e-4) is not:
-    // near the switching surface S = 0 every explicit method is first order, so the
-    // shorter steps win.
-    let auto = preset("gentle-start");
-    let mut fine = auto.clone();
-    fine.sim.integrator = els_playground::scenario::Integrator::Rk4;
-    fine.sim.dt = 1e-5;
-    let mut rk4 = fine.clone();
-    rk4.sim.dt = 1e-4;
-    let (fine, euler, rk4) = (
-        run(&fine, Scheme::Smc),
-        run(&auto, Scheme::Smc),
-        run(&rk4, Scheme::Smc),
-    );
-    assert_eq!(
-        euler.stats.integrator,
-        els_playground::scenario::Integrator::Euler
-    );
-    assert_eq!(euler.stats.steps, 400_000);
-    assert!(euler.stats.rhs_evals <= rk4.stats.rhs_evals);
-    let err = |r: &els_playground::Run| {
-        (0..2)
-            .map(|i| (r.metrics.iae[i] - fine.metrics.iae[i]).abs() / fine.metrics.iae[i])
-            .fold(0.0, f64::max)
-    };
-    assert!(err(&euler) < 1e-3, "euler {}", err(&euler));
+fn the_sliding_solution_converges_and_explicit_euler_approaches_it() {
+    use els_playground::scenario::Integrator;
+    // `auto` computes SMC as its sliding solution: two of its own resolutions agree
+    // on IAE to 0.1 %, on MIAC to 0.5 %, and on the chattering index too (it no
+    // longer grows as the step shrinks).
+    let coarse = smc_short(Integrator::Auto, 1e-3);
+    let fine = smc_short(Integrator::Auto, 2.5e-4);
+    assert_eq!(coarse.stats.integrator, Integrator::Sliding);
+    assert_eq!(coarse.stats.steps, 2000);
+    for r in [&coarse, &fine] {
+        assert_eq!(r.status, Status::Ok);
+        assert!(finite(r));
+    }
+    let m = (&coarse.metrics, &fine.metrics);
     assert!(
-        err(&euler) < err(&rk4),
-        "euler {} vs rk4 {}",
-        err(&euler),
-        err(&rk4)
+        gap(&m.0.iae, &m.1.iae) < 1e-3,
+        "IAE {:?} vs {:?}",
+        m.0.iae,
+        m.1.iae
     );
+    assert!(
+        gap(&m.0.miac, &m.1.miac) < 5e-3,
+        "MIAC {:?} vs {:?}",
+        m.0.miac,
+        m.1.miac
+    );
+    assert!(
+        gap(&m.0.chattering, &m.1.chattering) < 5e-3,
+        "chattering {:?} vs {:?}",
+        m.0.chattering,
+        m.1.chattering
+    );
+    // Explicit Euler at 25, 12.5 and 6.25 µs approaches it: the IAE gap shrinks
+    // and is within 0.1 % at the finest step.
+    let gaps: Vec<f64> = [2.5e-5, 1.25e-5, 6.25e-6]
+        .iter()
+        .map(|&dt| gap(&smc_short(Integrator::Euler, dt).metrics.iae, &fine.metrics.iae))
+        .collect();
+    assert!(gaps[2] < 1e-3, "{gaps:?}");
+    assert!(gaps[2] < gaps[0], "{gaps:?}");
 }
 
 #[test]

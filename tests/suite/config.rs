@@ -260,3 +260,18 @@ fn every_range_in_the_field_table_is_enforced() {
         assert!(err.field().starts_with(f.path), "{}: {err}", f.path);
     }
 }
+
+#[test]
+fn the_sliding_solution_is_what_auto_runs_not_a_choice() {
+    // A run's metrics name `sliding` and read back; a scenario asking for it by
+    // name is refused with the choices it has.
+    let e = rejects(r#"{"sim": {"integrator": "sliding"}}"#, "sim.integrator");
+    assert!(e.to_string().contains("rk4, euler, ros2, auto"), "{e}");
+    let mut s = Scenario::default();
+    s.sim.integrator = els_playground::scenario::Integrator::Auto;
+    s.sim.dt = 1e-3;
+    s.sim.t_f = 0.05;
+    let run = simulate(&s, Scheme::Smc).unwrap();
+    let json = els_playground::report::metrics_json(std::slice::from_ref(&run));
+    assert!(json.contains("\"integrator\": \"sliding\""), "{json}");
+}

@@ -33,12 +33,12 @@ const GOLDEN: &[(&str, &str, u64, u64)] = &[
     ("paper-printed", "iamwooc", 0xc2b8f8bb33aeb864, 0x584c189fd4ea3a54),
     ("kappa-c", "direct", 0xeb2ec768bb60ec5e, 0x9e02be1935d95a93),
     ("kappa-c", "indirect", 0x6497571ee31554c8, 0x0726a48b322e26bc),
-    ("kappa-c", "smc", 0x0ecf5129ffd7b516, 0x2f98857647c0b07b),
+    ("kappa-c", "smc", 0x4e4067d7bea44949, 0x5cb09374b009c6ea),
     ("kappa-c", "damwooc", 0x04c19a2af5ffdc22, 0x15489dd2f531f87e),
     ("kappa-c", "iamwooc", 0x2f8fc3eb2b817e99, 0xf18c6fe91a4fad4d),
     ("gentle-start", "direct", 0xe60c0904f08ecbcc, 0x1e782f2b4c77bf42),
     ("gentle-start", "indirect", 0x46276623730c75b0, 0x13f5e00d5d49fc81),
-    ("gentle-start", "smc", 0xde6fa86a9010d964, 0x392f20f866d80f77),
+    ("gentle-start", "smc", 0x17a14585c087831b, 0xe4da14dedf026ba0),
     ("gentle-start", "damwooc", 0x91fcccaabc48e276, 0xd1d8323bea646875),
     ("gentle-start", "iamwooc", 0xd4fa58d14aa5871f, 0xe7390a71a5e091b0),
     (
@@ -56,8 +56,8 @@ const GOLDEN: &[(&str, &str, u64, u64)] = &[
     (
         "vessel-figure-eight",
         "smc",
-        0xc4b54bfeb6c2f2f6,
-        0x7d3a2013e08504a0,
+        0xbd135cb55fffe3f8,
+        0xc91dada3795c9b3f,
     ),
     (
         "vessel-figure-eight",
@@ -78,7 +78,7 @@ const GOLDEN: &[(&str, &str, u64, u64)] = &[
         0xb5222d0113ce03e3,
         0xea8a9689aaf6ced2,
     ),
-    ("vessel-at-rest", "smc", 0x9fe7d1545f4cafe1, 0x688564f6af305291),
+    ("vessel-at-rest", "smc", 0x5b51d3565ee35130, 0x05f47b871aa709a9),
     (
         "vessel-at-rest",
         "damwooc",

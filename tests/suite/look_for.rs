@@ -61,11 +61,31 @@ fn the_error_line_gives_the_bound_each_peak_and_the_error_left_at_the_end() {
 
 #[test]
 fn the_torque_line_names_the_limit_and_the_chattering_from_the_integrators_steps() {
+    // Under `auto` SMC is its sliding solution: its torque does not chatter, and
+    // the line says where the chattering is to be seen.
     let s = preset("kappa-c", 4.0);
     let r = runs(&s, &[Scheme::Direct, Scheme::Smc]);
     let text = line(Signal::Torque(0), &s, &r, (0.0, 4.0));
     assert!(text.starts_with("Limits ±τ_m = ±25 N·m: "), "{text}");
-    let smc = brief(r[1].metrics.chattering[0]);
+    assert!(text.contains("No chattering"), "{text}");
+    let sliding = "SMC [20] is drawn as its sliding solution, the exact motion of the continuous-time law, whose torque does not chatter; the chattering the paper reports is a sampled controller's: set the sampling period T_s to 1 ms to see it.";
+    assert!(text.ends_with(sliding), "{text}");
+    // Direct alone: no chattering, the largest change it has, and nothing of SMC.
+    let direct = line(Signal::Torque(0), &s, &r[..1], (0.0, 4.0));
+    assert!(
+        direct.ends_with(&format!(
+            "No chattering: over the runs the torque changes by at most {} N·m/s on average.",
+            brief(r[0].metrics.chattering[0])
+        )),
+        "{direct}"
+    );
+    // Explicit Euler at 25 µs chatters at its own step, faster than the samples show.
+    let mut euler = s.clone();
+    euler.sim.integrator = els_playground::scenario::Integrator::Euler;
+    euler.sim.dt = 2.5e-5;
+    let e = runs(&euler, &[Scheme::Direct, Scheme::Smc]);
+    let text = line(Signal::Torque(0), &euler, &e, (0.0, 4.0));
+    let smc = brief(e[1].metrics.chattering[0]);
     assert!(
         text.contains(&format!(
             "SMC [20]'s τ1 chatters: over its run it changes by {smc} N·m/s on average"
@@ -77,15 +97,7 @@ fn the_torque_line_names_the_limit_and_the_chattering_from_the_integrators_steps
         "{text}"
     );
     assert!(!text.contains("Direct (30)'s τ1 chatters"), "{text}");
-    // Direct alone: no chattering, and the largest change it has.
-    let direct = line(Signal::Torque(0), &s, &r[..1], (0.0, 4.0));
-    assert!(
-        direct.ends_with(&format!(
-            "No chattering: over the runs the torque changes by at most {} N·m/s on average.",
-            brief(r[0].metrics.chattering[0])
-        )),
-        "{direct}"
-    );
+    assert!(!text.contains("sliding solution"), "{text}");
 }
 
 #[test]

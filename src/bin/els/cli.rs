@@ -223,7 +223,7 @@ pub struct Setup {
     #[arg(long, value_name = "S")]
     dt: Option<f64>,
     #[arg(long, value_name = "NAME", help = format!(
-        "Integrator: {} (ROS2 for the smooth laws, Euler at dt/40 for SMC)", either(Integrator::NAMES)
+        "Integrator: {} (ROS2 for the smooth laws, the sliding solution for SMC)", either(Integrator::NAMES)
     ))]
     integrator: Option<String>,
     /// Tolerance of an adaptive integrator (sets rtol and atol).

@@ -3,7 +3,8 @@
 
 use super::{Seen, Window};
 use crate::catalog::Dof;
-use crate::scenario::Scenario;
+use crate::scenario::{Integrator, Scenario};
+use crate::scheme::Scheme;
 use crate::text::{brief, listed, percent, with_unit};
 
 /// A torque that changes by this many times its limit per second on average
@@ -16,7 +17,21 @@ pub(super) fn sentences(window: &Window, scenario: &Scenario, i: usize) -> Vec<S
     let tau_m = scenario.actuator.tau_m[i];
     std::iter::once(limits(window, d.effort_unit, tau_m))
         .chain(chattering(window, d, i, tau_m))
+        .chain(sliding(window, scenario))
         .collect()
+}
+
+/// What the sliding-mode law's torque is when it is drawn as its sliding solution
+/// (continuous time under `auto`), and where its chattering is to be seen.
+fn sliding(window: &Window, scenario: &Scenario) -> Option<String> {
+    let smc = window.with_data.iter().find(|s| s.scheme == Scheme::Smc)?;
+    let solved = scenario.digital.is_off() && scenario.sim.integrator.for_law(true) == Integrator::Sliding;
+    solved.then(|| {
+        format!(
+            "{} is drawn as its sliding solution, the exact motion of the continuous-time law, whose torque does not chatter; the chattering the paper reports is a sampled controller's: set the sampling period T_s to 1 ms to see it.",
+            smc.label
+        )
+    })
 }
 
 /// How long each torque is at its limit, or its peak when it never reaches it.
