@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what the build and the tests need, when it is missing: the wasm32
 # target, the wasm-bindgen CLI at the exact version Cargo.lock pins, wasm-pack,
-# the npm packages, and (with --browser) Debian's chromium. Safe to run again.
+# the npm packages, the reference simulator's Python venv (reference/.venv, from
+# reference/requirements.txt via PyPI) and (with --browser) Debian's chromium.
+# Safe to run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -35,6 +37,21 @@ fi
 if [ ! -x node_modules/.bin/wasm-opt ] || [ ! -d node_modules/playwright-core ] || [ ! -d node_modules/axe-core ] || [ ! -d node_modules/html-validate ]; then
   say "installing npm packages"
   if [ -f package-lock.json ]; then npm ci --no-audit --no-fund; else npm install --no-audit --no-fund; fi
+fi
+
+# The reference simulator's venv, made again whenever requirements.txt changes.
+venv=reference/.venv
+if [ ! -x "$venv/bin/python" ] || ! cmp -s reference/requirements.txt "$venv/requirements.txt"; then
+  say "installing the reference simulator's Python packages into $venv (numpy, scipy from PyPI)"
+  command -v python3 >/dev/null || fail "python3 is not on PATH: install Python 3.11 or later for the reference simulator"
+  python3 -c 'import sys; sys.exit(sys.version_info < (3, 11))' \
+    || fail "python3 is $(python3 --version 2>&1 | cut -d" " -f2); the reference simulator's pinned numpy and scipy need 3.11 or later"
+  rm -rf "$venv"
+  python3 -m venv "$venv" \
+    || fail "python3 -m venv failed: on Debian or Ubuntu install the python3-venv package"
+  "$venv/bin/pip" install --quiet --disable-pip-version-check -r reference/requirements.txt \
+    || fail "pip could not install reference/requirements.txt from PyPI (no network, or a proxy refuses it)"
+  cp reference/requirements.txt "$venv/requirements.txt"
 fi
 
 if [ "${1:-}" = "--browser" ] && ! command -v chromium >/dev/null; then

@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # npm test: every test, on a fresh machine too (set-up included). The same steps
 # as CI: formatting, clippy on both targets, native tests, the same tests under
-# wasm-pack in node, the node tests of the WASM build, and the browser tests.
+# wasm-pack in node, the node tests of the WASM build, the browser tests, and the
+# second implementation in Python (reference/) against the CLI.
 #
 # `npm test -- STAGE…` (or `bash scripts/test.sh STAGE…`) runs only the stages
-# named, in their usual order: setup, lint, native, wasm, build, node, browser.
+# named, in their usual order: setup, lint, native, reference, wasm, build, node,
+# browser.
 # Each stage prints its time as it ends, and the run ends with every stage's time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-STAGES=(setup lint native wasm build node browser)
+STAGES=(setup lint native reference wasm build node browser)
 if [ $# -eq 0 ]; then
   chosen=" ${STAGES[*]} "
 else
@@ -59,6 +61,13 @@ fi
 if wanted native; then
   step "native tests: build (cargo test --release --no-run)" cargo test --release --no-run
   step "native tests: run, property tests printing their case counts" cargo test --release -- --nocapture
+fi
+
+if wanted reference; then
+  [ -x reference/.venv/bin/python ] || { echo "reference/.venv is missing: run 'bash scripts/setup.sh' (or the setup stage)" >&2; exit 1; }
+  step "reference: build the CLI (cargo build --release --bin els)" cargo build --release --bin els
+  step "reference: Python (Radau, Euler) against the CLI, kappa-c, 5 schemes, 2 s, noise off" \
+    reference/.venv/bin/python reference/compare.py --check --tf 2 --presets kappa-c
 fi
 
 if wanted wasm; then
