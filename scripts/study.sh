@@ -72,6 +72,8 @@ for scheme in direct indirect damwooc iamwooc; do
   calc "kappa-c-400s-$scheme" -F, -v s="$scheme" 'NR > 1 && $19 > 4.71238898 { printf "%s: ζ first above 3π/2 at t = %s s\n", s, $1; exit }' \
     "$out/kappa-c-400s/$scheme.csv"
 done
+run kappa-c-400s-rk4 run --config scenarios/kappa-c.json --tf 400 --integrator rk4 --dt 1e-4 --scheme direct \
+  --scheme indirect --out "$out/kappa-c-400s-rk4"
 "$els" figures --config scenarios/kappa-c.json --out docs/figures/kappa-c
 "$els" figures --config scenarios/kappa-c.json --tf 400 --out docs/figures/kappa-c-400s
 
@@ -107,6 +109,12 @@ run gentle-start-40s run --config scenarios/gentle-start.json --tf 40 --scheme d
   --out "$out/gentle-start-40s"
 run gentle-start-40s-rk4 run --config scenarios/gentle-start.json --tf 40 --integrator rk4 --dt 1e-4 \
   --scheme direct --scheme indirect --out "$out/gentle-start-40s-dt1e-4"
+run gentle-start-40s-seeds ensemble --config scenarios/gentle-start.json --tf 40 --seeds 20 --scheme direct \
+  --scheme indirect --out "$out/gentle-start-40s-seeds"
+run gentle-start-matched-40s ensemble --config docs/readings/gentle-start-matched.json --tf 40 --seeds 20 \
+  --scheme damwooc --scheme iamwooc --out "$out/gentle-start-matched-40s"
+run gentle-start-40s-unmatched run --config scenarios/gentle-start.json --tf 40 --scheme damwooc --scheme iamwooc \
+  --out "$out/gentle-start-40s-unmatched"
 "$els" figures --config scenarios/gentle-start.json --out docs/figures/gentle-start
 
 # 4. The surface vessel: the paper's gains on a second Euler-Lagrange system.
@@ -133,11 +141,16 @@ cp "$out/rates-kappa-c/rates.svg" docs/figures/rates-kappa-c.svg
 for dt in 1e-3 2.5e-4 1e-4; do
   run "smc-1khz-dt$dt" run --config docs/readings/kappa-c-1khz.json --dt "$dt" --scheme smc --out "$out/smc-1khz-dt$dt"
 done
+for hz in 100 200; do
+  run "smc-${hz}hz" run --config "docs/readings/kappa-c-${hz}hz.json" --scheme smc --out "$out/smc-${hz}hz"
+done
 for dt in 5e-4 2.5e-4; do
   run "smc-euler-dt$dt" run --config scenarios/kappa-c.json --dt "$dt" --scheme smc --out "$out/smc-euler-dt$dt"
 done
 # 7. Plant uncertainty.
 run kappa-c-plant20 ensemble --config scenarios/kappa-c.json --seeds 20 --perturb plant=20% --out "$out/kappa-c-plant20"
+run kappa-c-plant20-no-noise ensemble --config scenarios/kappa-c.json --seeds 20 --perturb plant=20% --no-noise \
+  --out "$out/kappa-c-plant20-no-noise"
 
 # 8. Where the constrained laws run: stop time over κ_c and the initial error as a
 # fraction of its bound (e0/kappa, rows k/22 so that the printed 20/22 and
