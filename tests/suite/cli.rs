@@ -259,6 +259,57 @@ fn figures_writes_six_svgs() {
 }
 
 #[test]
+fn convergence_follows_every_degree_of_freedom() {
+    let table = |config: &str| {
+        let out = els(&[
+            "convergence",
+            "--config",
+            config,
+            "--tf",
+            "0.5",
+            "--scheme",
+            "direct",
+            "--integrator",
+            "rk4",
+            "--step",
+            "1e-3",
+            "--step",
+            "5e-4",
+        ]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    // The vessel's heading (the third degree of freedom) is compared too.
+    let vessel = table("scenarios/vessel-figure-eight.json");
+    let header: Vec<&str> = vessel.lines().next().unwrap().split_whitespace().collect();
+    for name in ["IAE1", "IAE2", "IAE3", "MIAC1", "MIAC2", "MIAC3"] {
+        assert!(header.contains(&name), "{vessel}");
+    }
+    // After the status: six values, then the change against the finer step ("0.012 %").
+    let values = |table: &str| -> usize {
+        let row = table.lines().nth(1).unwrap();
+        let after: Vec<&str> = row
+            .split_whitespace()
+            .skip_while(|w| *w != "ok")
+            .skip(1)
+            .collect();
+        assert_eq!(after.last(), Some(&"%"), "{row}");
+        assert!(
+            after.iter().rev().skip(1).all(|w| w.parse::<f64>().is_ok()),
+            "{row}"
+        );
+        after.len() - 2
+    };
+    assert_eq!(values(&vessel), 6, "IAE and MIAC of x, y and ψ in\n{vessel}");
+    // The arm keeps its two joints' columns.
+    let arm = table("scenarios/kappa-c.json");
+    assert!(
+        arm.lines().next().unwrap().contains("IAE2") && !arm.contains("IAE3"),
+        "{arm}"
+    );
+}
+
+#[test]
 fn initial_prints_each_law_at_t_zero() {
     let out = els(&["initial", "--config", "scenarios/paper-printed.json"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));

@@ -55,10 +55,11 @@ impl Setting {
     }
 }
 
-/// The four numbers a convergence table follows: IAE and MIAC of both joints.
-fn followed(run: &Run) -> [f64; 4] {
+/// The numbers a convergence table follows: IAE, then MIAC, of every degree of
+/// freedom.
+fn followed(run: &Run) -> Vec<f64> {
     let m = &run.metrics;
-    [m.iae[0], m.iae[1], m.miac[0], m.miac[1]]
+    m.iae.iter().chain(&m.miac).copied().collect()
 }
 
 /// How a run ended, with the time and joint where it stopped.
@@ -72,8 +73,8 @@ fn ending(status: Status) -> String {
     }
 }
 
-/// One line per scheme and setting: status, IAE and MIAC of both joints, and the
-/// largest relative change of those four against the next finer setting.
+/// One line per scheme and setting: status, IAE and MIAC of every degree of
+/// freedom, and the largest relative change of those against the next finer setting.
 fn convergence_table(
     scenario: &Scenario,
     schemes: &[Scheme],
@@ -86,10 +87,14 @@ fn convergence_table(
         s.validate().map_err(|e| format!("{}: {e}", setting.label()))?;
         rows.push(run_all(&s, schemes)?);
     }
-    let mut out = format!(
-        "{:<9} {:>10} {:<26} {:>11} {:>11} {:>11} {:>11} {:>12}\n",
-        "scheme", "setting", "status", "IAE1", "IAE2", "MIAC1", "MIAC2", "max Δ finer"
-    );
+    let dof = scenario.task.q0.len();
+    let mut out = format!("{:<9} {:>10} {:<26}", "scheme", "setting", "status");
+    for name in ["IAE", "MIAC"] {
+        for i in 1..=dof {
+            out.push_str(&format!(" {:>11}", format!("{name}{i}")));
+        }
+    }
+    out.push_str(&format!(" {:>12}\n", "max Δ finer"));
     for (k, scheme) in schemes.iter().enumerate() {
         for (r, runs) in rows.iter().enumerate() {
             let values = followed(&runs[k]);
@@ -101,14 +106,16 @@ fn convergence_table(
                     .fold(0.0, f64::max)
             });
             out.push_str(&format!(
-                "{:<9} {:>10} {:<26} {:>11.5} {:>11.5} {:>11.5} {:>11.5} {:>12}\n",
+                "{:<9} {:>10} {:<26}",
                 scheme.name(),
                 settings[r].label(),
-                ending(runs[k].status),
-                values[0],
-                values[1],
-                values[2],
-                values[3],
+                ending(runs[k].status)
+            ));
+            for v in &values {
+                out.push_str(&format!(" {v:>11.5}"));
+            }
+            out.push_str(&format!(
+                " {:>12}\n",
                 change.map_or("-".to_string(), |c| format!("{:.3} %", 100.0 * c))
             ));
         }
