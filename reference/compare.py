@@ -33,7 +33,7 @@ from els_ref.scenario import SCHEMES, Scenario  # noqa: E402
 ROOT = Path(__file__).resolve().parent.parent
 PRESETS = ("kappa-c", "gentle-start", "vessel-figure-eight")
 RTOL = ATOL = 1e-9
-PP_BUDGET = 50_000  # Radau evaluations for a paper-printed run (it gives up within 0.3 ms)
+PP_BUDGET = 20_000  # Radau evaluations for a paper-printed run (it gives up within 0.3 ms)
 SMC_STEP = 2.5e-5  # the Rust's current SMC step under `auto` (dt / 40 at dt = 1 ms)
 BEGIN = "<!-- reference comparison: begin (written by reference/compare.py --doc) -->"
 END = "<!-- reference comparison: end -->"
@@ -148,31 +148,35 @@ def table_rows(preset: str, rows: list[tuple[str, Side, Side]]) -> list[str]:
     return lines + [""]
 
 
-def compare_preset(name: str, tf: float | None, schemes: list[str], work: Path) -> list[tuple[str, str, Side, Side]]:
+def compare_preset(name: str, tf: float | None, smc_tf: float | None, schemes: list[str],
+                   work: Path) -> list[tuple[str, str, Side, Side]]:
     """(kind, label, Rust, Python) per compared row of one preset."""
     path = ROOT / "scenarios" / f"{name}.json"
     scenario = Scenario.load(path, noise_off=True)
     if tf is not None:
         scenario = scenario.with_horizon(tf)
-    auto = run_rust(path, work / name / "auto", tf, [a for s in schemes for a in ("--scheme", s)])
+    smc_horizon = min(scenario.t_f, smc_tf) if smc_tf is not None else scenario.t_f
     rows = []
     for scheme in schemes:
         started = time.time()
-        py = from_python(simulate(scenario, scheme, RTOL, ATOL, SMC_STEP))
-        print(f"  {name} {scheme}: Python {time.time() - started:.1f} s", file=sys.stderr)
         if scheme == "smc":
-            euler = run_rust(path, work / name / "euler", tf,
+            py = from_python(simulate(scenario.with_horizon(smc_horizon), scheme, RTOL, ATOL, SMC_STEP))
+            euler = run_rust(path, work / name / "euler", smc_horizon,
                              ["--scheme", "smc", "--integrator", "euler", "--dt", repr(SMC_STEP)])["smc"]
+            auto = run_rust(path, work / name / "smc-auto", smc_horizon, ["--scheme", "smc"])["smc"]
             rows.append(("smc", "SMC (Rust euler, 25 µs)", euler, py))
-            rows.append(("info", "SMC (Rust auto: informative)", auto[scheme], py))
+            rows.append(("info", "SMC (Rust auto: informative)", auto, py))
         else:
-            rows.append(("smooth", scheme, auto[scheme], py))
+            py = from_python(simulate(scenario, scheme, RTOL, ATOL, SMC_STEP))
+            rust = run_rust(path, work / name / scheme, scenario.t_f, ["--scheme", scheme])[scheme]
+            rows.append(("smooth", scheme, rust, py))
+        print(f"  {name} {scheme}: Python {time.time() - started:.1f} s", file=sys.stderr)
     return rows
 
 
 def paper_printed(work: Path) -> list[str]:
     """The chaotic stop times of paper-printed's direct and indirect laws, noise off,
-    1 s: Rust RK4 over four steps and ROS2 beside Python's RK4 over three steps and
+    1 s: Rust RK4 over four steps and ROS2 beside Python's RK4 over two steps and
     Radau at two tolerances."""
     path = ROOT / "scenarios" / "paper-printed.json"
     scenario = Scenario.load(path, noise_off=True).with_horizon(1.0)
@@ -189,7 +193,7 @@ def paper_printed(work: Path) -> list[str]:
     r = run_rust(path, work / "pp-ros2", 1.0, ["--scheme", "direct", "--scheme", "indirect", "--integrator", "ros2"])
     lines.append(f"| Rust ROS2, steps ≤ 1e-4 s, rtol 1e-5, atol 1e-7 | {r['direct'].status}, {fmt(r['direct'].t_end)} | "
                  f"{r['indirect'].status}, {fmt(r['indirect'].t_end)} |")
-    for dt in (1e-3, 1e-4, 1e-5):
+    for dt in (1e-3, 1e-4):
         runs = {s: simulate_fixed(scenario, s, dt, "rk4").metrics for s in ("direct", "indirect")}
         lines.append(f"| Python RK4, dt = {dt:.0e} | {runs['direct'].status}, {fmt(runs['direct'].t_end)} | "
                      f"{runs['indirect'].status}, {fmt(runs['indirect'].t_end)} |")
@@ -212,6 +216,8 @@ def paper_printed(work: Path) -> list[str]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--tf", type=float, help="horizon for every preset (default: each preset's own)")
+    ap.add_argument("--smc-tf", type=float,
+                    help="a shorter horizon for SMC, whose Euler steps of 25 µs are slow in Python")
     ap.add_argument("--presets", nargs="+", default=list(PRESETS), choices=PRESETS)
     ap.add_argument("--schemes", nargs="+", default=list(SCHEMES), choices=SCHEMES)
     ap.add_argument("--check", action="store_true",
@@ -219,14 +225,15 @@ def main() -> None:
     ap.add_argument("--doc", action="store_true", help="write the table into docs/reproduction.md")
     ap.add_argument("--no-paper-printed", action="store_true", help="leave out paper-printed's stop times")
     args = ap.parse_args()
-    if args.tf is not None and not (args.tf > 0 and math.isfinite(args.tf)):
-        sys.exit(f"compare.py: --tf {args.tf}: the horizon must be a positive number of seconds")
+    for flag, value in (("--tf", args.tf), ("--smc-tf", args.smc_tf)):
+        if value is not None and not (value > 0 and math.isfinite(value)):
+            sys.exit(f"compare.py: {flag} {value}: the horizon must be a positive number of seconds")
     started = time.time()
     lines: list[str] = []
     failures: list[str] = []
     with tempfile.TemporaryDirectory(prefix="els-compare-") as tmp:
         for name in args.presets:
-            rows = compare_preset(name, args.tf, args.schemes, Path(tmp))
+            rows = compare_preset(name, args.tf, args.smc_tf, args.schemes, Path(tmp))
             lines += table_rows(name, [(label, r, p) for _, label, r, p in rows])
             for kind, label, r, p in rows:
                 if kind == "info":
@@ -244,6 +251,9 @@ def main() -> None:
             lines += paper_printed(Path(tmp))
     took = time.time() - started
     horizon = f"{args.tf:g} s" if args.tf is not None else "each preset's own (40 s, 10 s, 60 s)"
+    if args.smc_tf is not None:
+        horizon += (f", SMC at most {args.smc_tf:g} s (forward Euler at 25 µs costs the Python loop "
+                    "about 0.1-0.2 ms a step, so a 60-s SMC run would take over an hour on a busy core)")
     command = "reference/.venv/bin/python " + " ".join(["reference/compare.py", *sys.argv[1:]])
     head = [f"Generated {datetime.date.today().isoformat()} by `{command}` in {took / 60:.1f} minutes: "
             f"noise off, horizon {horizon}. Rust: the preset as shipped (`els run --config P --no-noise`; "

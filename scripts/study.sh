@@ -87,6 +87,8 @@ run gentle-start-1s-dt convergence --config scenarios/gentle-start.json --integr
   --scheme indirect --tf 1 --step 1e-5 --step 1e-6 --step 1e-7
 run gentle-start-tol convergence --config scenarios/gentle-start.json --scheme direct --scheme indirect \
   --scheme damwooc --scheme iamwooc --tolerance 1e-5 --tolerance 1e-6 --tolerance 1e-8
+run gentle-start-tol-no-noise convergence --config scenarios/gentle-start.json --scheme direct --scheme indirect \
+  --no-noise --tolerance 1e-5 --tolerance 1e-6 --tolerance 1e-8
 run gentle-start-smc-dt convergence --config scenarios/gentle-start.json --scheme smc --integrator euler \
   --step 2.5e-5 --step 1.25e-5 --step 6.25e-6
 calc gentle-start-psi-mean -F, 'NR > 1 { for (i = 0; i < 2; i++) { e = $(6 + i); psi[i] += 0.3 / (0.0484 - e * e) }; n++ }
