@@ -233,7 +233,10 @@ def main() -> None:
     failures: list[str] = []
     with tempfile.TemporaryDirectory(prefix="els-compare-") as tmp:
         for name in args.presets:
-            rows = compare_preset(name, args.tf, args.smc_tf, args.schemes, Path(tmp))
+            try:
+                rows = compare_preset(name, args.tf, args.smc_tf, args.schemes, Path(tmp))
+            except ValueError as e:  # a scenario the reference refuses, named by its field
+                sys.exit(f"compare.py: {name}: {e}")
             lines += table_rows(name, [(label, r, p) for _, label, r, p in rows])
             for kind, label, r, p in rows:
                 if kind == "info":
