@@ -203,7 +203,7 @@ fn the_initial_terms_the_study_quotes() {
 
 #[test]
 fn a_bound_tight_enough_for_the_unconstrained_variants_to_break() {
-    // κ_c = 1.03 with the printed κ_d = 1 (κ = 0.03) and a small initial error.
+    // κ_c = 1.03 with the default κ_d = 1 (κ = 0.03) and a small initial error.
     let s = Scenario::from_json(r#"{"task": {"kappa_c": [1.03, 1.03], "q0": [0.005, 1.005]}}"#).unwrap();
     for scheme in [Scheme::Damwooc, Scheme::Iamwooc] {
         let r = run(&s, scheme);

@@ -960,7 +960,7 @@ fn a_sweep_keeps_the_cells_that_are_not_allowed_and_says_why() {
         stderr.trim_end(),
         "direct: 4 of 8 cells not allowed, not run (4 initial error ≥ its bound κ); the first, at task.kappa_c = 0.1, task.delta = 0.2: task.q0[0] = 0.2 is not allowed: the initial error |q0 - q_d(0)| = 0.2000 rad must be < κ = κ_c - κ_d = 0.1000 rad for the constrained scheme direct"
     );
-    // The unconstrained variant runs every cell; a κ_c below the printed κ_d = 1
+    // The unconstrained variant runs every cell; a κ_c below the default κ_d = 1
     // is no scenario at all, for any scheme.
     let out = els(&[
         "sweep",

@@ -270,7 +270,7 @@ fn present(trace: &Trace, grid: &[f64], i: usize) -> bool {
 
 #[test]
 fn exact_bands_of_seven_runs_match_a_brute_force_over_their_traces() {
-    // The printed κ_d: the direct scheme reaches the barrier within a fraction of a
+    // The default κ_d = 1: the direct scheme reaches the barrier within a fraction of a
     // second, each member at its own time.
     let mut base = Scenario::default();
     base.sim.t_f = 0.4;

@@ -238,7 +238,7 @@ fn cells_a_constrained_scheme_may_not_start_from_are_kept_as_not_allowed() {
 
 #[test]
 fn cells_whose_scenario_is_invalid_are_not_allowed_for_every_scheme() {
-    // The printed κ_d = 1: κ_c = 0.5 and 1 leave no error bound.
+    // The default κ_d = 1: κ_c = 0.5 and 1 leave no error bound.
     let mut printed = Scenario::default();
     printed.sim.dt = 0.001;
     printed.sim.t_f = 0.3;
