@@ -8,6 +8,10 @@ use plotters::prelude::*;
 pub(super) const TITLE_SIZE: f64 = 19.0;
 pub(super) const TEXT_SIZE: f64 = 16.0;
 
+/// The opacity of a map's cell not run yet (and of its legend swatch): the colour
+/// of the cell that stands in for it, faded towards the background.
+pub(super) const NOT_RUN_OPACITY: f64 = 0.3;
+
 /// The colour a line is given to be drawn in the theme's text colour (the reference
 /// q_d, black on light charts and light on dark ones).
 pub const REFERENCE: RGBColor = RGBColor(0, 0, 0);

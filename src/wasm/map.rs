@@ -182,6 +182,13 @@ impl MapJob {
         self.known.iter().flatten().count() as u32
     }
 
+    /// The cells not run yet: those of a map stopped early or still filling in
+    /// (and any whose run failed), drawn faded and counted in the map's legend.
+    #[wasm_bindgen(getter, js_name = notRun)]
+    pub fn not_run(&self) -> u32 {
+        self.known.iter().filter(|k| k.is_none()).count() as u32
+    }
+
     /// The finished cells that are not allowed.
     #[wasm_bindgen(getter, js_name = notAllowed)]
     pub fn not_allowed(&self) -> u32 {
@@ -209,7 +216,8 @@ impl MapJob {
 
     /// Draws the map as SVG of `width` × `height` in `theme` ("light" or "dark"): a
     /// cell not yet finished takes the value of the finished cell that stands for it
-    /// (`coarse_to_fine`'s blocks), so a coarse picture comes first and refines.
+    /// (`coarse_to_fine`'s blocks), so a coarse picture comes first and refines,
+    /// and is drawn faded, the legend counting such cells.
     /// Gives { svg, description (a text alternative) } and keeps the cells' edges
     /// for [`MapJob::cell_at`] and [`MapJob::cell_box`].
     pub fn draw(&mut self, width: u32, height: u32, theme: Option<String>) -> Result<JsValue, JsValue> {
@@ -224,11 +232,12 @@ impl MapJob {
             return Err(JsError::new("map size: width must be 200-4000 and height 160-4000 pixels").into());
         }
         let shown = self.shown();
+        let not_run: Vec<bool> = self.known.iter().map(Option::is_none).collect();
         let mut svg = String::new();
         let area = {
             let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
             let drawing = |e: &dyn std::fmt::Display| JsError::new(&format!("drawing the map: {e}"));
-            let area = plot::draw_map(&root, &self.sweep, &shown, self.scheme, &theme, &[])
+            let area = plot::draw_map(&root, &self.sweep, &shown, &not_run, self.scheme, &theme, &[])
                 .map_err(|e| drawing(&e))?;
             root.present().map_err(|e| drawing(&e))?;
             area
@@ -318,7 +327,7 @@ impl MapJob {
         let point = point.join(", ");
         let Some((cell, why)) = &self.known[c] else {
             return Ok(format!(
-                "{point}: not run yet (shown with the value of a coarser cell)."
+                "{point}: not run yet (shown faded, with the value of a coarser cell)."
             ));
         };
         if cell.not_allowed.is_some() {

@@ -8,7 +8,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { start, openPage, finished, runs, setField, repo } from './harness.mjs';
+import { start, openPage, finished, runs, setField, artifacts, repo } from './harness.mjs';
 
 const els = join(repo, 'target/release/els');
 
@@ -28,6 +28,18 @@ async function chartSvg(page, signal) {
 
 const settled = (page, section) => page.waitForFunction(
   (id) => ['done', 'stopped'].includes(document.getElementById(id).dataset.state), section, { timeout: 120_000 });
+
+/** Sets the map form: `x` and `y` as [field, from, to, points, log]. */
+async function defineMap(page, x, y, extra = {}) {
+  for (const [axis, [field, from, to, n, log]] of [['x', x], ['y', y]]) {
+    await page.selectOption(`#map-${axis}-field`, field);
+    await page.fill(`#map-${axis}-from`, from);
+    await page.fill(`#map-${axis}-to`, to);
+    await page.fill(`#map-${axis}-n`, n);
+    await page.setChecked(`#map-${axis}-log`, log);
+  }
+  if (extra.metric) await page.selectOption('#map-metric', extra.metric);
+}
 
 /** The type-7 quantile p of sorted values, as the module computes it. */
 function quantile(sorted, p) {
@@ -158,18 +170,6 @@ describe('map view', () => {
   before(async () => ({ context, base, close } = await start()));
   after(() => close());
 
-  /** Sets the map form: `x` and `y` as [field, from, to, points, log]. */
-  async function defineMap(page, x, y, extra = {}) {
-    for (const [axis, [field, from, to, n, log]] of [['x', x], ['y', y]]) {
-      await page.selectOption(`#map-${axis}-field`, field);
-      await page.fill(`#map-${axis}-from`, from);
-      await page.fill(`#map-${axis}-to`, to);
-      await page.fill(`#map-${axis}-n`, n);
-      await page.setChecked(`#map-${axis}-log`, log);
-    }
-    if (extra.metric) await page.selectOption('#map-metric', extra.metric);
-  }
-
   test('a map fills in, its grid.csv is els sweep\'s, and a cell click loads its scenario', async () => {
     const page = await openPage(context, `${base}#preset=gentle-start&schemes=direct&sim.t_f=1`);
     // q0 of joint 1 up to 0.3 passes the error bound 0.22: those cells are not allowed.
@@ -296,6 +296,44 @@ describe('map view', () => {
     assert.ok(options.some((o) => /, x position$/.test(o)) && options.some((o) => /, heading$/.test(o)), `the vessel's DOFs: ${options.slice(0, 6)}`);
     assert.ok(!options.some((o) => /joint 1/.test(o)), 'no joint of the arm');
     await finished(page, before);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+});
+
+// The picture on the page is a blob URL that the page's CSP (connect-src 'self')
+// keeps fetch from reading: these tests' context bypasses it to compare the
+// picture shown with the SVG the page exports.
+describe('map pictures as shown', () => {
+  let context, base, close;
+  before(async () => ({ context, base, close } = await start({ bypassCSP: true })));
+  after(() => close());
+
+  test('a map stopped early draws the cells not run faded and counts them in its legend', async () => {
+    const page = await openPage(context, `${base}#preset=gentle-start&schemes=direct&sim.t_f=1`);
+    await defineMap(page, ['task.q0[0]', '0.01', '0.2', '64', true], ['direct.k', '4', '64', '64', true]);
+    await page.click('#map-run');
+    await page.waitForFunction(() => document.getElementById('map-progress').value >= 20 / 4096);
+    await page.click('#map-stop');
+    await settled(page, 'map-section');
+    const { notRun } = await page.evaluate(() => window.__elsMap);
+    const [, kept] = (await page.locator('#map-state').innerText()).match(/^Stopped: (\d+) of 4096 cells finished and kept/);
+    assert.equal(notRun, 4096 - Number(kept), 'the job counts the cells not run');
+    assert.ok(notRun > 0 && notRun < 4096 - 19, `${kept} cells kept`);
+    const { x: xs, y: ys } = JSON.parse(await page.locator('#map-image').getAttribute('data-edges'));
+    const [left, right, top, bottom] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
+    /** The count in the legend's "not run" entry, and the faded cells on the map. */
+    const count = (svg) => {
+      const legend = svg.match(/not run \((\d+) of 4096 cells\)/);
+      const faded = [...svg.matchAll(/<rect x="(-?\d+)" y="(-?\d+)" width="\d+" height="\d+" opacity="0.3"/g)]
+        .filter(([, x, y]) => x >= left && x < right && y >= top && y < bottom).length;
+      return { legend: legend && Number(legend[1]), faded };
+    };
+    const exported = count(await downloaded(page, 'heatmap.svg'));
+    const shown = count(await page.locator('#map-image').evaluate(async (img) => (await fetch(img.src)).text()));
+    assert.deepEqual(exported, { legend: notRun, faded: notRun }, 'the exported SVG');
+    assert.deepEqual(shown, { legend: notRun, faded: notRun }, 'the picture on the page');
+    await page.locator('#map-section').screenshot({ path: join(artifacts, 'map-stopped.png') });
     assert.deepEqual(page.errors, []);
     await page.close();
   });

@@ -48,11 +48,13 @@ export function holdBrowser() {
   return release;
 }
 
-export async function start() {
+/** A fresh browser context on the shared server and chromium; `options` add to
+ *  its own (`{ bypassCSP: true }` lets a test fetch a picture's blob URL). */
+export async function start(options = {}) {
   users += 1;
   shared ??= launch();
   const { browser, base } = await shared;
-  const context = await browser.newContext({ viewport: { width: 1400, height: 1000 }, acceptDownloads: true });
+  const context = await browser.newContext({ viewport: { width: 1400, height: 1000 }, acceptDownloads: true, ...options });
   const close = async () => {
     await context.close();
     await release();

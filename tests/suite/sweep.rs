@@ -341,6 +341,66 @@ fn maps_draw_in_either_theme_with_the_marks_that_fit_them() {
     assert!(!svg.contains("not allowed") && !svg.contains("#808080"));
 }
 
+/// Maps are drawn natively only (see above).
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn cells_not_run_yet_are_drawn_faded_and_counted_in_the_legend() {
+    use els_playground::plot::{draw_map, map_svg, Theme};
+    use els_playground::sweep::{Cell, Outcome};
+    use plotters::prelude::*;
+    let draw = |sweep: &Sweep, cells: &[Cell], not_run: &[bool]| {
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (900, 720)).into_drawing_area();
+            draw_map(&root, sweep, cells, not_run, Scheme::Direct, &Theme::LIGHT, &[]).unwrap();
+            root.present().unwrap();
+        }
+        svg
+    };
+    let faded = |svg: &str| svg.matches("opacity=\"0.3\"").count();
+    for (vary, metric) in [
+        (
+            vec!["task.kappa_c=0.1:0.3:3", "task.delta=0.1:0.7:4"],
+            Metric::Status,
+        ),
+        (vec!["task.delta=0.1:0.7:5"], Metric::StopTime),
+    ] {
+        let sweep = Sweep::new(base(), vary.iter().map(|v| axis(v)).collect(), metric, 1).unwrap();
+        let cells: Vec<Cell> = (0..sweep.len())
+            .map(|c| {
+                sweep.cell(
+                    c,
+                    &[Outcome {
+                        ran: c % 3 != 0,
+                        t_end: 0.1 * c as f64,
+                        metric: 0.0,
+                    }],
+                )
+            })
+            .collect();
+        let n = sweep.len();
+        let mut not_run = vec![false; n];
+        // A finished map draws as map_svg does: nothing faded, no legend entry.
+        let finished = draw(&sweep, &cells, &not_run);
+        assert_eq!(
+            finished,
+            map_svg(&sweep, &cells, Scheme::Direct, &Theme::LIGHT, &[]).unwrap()
+        );
+        assert_eq!(faded(&finished), 0);
+        assert!(!finished.contains("not run"));
+        for c in [1, 2] {
+            not_run[c] = true;
+        }
+        let stopped = draw(&sweep, &cells, &not_run);
+        assert!(
+            stopped.contains(&format!("not run (2 of {n} cells)")),
+            "{vary:?}: the legend counts the cells not run"
+        );
+        // One faded rectangle a cell not run, and the legend's swatch.
+        assert_eq!(faded(&stopped), 2 + 1, "{vary:?}");
+    }
+}
+
 #[test]
 fn an_error_fraction_axis_sets_q0_so_that_the_largest_error_is_that_share_of_its_bound() {
     // The printed scenario: κ_d = 1, e1(0) = q0 - q_d(0) = [0.2, 0.1].

@@ -292,10 +292,10 @@ fn a_map_cell_runs_or_says_why_it_is_not_allowed() {
     assert!(job
         .readout(0)
         .unwrap()
-        .ends_with("not run yet (shown with the value of a coarser cell)."));
+        .ends_with("not run yet (shown faded, with the value of a coarser cell)."));
     job.add(ran).unwrap();
     job.add(refused).unwrap();
-    assert_eq!((job.finished(), job.not_allowed()), (2, 1));
+    assert_eq!((job.finished(), job.not_allowed(), job.not_run()), (2, 1, 4));
     assert!(job
         .readout(0)
         .unwrap()

@@ -1,8 +1,9 @@
 // The map view: one scheme over a grid of one or two numeric fields, each cell run
 // in the explorer's worker pool and coloured by the chosen outcome. Cells run
 // coarse to fine (two points of each axis first, then four, eight, …) and a cell
-// not yet run is drawn with the value of the finished cell that stands for it, so a
-// picture appears at once and sharpens. The chart, grid.csv and the words are the
+// not yet run is drawn faded with the value of the finished cell that stands for it,
+// so a picture appears at once and sharpens, and a stopped map does not look
+// finished (the legend counts the cells not run). The chart, grid.csv and the words are the
 // module's, as `els sweep` writes them; hovering a cell reads it, clicking it loads
 // its scenario into the main view (Back returns). A map is a `MapJob` handle that
 // holds its definition and the cells finished so far; the form's fields, limits,
@@ -205,12 +206,12 @@ export class MapPanel {
     $('map-stop').disabled = true;
     bar.hidden = true;
     map.ms = performance.now() - map.started;
-    window.__elsMap = { cells: job.finished, ms: map.ms, firstCell: map.firstCell ?? null, pictures: map.pictures };
+    window.__elsMap = { cells: job.finished, notRun: job.notRun, ms: map.ms, firstCell: map.firstCell ?? null, pictures: map.pictures };
     const seconds = (map.ms / 1000).toFixed(1);
     const refused = job.notAllowed;
     const notAllowed = refused ? `; ${refused} cell(s) are not allowed (hatched grey: hover one for why)` : '';
     $('map-state').textContent = outcome.cancelled
-      ? `Stopped: ${job.finished} of ${map.cells} cells finished and kept (${seconds} s)${notAllowed}.`
+      ? `Stopped: ${job.finished} of ${map.cells} cells finished and kept, the ${job.notRun} not run drawn faded (${seconds} s)${notAllowed}.`
       : `Done: ${map.cells} cells in ${seconds} s${notAllowed}.`;
     $('map-section').dataset.state = outcome.cancelled ? 'stopped' : 'done';
     this.draw();

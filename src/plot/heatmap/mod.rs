@@ -2,7 +2,8 @@
 //! cell, a labelled colour bar for numbers, a legend in words for status), over
 //! one field a line chart. A log-spaced axis is drawn in log10 of its values.
 //! Cells that are not allowed are hatched grey, with their reason in the legend;
-//! named points (the presets, say) can be marked and labelled on the map. Its
+//! cells not run yet (a map stopped or still filling in) are drawn faded, with
+//! their count in the legend; named points (the presets, say) can be marked and labelled on the map. Its
 //! parts: `one_field` and `two_fields` (the two charts), `scale` (the colour
 //! scale and its bar), `marks` (the named points), `describe` (the map in words).
 
@@ -101,9 +102,17 @@ fn map_title(sweep: &Sweep, scheme: Scheme) -> String {
     )
 }
 
-/// The legend of a map of `cells`: the status words when `words`, then the cells
-/// without a finite value and those not allowed, where there are any.
-fn map_legend(cells: &[Cell], words: bool) -> Vec<LegendEntry> {
+/// The legend of a map of `cells`, those `not_run` standing in for cells not run
+/// yet: the status words when `words`, then the cells without a finite value,
+/// those not allowed and those not run, where there are any.
+fn map_legend(cells: &[Cell], not_run: &[bool], words: bool) -> Vec<LegendEntry> {
+    let run: Vec<Cell> = cells
+        .iter()
+        .zip(not_run)
+        .filter(|(_, &n)| !n)
+        .map(|(c, _)| c.clone())
+        .collect();
+    let cells = &run[..];
     let mut legend = Vec::new();
     if words {
         legend.push(LegendEntry {
@@ -125,6 +134,14 @@ fn map_legend(cells: &[Cell], words: bool) -> Vec<LegendEntry> {
         });
     }
     legend.extend(not_allowed_entry(cells));
+    let waiting = not_run.iter().filter(|&&n| n).count();
+    if waiting > 0 {
+        legend.push(LegendEntry {
+            label: format!("not run ({waiting} of {} cells)", not_run.len()),
+            color: NOT_ALLOWED,
+            mark: Mark::Faded,
+        });
+    }
     legend
 }
 
@@ -148,10 +165,14 @@ fn not_allowed_entry(cells: &[Cell]) -> Option<LegendEntry> {
 /// Draws the map of `cells` (in the sweep's cell order) for `scheme` into `root`
 /// in `theme`'s colours, with `marks` drawn and labelled on it (a mark that does
 /// not [fit](MapMark::fits) the map is left out); says where the cells landed.
+/// Cell `c` has not run yet when `not_run[c]`: `cells[c]` is then the finished
+/// cell that stands in for it (or a cell with no value), drawn faded and counted
+/// in the legend. A map whose every cell ran is drawn as [`map_svg`] draws it.
 pub fn draw_map<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     sweep: &Sweep,
     cells: &[Cell],
+    not_run: &[bool],
     scheme: Scheme,
     theme: &Theme,
     marks: &[MapMark],
@@ -159,20 +180,20 @@ pub fn draw_map<DB: DrawingBackend>(
     root.fill(&theme.background)?;
     let words = sweep.metric == Metric::Status && sweep.seeds == 1;
     let marks: Vec<&MapMark> = marks.iter().filter(|m| m.fits(sweep).is_ok()).collect();
-    let legend = map_legend(cells, words);
+    let legend = map_legend(cells, not_run, words);
     let (head, _) = draw_head(root, &map_title(sweep, scheme), &legend, theme)?;
     let (_, body) = root.split_vertically(head);
     let values: Vec<f64> = cells.iter().map(|c| c.metric).collect();
     let (lo, hi) = value_range(&values);
     let colors = CellColors { words, lo, hi };
     if sweep.axes.len() == 1 {
-        one_field::draw(&body, sweep, cells, &colors, theme, &marks)
+        one_field::draw(&body, sweep, (cells, not_run), &colors, theme, &marks)
     } else {
-        two_fields::draw(&body, sweep, cells, &colors, theme, &marks)
+        two_fields::draw(&body, sweep, (cells, not_run), &colors, theme, &marks)
     }
 }
 
-/// The map as an SVG document, with `marks` on it.
+/// The map of every cell of the sweep, run, as an SVG document, with `marks` on it.
 pub fn map_svg(
     sweep: &Sweep,
     cells: &[Cell],
@@ -183,7 +204,9 @@ pub fn map_svg(
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (900, 720)).into_drawing_area();
-        draw_map(&root, sweep, cells, scheme, theme, marks).map_err(|e| format!("drawing the map: {e}"))?;
+        let run = vec![false; cells.len()];
+        draw_map(&root, sweep, cells, &run, scheme, theme, marks)
+            .map_err(|e| format!("drawing the map: {e}"))?;
         root.present().map_err(|e| format!("drawing the map: {e}"))?;
     }
     Ok(svg)

@@ -1,5 +1,6 @@
 //! The map over two fields: a heat map of one rectangle per cell, the cells that
-//! are not allowed hatched, and for numbers a colour bar at its right.
+//! are not allowed hatched, those not run yet faded, and for numbers a colour bar
+//! at its right.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -8,16 +9,16 @@ use super::marks::draw_marks_on_cells;
 use super::scale::draw_colour_bar;
 use super::{edges, label, CellColors, MapArea, MapMark, NOT_ALLOWED};
 use crate::plot::panel::{frame, Chart};
-use crate::plot::theme::{text_style, TEXT_SIZE};
+use crate::plot::theme::{text_style, NOT_RUN_OPACITY, TEXT_SIZE};
 use crate::plot::{DrawResult, Theme};
 use crate::sweep::{Cell, Sweep};
 
-/// Draws the heat map of `cells` over the sweep's two fields into `body`, with
-/// `marks` on it; says where the cells landed.
+/// Draws the heat map of `cells` over the sweep's two fields into `body` (those
+/// `not_run` faded), with `marks` on it; says where the cells landed.
 pub(super) fn draw<DB: DrawingBackend>(
     body: &DrawingArea<DB, Shift>,
     sweep: &Sweep,
-    cells: &[Cell],
+    cells: (&[Cell], &[bool]),
     colors: &CellColors,
     theme: &Theme,
     marks: &[&MapMark],
@@ -60,16 +61,18 @@ pub(super) fn draw<DB: DrawingBackend>(
 }
 
 /// One rectangle per cell between its edges `xe` × `ye` (cells in the sweep's
-/// order, the second axis fastest), then the hatching of those not allowed:
-/// three diagonals a cell that join their neighbours' into lines across a region.
+/// order, the second axis fastest), faded for a cell `not_run`, then the hatching
+/// of those not allowed that ran: three diagonals a cell that join their
+/// neighbours' into lines across a region.
 fn draw_cells<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
-    cells: &[Cell],
+    (cells, not_run): (&[Cell], &[bool]),
     (xe, ye): (&[f64], &[f64]),
     colors: &CellColors,
     theme: &Theme,
 ) -> DrawResult<DB> {
     let ny = ye.len() - 1;
+    let waiting = |c: usize| not_run.get(c).copied().unwrap_or(false);
     chart.draw_series(cells.iter().enumerate().map(|(c, cell)| {
         let (i, j) = (c / ny, c % ny);
         let fill = if cell.is_allowed() {
@@ -77,9 +80,17 @@ fn draw_cells<DB: DrawingBackend>(
         } else {
             NOT_ALLOWED
         };
-        Rectangle::new([(xe[i], ye[j]), (xe[i + 1], ye[j + 1])], fill.filled())
+        let style = if waiting(c) {
+            fill.mix(NOT_RUN_OPACITY).filled()
+        } else {
+            fill.filled()
+        };
+        Rectangle::new([(xe[i], ye[j]), (xe[i + 1], ye[j + 1])], style)
     }))?;
-    if cells.iter().all(Cell::is_allowed) {
+    let hatched_cells: Vec<usize> = (0..cells.len())
+        .filter(|&c| !cells[c].is_allowed() && !waiting(c))
+        .collect();
+    if hatched_cells.is_empty() {
         return Ok(());
     }
     let hatch = theme.background.stroke_width(1);
@@ -92,15 +103,9 @@ fn draw_cells<DB: DrawingBackend>(
         ]
         .map(|points| PathElement::new(points, hatch))
     };
-    chart.draw_series(
-        cells
-            .iter()
-            .enumerate()
-            .filter(|(_, cell)| !cell.is_allowed())
-            .flat_map(|(c, _)| {
-                let (i, j) = (c / ny, c % ny);
-                hatched(xe[i], xe[i + 1], ye[j], ye[j + 1])
-            }),
-    )?;
+    chart.draw_series(hatched_cells.into_iter().flat_map(|c| {
+        let (i, j) = (c / ny, c % ny);
+        hatched(xe[i], xe[i + 1], ye[j], ye[j + 1])
+    }))?;
     Ok(())
 }

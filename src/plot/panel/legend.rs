@@ -8,7 +8,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::axes::{tick, BOUND, MARGIN, Y_LABEL_AREA};
 use super::{Line, Panel, Rect, INNER_BAND, OUTER_BAND};
-use crate::plot::theme::{text_style, TEXT_SIZE, TITLE_SIZE};
+use crate::plot::theme::{text_style, NOT_RUN_OPACITY, TEXT_SIZE, TITLE_SIZE};
 use crate::plot::{DrawResult, Theme};
 
 /// Height of one legend row and the width of a legend swatch, in pixels.
@@ -33,6 +33,8 @@ pub enum Mark {
     /// A filled block hatched in the background colour: a map's cells that are
     /// not allowed.
     Hatched,
+    /// A faded block outlined in the grid's colour: a map's cells not run yet.
+    Faded,
 }
 
 /// One entry of a panel's legend.
@@ -273,6 +275,16 @@ fn draw_swatch<DB: DrawingBackend>(
                 ))?;
             }
             Ok(())
+        }
+        Mark::Faded => {
+            area.draw(&Rectangle::new(
+                [(x, y - 6), (x + SWATCH, y + 6)],
+                entry.color.mix(NOT_RUN_OPACITY).filled(),
+            ))?;
+            area.draw(&Rectangle::new(
+                [(x, y - 6), (x + SWATCH, y + 6)],
+                theme.grid.stroke_width(1),
+            ))
         }
         Mark::Arrows => {
             let fill = entry.color.filled();
