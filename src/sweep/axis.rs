@@ -2,7 +2,7 @@
 //! `PATH=FROM:TO:N[:log]`, and the derived `e0/kappa` axis that scales the
 //! initial error against its bound.
 
-use crate::catalog::{FieldKind, FieldSpec};
+use crate::catalog::{Dof, FieldKind, FieldSpec};
 use crate::scenario::Scenario;
 
 /// Fewest and most points of one axis.
@@ -25,6 +25,20 @@ pub const ERROR_FRACTION_SETS: &str = "task.q0";
 /// The fractions an [`ERROR_FRACTION`] axis may take.
 pub const ERROR_FRACTIONS: std::ops::RangeInclusive<f64> = 0.0..=10.0;
 
+/// A field's name in a map's field menus: its catalog label, with the degree of
+/// freedom for element `index` of a per-DOF field, or "every DOF" ("every one" on
+/// a plant of one) for the whole of one.
+pub fn field_name(field: &FieldSpec, dofs: &[Dof], index: Option<usize>) -> String {
+    match (field.per_joint, index) {
+        (false, _) => field.label.into(),
+        (true, Some(i)) => format!("{}, {}", field.label, dofs.get(i).map_or("", |d| d.name)),
+        (true, None) => {
+            let every = if dofs.len() > 1 { "DOF" } else { "one" };
+            format!("{}, every {every}", field.label)
+        }
+    }
+}
+
 /// What an axis's values set.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum AxisKind {
@@ -40,12 +54,14 @@ pub enum AxisKind {
 }
 
 /// One varied field: its path as written (`task.q0[0]`, or `e0/kappa` for the
-/// derived axis), its catalog entry (for `e0/kappa` task.q0, the field it
-/// sets), the element (None: every element of a per-DOF field), what its values
-/// set, and the grid values.
+/// derived axis), its name on a chart, its catalog entry (for `e0/kappa`
+/// task.q0, the field it sets), the element (None: every element of a per-DOF
+/// field), what its values set, and the grid values.
 #[derive(Clone, Debug)]
 pub struct Axis {
     pub path: String,
+    /// The axis's title on a chart ([`Axis::label`]).
+    pub name: String,
     pub field: &'static FieldSpec,
     pub index: Option<usize>,
     pub log: bool,
@@ -119,8 +135,18 @@ impl Axis {
                 field.describe_range(&unit)
             ));
         }
+        let unit = match index {
+            Some(_) => unit,
+            None => field.unit_label(base.plant.dof_names()),
+        };
+        let name = field_name(field, base.plant.dof_names(), index);
         Ok(Axis {
             path: path.to_string(),
+            name: if unit.is_empty() {
+                name
+            } else {
+                format!("{name} ({unit})")
+            },
             field,
             index,
             log,
@@ -152,6 +178,7 @@ impl Axis {
             .ok_or_else(|| format!("{ERROR_FRACTION}: the scenario has no task.q0"))?;
         Ok(Axis {
             path: ERROR_FRACTION.into(),
+            name: format!("{ERROR_FRACTION}: initial error / its bound κ (largest over the DOFs)"),
             field,
             index: None,
             log,
@@ -160,14 +187,11 @@ impl Axis {
         })
     }
 
-    /// The axis's name on a chart: the path, and for `e0/kappa` what it is.
+    /// The axis's name on a chart: the field's name in the map's menus and its
+    /// unit ("κ_c, output bound |q| < κ_c, every DOF (rad)"), and for `e0/kappa`
+    /// the path and what it is.
     pub fn label(&self) -> String {
-        match self.kind {
-            AxisKind::Field => self.path.clone(),
-            AxisKind::ErrorFraction => {
-                format!("{ERROR_FRACTION}: initial error / its bound κ (largest over the DOFs)")
-            }
-        }
+        self.name.clone()
     }
 
     /// Whether the two axes set a common element (`e0/kappa` sets every element

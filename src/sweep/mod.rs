@@ -17,7 +17,9 @@ mod csv;
 mod metric;
 mod order;
 
-pub use axis::{syntax, Axis, AxisKind, ERROR_FRACTION, ERROR_FRACTIONS, ERROR_FRACTION_SETS, POINTS};
+pub use axis::{
+    field_name, syntax, Axis, AxisKind, ERROR_FRACTION, ERROR_FRACTIONS, ERROR_FRACTION_SETS, POINTS,
+};
 pub use cell::{Cell, NotAllowed, Outcome, Refusal, SeedError};
 pub use metric::{Metric, PerDof, MENU, METRICS};
 pub use order::{coarse_to_fine, levels, stand_in};

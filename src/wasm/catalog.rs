@@ -279,9 +279,12 @@ pub fn forms() -> Result<JsValue, JsError> {
             outcomes: crate::sweep::MENU
                 .map(|(name, label)| Choice { name, label })
                 .to_vec(),
+            // The study's map (docs/reproduction.md §8) on the page's opening
+            // reading: where the direct law runs over the output bound and the
+            // initial error's share of its bound; κ_c = 1.22, kappa-c's, is a column.
             default: [
-                ["vary", "task.q0[0]"],
-                ["vary", "direct.k"],
+                ["vary", "task.kappa_c=0.12:1.62:16"],
+                ["vary", "e0/kappa=0.05:0.95:16"],
                 ["scheme", "direct"],
                 ["metric", "status"],
                 ["seeds", "1"],
@@ -352,9 +355,10 @@ pub fn map_axes(scenario: JsValue) -> Result<JsValue, JsValue> {
         .filter(|f| matches!(f.kind, FieldKind::Number | FieldKind::Integer))
     {
         let value = tree.pointer(&format!("/{}", spec.path.replace('.', "/")));
+        let name = |index| crate::sweep::field_name(spec, dofs, index);
         if !spec.per_joint {
             let v = value.and_then(serde_json::Value::as_f64).unwrap_or(0.0);
-            list.push(around(spec.path.into(), spec.label.into(), spec.path, v));
+            list.push(around(spec.path.into(), name(None), spec.path, v));
             continue;
         }
         let at = |i: usize| {
@@ -363,21 +367,15 @@ pub fn map_axes(scenario: JsValue) -> Result<JsValue, JsValue> {
                 .and_then(serde_json::Value::as_f64)
                 .unwrap_or(0.0)
         };
-        for (i, d) in dofs.iter().enumerate() {
+        for i in 0..dofs.len() {
             list.push(around(
                 format!("{}[{i}]", spec.path),
-                format!("{}, {}", spec.label, d.name),
+                name(Some(i)),
                 spec.path,
                 at(i),
             ));
         }
-        let every = if dofs.len() > 1 { "DOF" } else { "one" };
-        list.push(around(
-            spec.path.into(),
-            format!("{}, every {every}", spec.label),
-            spec.path,
-            at(0),
-        ));
+        list.push(around(spec.path.into(), name(None), spec.path, at(0)));
     }
     Ok(to_js(&list)?)
 }

@@ -309,6 +309,32 @@ describe('map pictures as shown', () => {
   before(async () => ({ context, base, close } = await start({ bypassCSP: true })));
   after(() => close());
 
+  test('the map opens on the direct law over κ_c and the initial error\'s share of its bound, its axes named by the catalog', async () => {
+    const page = await openPage(context, `${base}#preset=kappa-c&schemes=direct&sim.t_f=1`);
+    const form = async () => Object.fromEntries(await Promise.all(['x-field', 'x-from', 'x-to', 'x-n', 'y-field', 'y-from', 'y-to', 'y-n', 'scheme', 'metric']
+      .map(async (id) => [id, await page.inputValue(`#map-${id}`)])));
+    assert.deepEqual(await form(), {
+      'x-field': 'task.kappa_c', 'x-from': '0.12', 'x-to': '1.62', 'x-n': '16',
+      'y-field': 'e0/kappa', 'y-from': '0.05', 'y-to': '0.95', 'y-n': '16',
+      scheme: 'direct', metric: 'status',
+    });
+    // Three points a side, to draw it quickly.
+    await page.fill('#map-x-n', '3');
+    await page.fill('#map-y-n', '3');
+    await page.click('#map-run');
+    await settled(page, 'map-section');
+    const texts = (svg) => [...svg.matchAll(/<text[^>]*>\s*([^<]*?)\s*<\/text>/g)].map((m) => m[1]);
+    const exported = texts(await downloaded(page, 'heatmap.svg'));
+    const shown = texts(await page.locator('#map-image').evaluate(async (img) => (await fetch(img.src)).text()));
+    for (const words of [exported, shown]) {
+      assert.ok(words.includes('κ_c, output bound |q| &lt; κ_c, every DOF (rad)'), `the first axis by its catalog name and unit: ${words}`);
+      assert.ok(words.includes('e0/kappa: initial error / its bound κ (largest over the DOFs)'), 'the second by the sweep axis\'s own label');
+      assert.ok(!words.includes('task.kappa_c') && !words.includes('e0/kappa'), 'no raw path as an axis label');
+    }
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
   test('a map stopped early draws the cells not run faded and counts them in its legend', async () => {
     const page = await openPage(context, `${base}#preset=gentle-start&schemes=direct&sim.t_f=1`);
     await defineMap(page, ['task.q0[0]', '0.01', '0.2', '64', true], ['direct.k', '4', '64', '64', true]);

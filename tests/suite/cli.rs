@@ -643,7 +643,12 @@ fn sweep_writes_a_grid_and_a_map_and_three_shards_merge_to_the_same_bytes() {
     assert!(lines[1].starts_with("2,0.1,"), "{}", lines[1]);
     assert!(lines[12].starts_with("40,1,"), "{}", lines[12]);
     let svg = String::from_utf8(out[1].1.clone()).unwrap();
-    for text in ["actuator.tau_m[0]", "task.delta", "iae1, median of 2 seeds"] {
+    // The title names the paths; the axes the fields' names in the catalog.
+    for text in [
+        "over actuator.tau_m[0] × task.delta",
+        ">\nδ, error-shaping constant, every DOF\n<",
+        "iae1, median of 2 seeds",
+    ] {
         assert!(svg.contains(text), "the map lacks {text}");
     }
     // One field: a line chart; status: the legend in words.
@@ -786,7 +791,8 @@ fn digest(bytes: &[u8]) -> u64 {
 
 #[test]
 fn maps_whose_cells_all_ran_are_the_bytes_they_were() {
-    // Recorded before cells could be refused and maps take a theme and marks.
+    // Recorded before cells could be refused and maps take a theme and marks; the
+    // maps again when their axes took the fields' names in the catalog.
     let cases: [(&[&str], u64, u64); 3] = [
         (
             &[
@@ -804,7 +810,7 @@ fn maps_whose_cells_all_ran_are_the_bytes_they_were() {
                 "2",
             ],
             0x9c3fcdbef99ccda3,
-            0x8ad9ac50a23d5be9,
+            0xcf469795bc8000ca,
         ),
         (
             &[
@@ -818,7 +824,7 @@ fn maps_whose_cells_all_ran_are_the_bytes_they_were() {
                 "status",
             ],
             0x14a55d0730bf4fb6,
-            0x6118116c1df2d98b,
+            0xe2622a457b531475,
         ),
         (
             &[
@@ -830,7 +836,7 @@ fn maps_whose_cells_all_ran_are_the_bytes_they_were() {
                 "stop_time",
             ],
             0xb88dce1d4377ab25,
-            0xdf334629305be2fd,
+            0xe9e1e3e3e29324b3,
         ),
     ];
     for (k, (args, grid, map)) in cases.into_iter().enumerate() {

@@ -416,7 +416,20 @@ fn an_error_fraction_axis_sets_q0_so_that_the_largest_error_is_that_share_of_its
         f.label(),
         "e0/kappa: initial error / its bound κ (largest over the DOFs)"
     );
-    assert_eq!(axis("task.delta=0.1:1:3").label(), "task.delta");
+    // A field's axis is named as the map's menus name it, with its unit.
+    assert_eq!(
+        axis("task.delta=0.1:1:3").label(),
+        "δ, error-shaping constant, every DOF"
+    );
+    assert_eq!(
+        axis("task.kappa_c=0.5:1:3").label(),
+        "κ_c, output bound |q| < κ_c, every DOF (rad)"
+    );
+    assert_eq!(
+        axis("task.q0[1]=0:0.2:3").label(),
+        format!("{}, joint 2 (rad)", axis("task.q0[1]=0:0.2:3").field.label)
+    );
+    assert_eq!(axis("direct.k=1:10:3").label(), "k, direct gain");
     let kappa_c = Axis::parse("task.kappa_c=1.1:1.5:3", &printed).unwrap();
     let sweep = Sweep::new(printed.clone(), vec![kappa_c, f], Metric::Status, 1).unwrap();
     for c in 0..sweep.len() {

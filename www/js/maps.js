@@ -74,7 +74,7 @@ export class MapPanel {
       this.model.state.map = null;
     }
     // The module's default map, without the fields not offered here.
-    const fallback = this.form.default.filter(([k, v]) => k !== 'vary' || this.axes.has(v));
+    const fallback = this.form.default.filter(([k, v]) => k !== 'vary' || this.axes.has(v.split('=')[0]));
     if (!fallback.some(([k]) => k === 'vary') && this.axes.size) fallback.unshift(['vary', this.axes.keys().next().value]);
     this.fillForm(parts.length && !refused.length ? parts : fallback);
   }
