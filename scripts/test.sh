@@ -52,6 +52,7 @@ fi
 
 if wanted lint; then
   step "rustfmt" cargo fmt --check
+  step "scheme colours: 3:1 contrast on both themes, apart under colour-vision deficiencies (python3)" python3 scripts/colour-check.py
   step "clippy, native" cargo clippy --release --all-targets -- -D warnings
   step "clippy, wasm32 (library and its WASM tests)" cargo clippy --release --lib --tests --target wasm32-unknown-unknown -- -D warnings
 fi

@@ -13,7 +13,7 @@ pub use panel::{
     decimate, draw_panel, draw_panels, Band, LegendSpot, Line, Mark, Panel, PlotArea, Rect, Scale, YAxis,
 };
 pub use rates::{draw_rates, rates_svg};
-pub use theme::{Theme, REFERENCE};
+pub use theme::{color, Theme, REFERENCE};
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -25,19 +25,6 @@ use crate::text::capitalised;
 
 /// A drawing error of backend `DB`.
 pub type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
-
-/// The colour of a scheme in every chart and legend (the page uses the same): the
-/// Okabe-Ito palette, whose five colours stay apart under protanopia, deuteranopia
-/// and tritanopia (`scripts/colour-check.py` prints the distances).
-pub fn color(scheme: Scheme) -> RGBColor {
-    match scheme {
-        Scheme::Direct => RGBColor(0, 114, 178),
-        Scheme::Indirect => RGBColor(213, 94, 0),
-        Scheme::Smc => RGBColor(0, 158, 115),
-        Scheme::Damwooc => RGBColor(204, 121, 167),
-        Scheme::Iamwooc => RGBColor(230, 159, 0),
-    }
-}
 
 /// How the chart of `signal` is scaled unless the reader chooses: the tracking
 /// charts show the output bounds, every other chart fits its curves.

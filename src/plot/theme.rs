@@ -1,7 +1,27 @@
-//! The look every chart shares: the colours of a light or dark theme besides the
-//! curves, and the text sizes and font plotters draws titles and labels in.
+//! The look every chart shares: the schemes' colours, the colours of a light or
+//! dark theme besides the curves, and the text sizes and font plotters draws
+//! titles and labels in.
 
 use plotters::prelude::*;
+
+use crate::scheme::Scheme;
+
+/// The colour of a scheme in every chart and legend (the page reads the same from
+/// the module). The Okabe-Ito palette, whose five colours stay apart under
+/// protanopia, deuteranopia and tritanopia, each darkened or lightened into the
+/// band of luminance that gives at least 3.25:1 against both themes' chart
+/// backgrounds (WCAG 1.4.11), without bringing any two closer under those
+/// deficiencies than Okabe-Ito's own: `scripts/colour-check.py` (run by `npm test`)
+/// reads them here and checks both.
+pub fn color(scheme: Scheme) -> RGBColor {
+    match scheme {
+        Scheme::Direct => RGBColor(11, 117, 188),
+        Scheme::Indirect => RGBColor(187, 82, 39),
+        Scheme::Smc => RGBColor(23, 162, 113),
+        Scheme::Damwooc => RGBColor(208, 106, 159),
+        Scheme::Iamwooc => RGBColor(184, 134, 0),
+    }
+}
 
 /// Text sizes as plotters takes them; its SVG backend writes size / 1.24, so these
 /// are 15.3 px for the title and 12.9 px for every other text.

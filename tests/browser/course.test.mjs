@@ -279,7 +279,7 @@ describe('course-ready page', () => {
     // (cleared to transparent, so a faded hull keeps its colour at a lower alpha).
     const strongest = () => page.locator('#arm-canvas').evaluate((canvas) => {
       const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
-      const colours = { direct: [0, 114, 178], smc: [0, 158, 115] };
+      const colours = { direct: [11, 117, 188], smc: [23, 162, 113] };
       const out = { direct: 0, smc: 0 };
       for (let p = 0; p < data.length; p += 4) {
         for (const [name, [r, g, b]] of Object.entries(colours)) {

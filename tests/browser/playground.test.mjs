@@ -7,7 +7,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { start, openPage, finished, runs, metricsText, setField, colourCounts, artifacts, repo } from './harness.mjs';
 
-const COLOURS = { direct: '#0072b2', indirect: '#d55e00', smc: '#009e73', damwooc: '#cc79a7', iamwooc: '#e69f00' };
+const COLOURS = { direct: '#0b75bc', indirect: '#bb5227', smc: '#17a271', damwooc: '#d06a9f', iamwooc: '#b88600' };
 const NUSSBAUM_ONLY = ['theta', 'zeta', 'nzeta'];
 
 describe('playground', () => {
@@ -283,6 +283,41 @@ describe('playground', () => {
     assert.match(await fatal.innerText(), /The simulator \(WebAssembly\) failed to load: .*404/);
     await page.unroute('**/els_playground_bg.wasm');
     await page.close();
+  });
+
+  test('every curve has 3:1 contrast against its chart background, in the light and the dark theme', async () => {
+    const lin = (v) => { const c = v / 255; return c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4; };
+    const luminance = (hex) => { const [r, g, b] = [1, 3, 5].map((i) => lin(parseInt(hex.slice(i, i + 2), 16))); return 0.2126 * r + 0.7152 * g + 0.0722 * b; };
+    const contrast = (a, b) => { const [hi, lo] = [luminance(a), luminance(b)].sort((x, y) => y - x); return (hi + 0.05) / (lo + 0.05); };
+    for (const colorScheme of ['light', 'dark']) {
+      const page = await env.context.newPage();
+      page.errors = [];
+      page.on('console', (m) => { if (m.type() === 'error') page.errors.push(m.text()); });
+      await page.emulateMedia({ colorScheme });
+      await page.goto(`${env.base}#preset=kappa-c&schemes=direct,indirect,smc,damwooc,iamwooc&sim.t_f=2`);
+      await finished(page, 0);
+      await page.waitForFunction(() => [...document.querySelectorAll('figure.plot')].every((f) => f.dataset.ready === '1'));
+      // The colours the page draws with, as the module gives them, and the chart as
+      // the page shows it (its SVG button downloads the picture's own blob).
+      const colours = await page.evaluate(async () => {
+        const module = await import(new URL('pkg/els_playground.js', location.href));
+        return module.schemes().map((s) => s.color.toLowerCase());
+      });
+      const download = page.waitForEvent('download');
+      await page.locator('figure.plot[data-signal=tracking1] button', { hasText: 'SVG' }).click();
+      const svg = readFileSync(await (await download).path(), 'utf8');
+      const background = svg.match(/<rect[^>]*fill="(#[0-9A-Fa-f]{6})"/)[1].toLowerCase();
+      assert.equal(background, colorScheme === 'dark' ? '#202226' : '#ffffff', 'the chart background');
+      const strokes = new Set([...svg.matchAll(/<polyline[^>]*stroke="(#[0-9A-Fa-f]{6})"/g)].map((m) => m[1].toLowerCase()));
+      assert.equal(colours.length, 5);
+      for (const c of colours) assert.ok(strokes.has(c), `${colorScheme}: a curve in ${c} (curves: ${[...strokes]})`);
+      for (const c of strokes) {
+        const ratio = contrast(c, background);
+        assert.ok(ratio >= 3, `${colorScheme}: ${c} on ${background} is ${ratio.toFixed(2)}:1, under 3:1`);
+      }
+      assert.deepEqual(page.errors, []);
+      await page.close();
+    }
   });
 
   test('a phone-width screen and the dark theme lay out and draw', async () => {

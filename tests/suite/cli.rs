@@ -252,7 +252,7 @@ fn figures_writes_six_svgs() {
     }
     // Each scheme's colour is drawn in the tracking figure.
     let svg = std::fs::read_to_string(dir.join("fig1-tracking.svg")).unwrap();
-    for c in ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00"] {
+    for c in ["#0B75BC", "#BB5227", "#17A271", "#D06A9F", "#B88600"] {
         assert!(svg.to_uppercase().contains(c), "colour {c}");
     }
     let _ = std::fs::remove_dir_all(&dir);
