@@ -8,22 +8,48 @@ use super::{field_error, hex, read_scenario, scenario_error, to_js};
 use crate::scenario::{PlantModel, Scenario};
 use crate::scheme::Scheme;
 
-/// The presets shipped in `scenarios/`, embedded at build time.
-const PRESETS: [(&str, &str); 5] = [
-    ("kappa-c", include_str!("../../scenarios/kappa-c.json")),
-    (
-        "paper-printed",
-        include_str!("../../scenarios/paper-printed.json"),
-    ),
-    ("gentle-start", include_str!("../../scenarios/gentle-start.json")),
-    (
-        "vessel-figure-eight",
-        include_str!("../../scenarios/vessel-figure-eight.json"),
-    ),
-    (
-        "vessel-at-rest",
-        include_str!("../../scenarios/vessel-at-rest.json"),
-    ),
+/// A preset shipped in `scenarios/`, embedded at build time: its name, the plain
+/// sentence the page leads with (what it shows and what to try; the note in its
+/// file follows behind "more"), the short label of its menu entry (the preset's
+/// title is the entry's tooltip) and its file.
+struct Shipped {
+    name: &'static str,
+    lead: &'static str,
+    menu: &'static str,
+    json: &'static str,
+}
+
+const PRESETS: [Shipped; 5] = [
+    Shipped {
+        name: "kappa-c",
+        lead: "All five schemes track the paper's arm for 40 s: change a gain or a bound and watch the charts follow.",
+        menu: "kappa-c: all five schemes run",
+        json: include_str!("../../scenarios/kappa-c.json"),
+    },
+    Shipped {
+        name: "paper-printed",
+        lead: "As printed, the direct and indirect schemes break down within about 0.2 s: see where they stop, then try a smaller q(0) or a larger κ_c.",
+        menu: "paper-printed: as printed",
+        json: include_str!("../../scenarios/paper-printed.json"),
+    },
+    Shipped {
+        name: "gentle-start",
+        lead: "With a quarter of the printed initial error the constrained schemes settle within a fraction of a second: tick DAMWOOC and IAMWOOC to compare.",
+        menu: "gentle-start: a small first error",
+        json: include_str!("../../scenarios/gentle-start.json"),
+    },
+    Shipped {
+        name: "vessel-figure-eight",
+        lead: "A model ship follows a figure of eight once a minute under all five schemes: play the animation, or lower the force limits and see which copes.",
+        menu: "vessel-figure-eight: all run",
+        json: include_str!("../../scenarios/vessel-figure-eight.json"),
+    },
+    Shipped {
+        name: "vessel-at-rest",
+        lead: "Starting at rest with the model ship's small force limits, the constrained schemes break down within 1.5 s: see when they stop, then raise the force limits.",
+        menu: "vessel-at-rest: from rest",
+        json: include_str!("../../scenarios/vessel-at-rest.json"),
+    },
 ];
 
 #[derive(Serialize)]
@@ -138,8 +164,9 @@ pub fn default_scenario() -> Result<JsValue, JsError> {
     to_js(&Scenario::default())
 }
 
-/// The shipped presets: name, title, description, the fields they change
-/// (`overrides`) and the full scenario.
+/// The shipped presets: name, title, description, the plain sentence the page
+/// leads with (`lead`), the label of its menu entry (`menu`), the fields they
+/// change (`overrides`) and the full scenario.
 #[wasm_bindgen]
 pub fn presets() -> Result<JsValue, JsValue> {
     #[derive(Serialize)]
@@ -147,15 +174,23 @@ pub fn presets() -> Result<JsValue, JsValue> {
         name: &'static str,
         title: String,
         description: String,
+        lead: &'static str,
+        menu: &'static str,
         plant: &'static str,
         overrides: serde_json::Value,
         scenario: Scenario,
     }
     let mut list = Vec::new();
-    for (name, text) in PRESETS {
-        let scenario = Scenario::from_json(text).map_err(scenario_error)?;
+    for Shipped {
+        name,
+        lead,
+        menu,
+        json,
+    } in PRESETS
+    {
+        let scenario = Scenario::from_json(json).map_err(scenario_error)?;
         let mut overrides: serde_json::Value =
-            serde_json::from_str(text).map_err(|e| JsError::new(&e.to_string()))?;
+            serde_json::from_str(json).map_err(|e| JsError::new(&e.to_string()))?;
         if let Some(map) = overrides.as_object_mut() {
             map.remove("title");
             map.remove("description");
@@ -164,6 +199,8 @@ pub fn presets() -> Result<JsValue, JsValue> {
             name,
             title: scenario.title.clone(),
             description: scenario.description.clone(),
+            lead,
+            menu,
             plant: scenario.plant.name(),
             overrides,
             scenario,

@@ -57,6 +57,14 @@ test('schemes and presets', () => {
   assert.ok(title && description && t0 === '' && d0 === '');
 });
 
+test('each preset leads with one plain sentence and has a short menu label', () => {
+  for (const p of wasm.presets()) {
+    assert.match(p.lead, /^[A-Z].*\.$/, p.name);
+    assert.ok(!p.lead.includes('. ') && p.lead.length < p.description.length / 2, `${p.name}: one sentence, shorter than the note`);
+    assert.ok(p.menu.startsWith(`${p.name}: `) && p.menu.length <= 34, `${p.name}: ${p.menu}`);
+  }
+});
+
 test('traces are owned copies that survive the run and memory growth', () => {
   const run = wasm.runScheme(short, 'direct');
   const t = run.column('t');

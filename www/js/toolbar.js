@@ -171,7 +171,8 @@ export class Toolbar {
     for (const p of this.model.entry().presets) {
       const o = document.createElement('option');
       o.value = p.name;
-      o.textContent = `${p.name}: ${p.title}`;
+      o.textContent = p.menu;
+      o.title = `${p.name}: ${p.title}`;
       select.append(o);
     }
     select.value = this.model.state.preset;
@@ -217,32 +218,43 @@ export class Toolbar {
   showInputs(errors) {
     const { model } = this;
     const p = model.preset();
-    const presetNote = $('preset-note');
-    presetNote.hidden = false;
-    presetNote.replaceChildren();
-    const link = document.createElement('a');
-    link.href = 'docs/reproduction.md';
-    link.textContent = 'Read the reproduction study.';
-    // On a phone the note is one line until "more" opens it.
-    const more = document.createElement('button');
-    more.type = 'button';
-    more.className = 'more phone-only';
-    more.textContent = this.noteOpen ? 'less' : 'more';
-    more.setAttribute('aria-expanded', String(Boolean(this.noteOpen)));
-    more.addEventListener('click', () => {
-      this.noteOpen = !this.noteOpen;
-      presetNote.classList.toggle('open', this.noteOpen);
-      more.textContent = this.noteOpen ? 'less' : 'more';
-      more.setAttribute('aria-expanded', String(this.noteOpen));
-    });
-    const text = document.createElement('span');
-    text.className = 'note-text';
-    text.append(p.description + ' ', link);
-    presetNote.classList.toggle('open', Boolean(this.noteOpen));
-    presetNote.append(text, more);
+    this.showNote(p);
     $('preset').value = p.name;
     this.controls.show(model.texts(), errors, model.presetTexts(), p.name);
     this.announce(Object.values(errors));
+  }
+
+  /** The preset's note: its plain sentence first, the full note behind "more". */
+  showNote(p) {
+    const presetNote = $('preset-note');
+    presetNote.hidden = false;
+    if (presetNote.dataset.preset === p.name) return;
+    presetNote.dataset.preset = p.name;
+    presetNote.replaceChildren();
+    const lead = document.createElement('span');
+    lead.className = 'note-lead';
+    lead.textContent = p.lead;
+    const detail = document.createElement('span');
+    detail.className = 'note-text';
+    detail.id = 'preset-detail';
+    const link = document.createElement('a');
+    link.href = 'docs/reproduction.md';
+    link.textContent = 'Read the reproduction study.';
+    detail.append(p.description + ' ', link);
+    const more = document.createElement('button');
+    more.type = 'button';
+    more.className = 'more';
+    more.setAttribute('aria-controls', detail.id);
+    const open = (on) => {
+      this.noteOpen = on;
+      detail.hidden = !on;
+      presetNote.classList.toggle('open', on);
+      more.textContent = on ? 'less' : 'more';
+      more.setAttribute('aria-expanded', String(on));
+    };
+    more.addEventListener('click', () => open(!this.noteOpen));
+    open(Boolean(this.noteOpen));
+    presetNote.append(lead, ' ', more, detail);
   }
 
   /** Says the input errors to a screen reader once typing pauses, not per keystroke. */

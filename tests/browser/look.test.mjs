@@ -1,0 +1,77 @@
+// What a student sees first, at 1400 × 1000 and on a 390 × 844 phone: a preset note
+// that leads with one plain sentence, the first chart above the fold, the current
+// run's results together before the explorers, and a preset menu whose entries fit.
+import { describe, test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, finished } from './harness.mjs';
+
+const DESKTOP = { width: 1400, height: 1000 };
+const PHONE = { width: 390, height: 844 };
+
+describe('first screen', () => {
+  let env;
+  before(async () => { env = await start(); });
+  after(async () => { await env.close(); });
+
+  /** Opens the page at `viewport` and waits for its charts. */
+  async function open(viewport, query = '') {
+    const page = await env.context.newPage();
+    page.errors = [];
+    page.on('console', (m) => { if (m.type() === 'error') page.errors.push(m.text()); });
+    page.on('pageerror', (e) => page.errors.push(e.message));
+    await page.setViewportSize(viewport);
+    await page.goto(env.base + query);
+    await finished(page, 0);
+    await page.waitForFunction(() => [...document.querySelectorAll('figure.plot')].every((f) => f.dataset.ready === '1'));
+    return page;
+  }
+
+  test('at 1400 × 1000 the note leads with one plain sentence, the rest behind "more", and the first chart is above the fold', async () => {
+    const page = await open(DESKTOP);
+    const note = page.locator('#preset-note');
+    const lead = await note.locator('.note-lead').innerText();
+    // One sentence, not the preset's whole note, and none of its symbols.
+    assert.match(lead, /\.$/);
+    assert.equal(lead.split(/\. /).length, 1, `one sentence: ${lead}`);
+    assert.doesNotMatch(lead, /κ_d|ψ\(0\)|ROS2/);
+    const more = note.locator('button.more');
+    assert.equal(await more.getAttribute('aria-expanded'), 'false');
+    assert.equal(await note.locator('.note-text').isVisible(), false);
+    const closed = (await note.boundingBox()).height;
+    assert.ok(closed < 90, `the closed note is ${closed} px high`);
+    const top = (await page.locator('figure.plot').first().boundingBox()).y;
+    assert.ok(top < 600, `the first chart starts at y = ${top}`);
+    await more.click();
+    assert.equal(await more.getAttribute('aria-expanded'), 'true');
+    assert.match(await note.locator('.note-text').innerText(), /ROS2/);
+    // The current run's results together, the explorers after them.
+    const order = await page.locator('#results > section, #results > #plots').evaluateAll((xs) => xs.map((x) => x.id));
+    assert.deepEqual(order, ['plots', 'arm-section', 'metrics-section', 'ens-section', 'map-section', 'rate-section']);
+    // The numbers in the scheme labels are explained on first sight, and the metrics
+    // heading names nothing the page does not ship.
+    assert.match(await page.locator('#controls .key').innerText(), /\(n\) is the paper's equation n, \[n\] its reference n/);
+    assert.match(await page.locator('#scheme-toggles label').first().innerText(), /\(\d+\)/);
+    assert.doesNotMatch(await page.locator('#metrics-section h2').innerText(), /spec|§/);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('on a 390 × 844 phone every entry of the preset menu fits, its full title as a tooltip', async () => {
+    const page = await open(PHONE);
+    const cut = () => page.locator('#preset').evaluate((select) => {
+      const style = getComputedStyle(select);
+      const ctx = document.createElement('canvas').getContext('2d');
+      ctx.font = `${style.fontSize} ${style.fontFamily}`;
+      // The room for the text: the menu less its padding, border and arrow.
+      const room = select.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight) - 20;
+      return [...select.options].filter((o) => !o.title || ctx.measureText(o.textContent).width > room).map((o) => `${o.textContent} (${Math.round(ctx.measureText(o.textContent).width)} px in ${Math.round(room)})`);
+    });
+    assert.deepEqual(await cut(), []);
+    // And the other plant's.
+    await page.locator('#plant').selectOption('vessel');
+    assert.deepEqual(await page.locator('#preset option').evaluateAll((os) => os.map((o) => o.value)), ['vessel-figure-eight', 'vessel-at-rest']);
+    assert.deepEqual(await cut(), []);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+});
