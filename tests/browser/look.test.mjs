@@ -1,6 +1,7 @@
 // What a student sees first, at 1400 × 1000 and on a 390 × 844 phone: a preset note
 // that leads with one plain sentence, the first chart above the fold, the current
-// run's results together before the explorers, and a preset menu whose entries fit.
+// run's results together before the explorers, touch targets of at least 24 × 24
+// CSS px that never overlap, and a preset menu whose entries fit.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, finished } from './harness.mjs';
@@ -52,6 +53,30 @@ describe('first screen', () => {
     assert.match(await page.locator('#controls .key').innerText(), /\(n\) is the paper's equation n, \[n\] its reference n/);
     assert.match(await page.locator('#scheme-toggles label').first().innerText(), /\(\d+\)/);
     assert.doesNotMatch(await page.locator('#metrics-section h2').innerText(), /spec|§/);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('on a 390 × 844 phone every target of the first screen is at least 24 × 24 px and none overlaps another', async () => {
+    const page = await open(PHONE);
+    const targets = await page.evaluate(() => [...document.querySelectorAll('button, a[href], input, select, summary')]
+      .map((e) => ({ name: e.id || e.dataset.label || e.textContent.trim().slice(0, 24) || e.tagName, r: e.getBoundingClientRect().toJSON(), shown: e.checkVisibility({ visibilityProperty: true }) }))
+      .filter(({ r, shown }) => shown && r.width > 0 && r.height > 0 && r.bottom > 0 && r.top < innerHeight));
+    assert.ok(targets.length >= 10, `${targets.length} targets on the first screen`);
+    // Within a twentieth of a pixel: the chart's hotspots are placed in percent of
+    // the chart, which rounds.
+    const small = targets.filter(({ r }) => r.width < 24 - 0.05 || r.height < 24 - 0.05).map(({ name, r }) => `${name} ${r.width.toFixed(1)}×${r.height.toFixed(1)}`);
+    assert.deepEqual(small, []);
+    const overlaps = [];
+    for (let i = 0; i < targets.length; i++) {
+      for (let j = i + 1; j < targets.length; j++) {
+        const [a, b] = [targets[i].r, targets[j].r];
+        const w = Math.min(a.right, b.right) - Math.max(a.left, b.left);
+        const h = Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top);
+        if (w > 0.05 && h > 0.05) overlaps.push(`${targets[i].name} / ${targets[j].name}`);
+      }
+    }
+    assert.deepEqual(overlaps, []);
     assert.deepEqual(page.errors, []);
     await page.close();
   });

@@ -12,8 +12,10 @@ const DARK = window.matchMedia('(prefers-color-scheme: dark)');
 const TABLE_ROWS = 21;
 /** A drag shorter than this (in CSS pixels) is a tap or a click, not a window. */
 const DRAG = 6;
-/** Least height of a legend entry's hotspot, in chart pixels: a finger's target. */
-const SPOT_HEIGHT = 26;
+/** Least height and width of a legend entry's hotspot, in chart pixels: a finger's
+ *  target (WCAG 2.5.8), and no more than the legend's rows are apart, so that the
+ *  hotspots of two rows never overlap. */
+const SPOT_HEIGHT = 24;
 
 function download(blob, name) {
   const a = document.createElement('a');
@@ -193,11 +195,14 @@ export class Plots {
       spot.className = 'legend-spot';
       const middle = (entry.top + entry.bottom) / 2;
       const height = Math.max(SPOT_HEIGHT, entry.bottom - entry.top);
+      // In percent of the chart, and never less than SPOT_HEIGHT CSS pixels each
+      // way, centred on the entry's row.
+      const h = `max(${SPOT_HEIGHT}px, ${(height / HEIGHT) * 100}%)`;
       Object.assign(spot.style, {
         left: `${(entry.left / width) * 100}%`,
-        width: `${(Math.max(SPOT_HEIGHT, entry.right - entry.left) / width) * 100}%`,
-        top: `${((middle - height / 2) / HEIGHT) * 100}%`,
-        height: `${(height / HEIGHT) * 100}%`,
+        width: `max(${SPOT_HEIGHT}px, ${((entry.right - entry.left) / width) * 100}%)`,
+        top: `calc(${(middle / HEIGHT) * 100}% - ${h} / 2)`,
+        height: h,
       });
       const name = document.createElement('span');
       name.className = 'sr-only';

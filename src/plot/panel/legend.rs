@@ -13,6 +13,10 @@ use crate::plot::{DrawResult, Theme};
 
 /// Height of one legend row and the width of a legend swatch, in pixels.
 const LEGEND_ROW: i32 = 18;
+/// Height of one legend row of a run's chart, whose entries the page covers with
+/// hotspots: 24 pixels, so that each is a target a finger can take without
+/// touching the next row's (WCAG 2.5.8).
+const TOUCH_ROW: i32 = 24;
 const SWATCH: i32 = 22;
 /// The colour of a pinned run's legend entry (its curves keep their scheme's colour).
 const PIN_LEGEND: RGBColor = RGBColor(90, 90, 90);
@@ -121,7 +125,7 @@ pub(super) fn draw_panel_head<DB: DrawingBackend>(
         legend.push(note);
         about.push(OFF_SCALE_ABOUT.into());
     }
-    let (head, legend_rect, rects) = draw_head_entries(area, &panel.title, &legend, theme)?;
+    let (head, legend_rect, rects) = draw_head_entries(area, &panel.title, &legend, theme, TOUCH_ROW)?;
     let spots = legend
         .into_iter()
         .zip(about)
@@ -173,16 +177,17 @@ pub fn draw_head<DB: DrawingBackend>(
     legend: &[LegendEntry],
     theme: &Theme,
 ) -> Result<(i32, Rect), DrawingAreaErrorKind<DB::ErrorType>> {
-    draw_head_entries(area, title, legend, theme).map(|(height, rect, _)| (height, rect))
+    draw_head_entries(area, title, legend, theme, LEGEND_ROW).map(|(height, rect, _)| (height, rect))
 }
 
-/// [`draw_head`], with where each legend entry lies (swatch and text, one row
-/// high), in backend pixels.
+/// [`draw_head`] with legend rows `row_height` pixels high, and where each legend entry
+/// lies (swatch and text, one row high), in backend pixels.
 fn draw_head_entries<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     title: &str,
     legend: &[LegendEntry],
     theme: &Theme,
+    row_height: i32,
 ) -> Result<(i32, Rect, Vec<Rect>), DrawingAreaErrorKind<DB::ErrorType>> {
     let (width, _) = area.dim_in_pixel();
     let (base_x, base_y) = area.get_base_pixel();
@@ -198,7 +203,7 @@ fn draw_head_entries<DB: DrawingBackend>(
         (width as i32 / 2, MARGIN),
     )?;
     for (entry, &(x, row)) in legend.iter().zip(&places) {
-        let y = legend_top + row * LEGEND_ROW + LEGEND_ROW / 2;
+        let y = legend_top + row * row_height + row_height / 2;
         draw_swatch(area, entry, (x, y), theme)?;
         area.draw_text(
             &entry.label,
@@ -210,19 +215,19 @@ fn draw_head_entries<DB: DrawingBackend>(
         left: base_x + legend_x,
         top: base_y + legend_top,
         right: base_x + legend_right,
-        bottom: base_y + legend_top + rows * LEGEND_ROW,
+        bottom: base_y + legend_top + rows * row_height,
     };
     let entries = places
         .iter()
         .zip(&widths)
         .map(|(&(x, row), &w)| Rect {
             left: base_x + x,
-            top: base_y + legend_top + row * LEGEND_ROW,
+            top: base_y + legend_top + row * row_height,
             right: base_x + x + w,
-            bottom: base_y + legend_top + (row + 1) * LEGEND_ROW,
+            bottom: base_y + legend_top + (row + 1) * row_height,
         })
         .collect();
-    Ok((legend_top + rows * LEGEND_ROW + 4, rect, entries))
+    Ok((legend_top + rows * row_height + 4, rect, entries))
 }
 
 /// The swatch of `entry` with its left end at `(x, y)`, the middle of its row.
