@@ -138,7 +138,8 @@ pub struct Vessel {
     pub n_vr: f64,
     /// N_|r|r in kg·m² (-0.750).
     pub n_rr: f64,
-    /// Half-height a of the figure of eight in m: y_d spans ±a, x_d ±a/2 (2).
+    /// Half-width a of the figure of eight in m: y_d (east) spans ±a, x_d (north)
+    /// ±a/2 (2): the path is 2a wide (east-west) and a high (north-south).
     pub path_a: f64,
     /// Period of one figure of eight in s (60).
     pub path_period: f64,
@@ -406,7 +407,7 @@ impl Vessel {
             "plant.path_a",
             PATH,
             "a",
-            "a, half-height of the figure of eight",
+            "a, half-width of the figure of eight (east-west; north-south ±a/2)",
             "m",
             Gt(0.0),
             Ge(100.0),
@@ -478,6 +479,12 @@ impl Vessel {
                     .into(),
             )
         })
+    }
+
+    /// How far the figure of eight reaches from its centre, north (x) and east (y),
+    /// in m: |x_d| ≤ a/2 and |y_d| ≤ a (see [`Plant::reference`]).
+    pub fn path_extent(&self) -> (f64, f64) {
+        (0.5 * self.path_a, self.path_a)
     }
 
     /// Angular frequency of the figure of eight in rad/s.

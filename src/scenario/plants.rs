@@ -111,13 +111,16 @@ impl PlantModel {
 
     /// How the page's animation draws the plant: a chain of links from its base
     /// (`arm`, with each link's length) or a hull on its path seen from above
-    /// (`vessel`, with the path's half-size along x).
+    /// (`vessel`, with the path's reach north and east).
     pub fn view(&self) -> PlantView {
         match self {
             PlantModel::TwoLinkArm(p) => PlantView::Arm {
                 links: vec![p.big_l1, p.big_l2],
             },
-            PlantModel::Vessel(p) => PlantView::Vessel { size: p.path_a },
+            PlantModel::Vessel(p) => {
+                let (north, east) = p.path_extent();
+                PlantView::Vessel { north, east }
+            }
         }
     }
 
@@ -141,8 +144,9 @@ impl PlantModel {
 pub enum PlantView {
     /// A chain of links from a fixed base, each link's length in m.
     Arm { links: Vec<f64> },
-    /// A hull on a path seen from above, the path's half-size in m.
-    Vessel { size: f64 },
+    /// A hull on a path seen from above, with how far the path reaches from its
+    /// centre north (x) and east (y), in m.
+    Vessel { north: f64, east: f64 },
 }
 
 /// A plant's parameters from the JSON object of `plant` (without its `model`).

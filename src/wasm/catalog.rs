@@ -126,6 +126,9 @@ pub fn fields(plant: Option<String>) -> Result<JsValue, JsValue> {
         /// The unit on this plant (it replaces the spec's).
         unit: String,
         default: serde_json::Value,
+        /// The default as the page's hints print it: numbers to four significant
+        /// digits, one per degree of freedom joined by commas.
+        default_text: String,
         /// Whether its group of controls is open when the page opens.
         open: bool,
     }
@@ -145,17 +148,32 @@ pub fn fields(plant: Option<String>) -> Result<JsValue, JsValue> {
     let defaults = serde_json::to_value(&scenario).map_err(|e| JsError::new(&e.to_string()))?;
     let list: Vec<Field> = scenario
         .fields()
-        .map(|spec| Field {
-            spec,
-            unit: spec.unit_label(scenario.plant.dof_names()),
-            open: crate::scenario::OPEN_GROUPS.contains(&spec.group),
-            default: defaults
+        .map(|spec| {
+            let default = defaults
                 .pointer(&format!("/{}", spec.path.replace('.', "/")))
                 .cloned()
-                .unwrap_or_default(),
+                .unwrap_or_default();
+            Field {
+                spec,
+                unit: spec.unit_label(scenario.plant.dof_names()),
+                open: crate::scenario::OPEN_GROUPS.contains(&spec.group),
+                default_text: value_text(&default),
+                default,
+            }
         })
         .collect();
     Ok(to_js(&list)?)
+}
+
+/// A field's value as a hint prints it: a number to four significant digits, a
+/// list of them joined by commas, anything else as it is.
+fn value_text(value: &serde_json::Value) -> String {
+    match value {
+        serde_json::Value::Number(n) => n.as_f64().map_or_else(|| n.to_string(), crate::text::sig4),
+        serde_json::Value::Array(items) => items.iter().map(value_text).collect::<Vec<_>>().join(","),
+        serde_json::Value::String(s) => s.clone(),
+        other => other.to_string(),
+    }
 }
 
 /// The full default scenario (the paper as printed).

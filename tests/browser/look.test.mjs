@@ -1,7 +1,8 @@
 // What a student sees first, at 1400 × 1000 and on a 390 × 844 phone: a preset note
 // that leads with one plain sentence, the first chart above the fold, the current
 // run's results together before the explorers, touch targets of at least 24 × 24
-// CSS px that never overlap, and a preset menu whose entries fit.
+// CSS px that never overlap, and a preset menu whose entries fit; and the vessel's
+// page: whole values, rounded hints, a hull that shows on a path of its real shape.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, finished } from './harness.mjs';
@@ -96,6 +97,52 @@ describe('first screen', () => {
     await page.locator('#plant').selectOption('vessel');
     assert.deepEqual(await page.locator('#preset option').evaluateAll((os) => os.map((o) => o.value)), ['vessel-figure-eight', 'vessel-at-rest']);
     assert.deepEqual(await cut(), []);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
+  test('the vessel: inputs show their whole values, hints round them, the hull shows and the path keeps its 4 m × 2 m shape', async () => {
+    const page = await open(DESKTOP, '?plant=vessel');
+    await page.locator('#field-groups details').evaluateAll((ds) => { for (const d of ds) d.open = true; });
+    const cut = await page.locator('#field-groups input[type=text]').evaluateAll((xs) => xs
+      .filter((x) => x.offsetParent !== null && x.scrollWidth > x.clientWidth)
+      .map((x) => `${x.id} "${x.value}" ${x.scrollWidth} px in ${x.clientWidth}`));
+    assert.deepEqual(cut, []);
+    // No number in a hint with more than four significant digits.
+    const digits = (n) => n.replace('.', '').replace(/^0+/, '').length;
+    const raw = (await page.locator('#field-groups .hint').allInnerTexts()).filter((h) => (h.match(/\d+\.\d+/g) ?? []).some((n) => digits(n) > 4));
+    assert.deepEqual(raw, []);
+    assert.match(await page.locator('.field[data-path="task.kappa_d"] .hint').innerText(), /^default: 1,2,2\.356 /);
+    // The note says what the reference does: 4 m from west to east, 2 m from south
+    // to north; the view draws it so, one scale for both (north up), the hull large
+    // enough to see, and says that the hull is not to scale.
+    await page.locator('#preset-note button.more').click();
+    assert.match(await page.locator('#preset-note').innerText(), /4 m from west to east and 2 m from south to north/);
+    // The hulls lie on one another at the start: the last scheme's is drawn on top.
+    const color = await page.locator('#scheme-toggles input:checked').last().evaluate((x) => getComputedStyle(x.closest('label')).getPropertyValue('--scheme').trim());
+    const drawn = await page.locator('#arm-canvas').evaluate((canvas, hex) => {
+      const { width, height } = canvas;
+      const data = canvas.getContext('2d').getImageData(0, 0, width, height).data;
+      const rgb = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+      const box = () => ({ x0: Infinity, x1: -Infinity, y0: Infinity, y1: -Infinity });
+      const [all, hull] = [box(), box()];
+      const grow = (b, x, y) => Object.assign(b, { x0: Math.min(b.x0, x), x1: Math.max(b.x1, x), y0: Math.min(b.y0, y), y1: Math.max(b.y1, y) });
+      for (let y = 0; y < height; y++) {
+        for (let x = 0; x < width; x++) {
+          const p = (y * width + x) * 4;
+          if (data[p + 3] === 0) continue;
+          grow(all, x, y);
+          if (rgb.every((v, i) => Math.abs(data[p + i] - v) < 30) && data[p + 3] > 200) grow(hull, x, y);
+        }
+      }
+      const scale = width / canvas.clientWidth;
+      return { path: [(all.x1 - all.x0) / scale, (all.y1 - all.y0) / scale], hull: Math.max(hull.x1 - hull.x0, hull.y1 - hull.y0) / scale };
+    }, color);
+    assert.ok(drawn.hull >= 30, `the hull is ${drawn.hull} px long`);
+    const aspect = drawn.path[0] / drawn.path[1];
+    assert.ok(Math.abs(aspect - 2) < 0.15, `the path is drawn ${drawn.path.map(Math.round).join(' × ')} px`);
+    assert.ok(drawn.path[0] > 400, `the path is ${drawn.path[0]} px wide`);
+    assert.match(await page.locator('#arm-legend').innerText(), /hulls not to scale/);
     assert.deepEqual(page.errors, []);
     await page.close();
   });

@@ -57,12 +57,19 @@ test('schemes and presets', () => {
   assert.ok(title && description && t0 === '' && d0 === '');
 });
 
-test('each preset leads with one plain sentence and has a short menu label', () => {
+test('each preset leads with one plain sentence and has a short menu label; hints print defaults to four digits', () => {
   for (const p of wasm.presets()) {
     assert.match(p.lead, /^[A-Z].*\.$/, p.name);
     assert.ok(!p.lead.includes('. ') && p.lead.length < p.description.length / 2, `${p.name}: one sentence, shorter than the note`);
     assert.ok(p.menu.startsWith(`${p.name}: `) && p.menu.length <= 34, `${p.name}: ${p.menu}`);
   }
+  const vessel = wasm.fields('vessel');
+  assert.equal(vessel.find((f) => f.path === 'task.kappa_d').default_text, '1,2,2.356');
+  assert.equal(vessel.find((f) => f.path === 'task.kappa_d').default[2], 2.356194490192345, 'the value itself unrounded');
+  assert.equal(wasm.fields().find((f) => f.path === 'task.q0').default_text, '0.2,1.1');
+  assert.equal(wasm.fields().find((f) => f.path === 'sim.integrator').default_text, wasm.fields().find((f) => f.path === 'sim.integrator').default);
+  const view = wasm.plants()[1].view;
+  assert.deepEqual([view.kind, view.north, view.east], ['vessel', 1, 2], 'the figure of eight reaches 1 m north and 2 m east of its centre');
 });
 
 test('traces are owned copies that survive the run and memory growth', () => {

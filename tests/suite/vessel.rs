@@ -286,3 +286,24 @@ fn the_vessel_presets_do_what_the_study_says() {
         );
     }
 }
+
+/// The path's extent the page's view draws to (`Vessel::path_extent`) is how far the
+/// reference really reaches: |x_d| up to a/2 north, |y_d| up to a east.
+#[test]
+fn the_path_extent_is_the_reach_of_the_reference() {
+    for a in [2.0, 0.7] {
+        let vessel = Vessel {
+            path_a: a,
+            ..Vessel::default()
+        };
+        let (north, east) = vessel.path_extent();
+        let (mut x, mut y) = (0.0_f64, 0.0_f64);
+        for k in 0..=4000 {
+            let r = vessel.reference(vessel.path_period * f64::from(k) / 4000.0);
+            x = x.max(r.q[0].abs());
+            y = y.max(r.q[1].abs());
+        }
+        assert!((x - north).abs() < 1e-6 * a, "north: reaches {x}, extent {north}");
+        assert!((y - east).abs() < 1e-6 * a, "east: reaches {y}, extent {east}");
+    }
+}

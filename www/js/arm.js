@@ -15,18 +15,19 @@ export function sampleAt(ts, t) {
   return lo;
 }
 
-/** Sizes `canvas` to its displayed width at the screen's pixel ratio, clears it and
- *  returns that width in CSS pixels (the canvas is square). */
-export function clearSquare(canvas, ctx) {
+/** Sizes `canvas` to its displayed size at the screen's pixel ratio, clears it and
+ *  returns [width, height] in CSS pixels. */
+export function clearFrame(canvas, ctx) {
   const dpr = window.devicePixelRatio || 1;
-  const size = canvas.clientWidth || 320;
-  if (canvas.width !== Math.round(size * dpr)) {
-    canvas.width = Math.round(size * dpr);
-    canvas.height = Math.round(size * dpr);
+  const width = canvas.clientWidth || 320;
+  const height = canvas.clientHeight || width;
+  if (canvas.width !== Math.round(width * dpr) || canvas.height !== Math.round(height * dpr)) {
+    canvas.width = Math.round(width * dpr);
+    canvas.height = Math.round(height * dpr);
   }
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.clearRect(0, 0, size, size);
-  return size;
+  ctx.clearRect(0, 0, width, height);
+  return [width, height];
 }
 
 /** Crosses out the point [x, y] in `color`: the mark of a run that has stopped. */
@@ -60,7 +61,7 @@ export class Arm {
    */
   draw(t, runs, view) {
     const { ctx, canvas } = this;
-    const size = clearSquare(canvas, ctx);
+    const [size] = clearFrame(canvas, ctx);
     const { links } = view;
     const reach = links.reduce((a, b) => a + b, 0);
     const scale = (size * 0.45) / reach;

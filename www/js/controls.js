@@ -5,6 +5,11 @@ import { MAX_PARAM } from './state.js';
 /** Longest part of a value a message quotes, in characters. */
 const QUOTED = 24;
 
+/** Least and most width of a number's input, in characters: it widens to show its
+ *  whole value (a vessel's -2.256194490192345), up to the most. */
+const INPUT_CHARS = [5, 22];
+const fitInput = (input) => { input.size = Math.min(INPUT_CHARS[1], Math.max(INPUT_CHARS[0], input.value.length + 1)); };
+
 /** `text`, or its start with an ellipsis when it is longer than a message quotes. */
 export const excerpt = (text) => (text.length > QUOTED ? `${text.slice(0, QUOTED - 1)}…` : text);
 
@@ -145,7 +150,10 @@ export function buildControls(container, fields, dofs, onEdit, source) {
           id: idOf(spec.path, spec.per_joint ? i : ''),
           'aria-label': spec.per_joint ? `${spec.label}, ${dofs[i].name}` : spec.label,
         });
-        input.addEventListener('input', emit);
+        input.addEventListener('input', () => {
+          fitInput(input);
+          emit();
+        });
         controls.push(input);
       }
     }
@@ -154,7 +162,7 @@ export function buildControls(container, fields, dofs, onEdit, source) {
     reset.addEventListener('click', () => onEdit(spec.path, null));
     inputs.append(reset);
     const range = spec.min || spec.max ? ` · ${rangeText(spec)}` : '';
-    const hint = element('small', { class: 'hint', text: `${source}: ${fieldText(spec, spec.default)}${range}` });
+    const hint = element('small', { class: 'hint', text: `${source}: ${spec.default_text}${range}` });
     const error = element('p', { class: 'error', id: idOf(spec.path) + '-error' });
     error.hidden = true;
     for (const c of controls) c.setAttribute('aria-describedby', error.id);
@@ -179,6 +187,7 @@ export function buildControls(container, fields, dofs, onEdit, source) {
             const parts = spec.per_joint ? String(text).split(',') : [String(text)];
             controls.forEach((c, i) => {
               if (document.activeElement !== c && c.value !== (parts[i] ?? '')) c.value = parts[i] ?? '';
+              fitInput(c);
             });
           }
         }

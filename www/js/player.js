@@ -48,6 +48,8 @@ export class Player {
   /** Names the view after `plant`; a plant without a view of its own hides it. */
   showPlant(plant) {
     $('arm-canvas').setAttribute('aria-label', `${plant.label} at the cursor time`);
+    // The arm's view is square; another view takes the aspect it draws (style.css).
+    $('arm-canvas').dataset.view = plant.view.kind;
     $('arm-section').classList.toggle('no-view', !this.views[plant.view.kind]);
   }
 

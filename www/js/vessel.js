@@ -2,7 +2,7 @@
 // follows, one hull per scheme in its colour (faded and crossed out once its run
 // has stopped, as the arm view marks it), the desired pose dashed. North (x) is
 // up and east (y) to the right, so a heading ψ points sin ψ to the right and cos ψ up.
-import { clearSquare, crossOut, sampleAt, stoppedAt } from './arm.js';
+import { clearFrame, crossOut, sampleAt, stoppedAt } from './arm.js';
 
 export class VesselView {
   constructor(canvas) {
@@ -13,20 +13,28 @@ export class VesselView {
   /**
    * Draws the poses at `t`. `runs` is a list of { color, columns } with
    * trace columns t, q1 (x), q2 (y), q3 (ψ) and qd1-qd3; `view` is the module's
-   * plant view ({ size: the path's half-size }).
+   * plant view ({ north, east }: how far the path reaches from its centre). North
+   * and east take one scale, so the path keeps its shape, and the canvas takes the
+   * path's aspect; the hull is drawn at a tenth of the path's longer span, whatever
+   * the ship's length (the legend says it is not to scale).
    */
   draw(t, runs, view) {
     const { ctx, canvas } = this;
-    const size = clearSquare(canvas, ctx);
-    const reach = view.size * 1.3;
-    const scale = (size * 0.46) / reach;
-    const toPx = (x, y) => [size / 2 + y * scale, size / 2 - x * scale];
-    const stroke = getComputedStyle(canvas).color;
     const withData = runs.filter((r) => r.columns.t.length > 0);
+    // The path's reach from its centre, north (x) and east (y), in m, the module's,
+    // with a margin on every side.
+    const margin = 0.3 * Math.max(view.north, view.east);
+    const [east, north] = [2 * (view.east + margin), 2 * (view.north + margin)];
+    // The canvas takes the path's aspect: its height follows its width.
+    const aspect = `${east.toFixed(3)} / ${north.toFixed(3)}`;
+    if (canvas.style.aspectRatio !== aspect) canvas.style.aspectRatio = aspect;
+    const [width, height] = clearFrame(canvas, ctx);
+    const scale = Math.min(width / east, height / north);
+    const toPx = (x, y) => [width / 2 + y * scale, height / 2 - x * scale];
+    const stroke = getComputedStyle(canvas).color;
     if (withData.length === 0) return;
     // The path, from the reference columns of the longest run.
-    const longest = withData.reduce((a, b) => (b.columns.t.length > a.columns.t.length ? b : a));
-    const c = longest.columns;
+    const c = withData.reduce((a, b) => (b.columns.t.length > a.columns.t.length ? b : a)).columns;
     ctx.strokeStyle = stroke;
     ctx.globalAlpha = 0.3;
     ctx.lineWidth = 1;
@@ -40,7 +48,7 @@ export class VesselView {
     }
     ctx.stroke();
     ctx.globalAlpha = 1;
-    const length = reach * 0.16;
+    const length = 0.2 * Math.max(view.north, view.east);
     const hull = (x, y, psi, color, dashed) => {
       // Bow at +length/2 along the heading, a pointed hull in body coordinates.
       const body = [[0.5, 0], [0.2, 0.18], [-0.5, 0.18], [-0.5, -0.18], [0.2, -0.18]];

@@ -81,6 +81,13 @@ export class RunView {
     ref.className = 'legend-item reference';
     ref.textContent = 'desired pose q_d';
     legend.append(ref);
+    // The vessel's hull is drawn at a size that shows, not at the ship's length.
+    if (session.charts.plantView().kind === 'vessel') {
+      const scale = document.createElement('span');
+      scale.className = 'legend-note';
+      scale.textContent = 'paths to scale (north up, east right); hulls not to scale';
+      legend.append(scale);
+    }
   }
 
   /** The chosen time window as [from, to], or null for the whole run; a window that
