@@ -1,8 +1,9 @@
 // What a student sees first, at 1400 × 1000 and on a 390 × 844 phone: a preset note
 // that leads with one plain sentence, the first chart above the fold, the current
 // run's results together before the explorers, touch targets of at least 24 × 24
-// CSS px that never overlap, and a preset menu whose entries fit; and the vessel's
-// page: whole values, rounded hints, a hull that shows on a path of its real shape.
+// CSS px that never overlap, a preset menu whose entries fit, and a page that does
+// not move while it opens (cumulative layout shift ≤ 0.05); and the vessel's page:
+// whole values, rounded hints, a hull that shows on a path of its real shape.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, finished } from './harness.mjs';
@@ -15,17 +16,44 @@ describe('first screen', () => {
   before(async () => { env = await start(); });
   after(async () => { await env.close(); });
 
-  /** Opens the page at `viewport` and waits for its charts. */
+  /** Opens the default page at `viewport`, its layout shifts recorded from before
+   *  the first paint, and waits for the default charts. */
   async function open(viewport, query = '') {
     const page = await env.context.newPage();
     page.errors = [];
     page.on('console', (m) => { if (m.type() === 'error') page.errors.push(m.text()); });
     page.on('pageerror', (e) => page.errors.push(e.message));
     await page.setViewportSize(viewport);
+    await page.addInitScript(() => {
+      window.shifts = [];
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries()) {
+          if (!e.hadRecentInput) {
+            window.shifts.push({ value: e.value, moved: e.sources.map((s) => s.node?.id || s.node?.className || s.node?.nodeName || '?') });
+          }
+        }
+      }).observe({ type: 'layout-shift', buffered: true });
+    });
     await page.goto(env.base + query);
     await finished(page, 0);
     await page.waitForFunction(() => [...document.querySelectorAll('figure.plot')].every((f) => f.dataset.ready === '1'));
     return page;
+  }
+
+  const layoutShift = async (page) => {
+    const shifts = await page.evaluate(() => window.shifts);
+    return { total: shifts.reduce((sum, s) => sum + s.value, 0), shifts };
+  };
+
+  for (const [name, viewport] of [['1400 × 1000', DESKTOP], ['390 × 844', PHONE]]) {
+    test(`at ${name} nothing moves while the page opens and draws the default charts`, async () => {
+      const page = await open(viewport);
+      const { total, shifts } = await layoutShift(page);
+      console.log(`layout shift at ${name}: ${total.toFixed(4)}`, JSON.stringify(shifts));
+      assert.ok(total <= 0.05, `cumulative layout shift ${total.toFixed(3)}: ${JSON.stringify(shifts)}`);
+      assert.deepEqual(page.errors, []);
+      await page.close();
+    });
   }
 
   test('at 1400 × 1000 the note leads with one plain sentence, the rest behind "more", and the first chart is above the fold', async () => {

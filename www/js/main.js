@@ -95,6 +95,10 @@ async function loadModule() {
   }
 }
 
+/** Shows the page once its parts are built and the first run has started (or been
+ *  refused), so that nothing moves as they arrive (style.css, `booting`). */
+const reveal = () => document.body.classList.remove('booting');
+
 /** Builds the page's parts on the compiled `module`, wires them and runs the scenario. */
 async function start(module) {
   const model = new ScenarioModel();
@@ -106,10 +110,14 @@ async function start(module) {
       toolbar.showInputs(errors);
       embed.reportInvalid(errors);
     },
-    invalid: () => pins.render(),
+    invalid: () => {
+      reveal();
+      pins.render();
+    },
     scenario: (scenario) => ensemble.when((panel) => panel.checkScenario(scenario)),
     charts: (fresh) => (fresh ? pins.showAll() : pins.relabel()),
     started: (schemes) => {
+      reveal();
       embed.emit('run-started', { schemes });
       pins.render();
     },

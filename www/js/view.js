@@ -49,6 +49,8 @@ export class RunView {
     const window = this.timeWindow() ?? (partial ? [0, session.scenarioUsed.sim.t_f] : null);
     const bounded = model.entry().bounded;
     if (names.length) {
+      // The room the charts' area held until they came (style.css) is theirs now.
+      $('plots').classList.remove('awaiting');
       this.plots.render(session.charts, { signals, schemes: names, view: state.view, window, scales: state.scales, bounded });
     } else {
       this.plots.clear();
