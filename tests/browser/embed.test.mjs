@@ -204,4 +204,76 @@ describe('embed API', () => {
     assert.deepEqual(api.parent.errors, []);
     await api.parent.close();
   });
+  test('a few thousand random messages and student edits never move a locked field, and the page keeps answering', async () => {
+    // A seeded generator (mulberry32), so that a failure replays.
+    let seed = 20_2611;
+    const random = () => {
+      seed = (seed + 0x6d2b79f5) | 0;
+      let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
+      t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+      return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+    };
+    const pick = (list) => list[Math.floor(random() * list.length)];
+    const api = await parentOf('embed=1&preset=kappa-c&schemes=direct&controls=direct.k,direct.rho,schemes&locked=task.kappa_c,direct.sigma&task.kappa_c=1.5,1.5&direct.sigma=0.02&sim.t_f=1');
+    const { frame, parent } = api;
+    const locked = { kappa_c: [1.5, 1.5], sigma: 0.02 };
+    const number = () => pick([random() * 40, -random() * 5, 0, 1e300, Number.NaN, '3', 'abc', '', '1e400', [1, 2], null, {}]);
+    const field = () => pick(['direct.k', 'direct.rho', 'task.kappa_c', 'direct.sigma', 'task.q0', 'plant.m1', 'plant.bogus', '__proto__', 'constructor', '']);
+    const generators = [
+      () => ({ type: 'els-playground:set', fields: { [field()]: number() } }),
+      () => ({ type: 'els-playground:set', fields: { 'direct.k': random() * 30 + 0.5, [field()]: number() } }),
+      () => ({ type: 'els-playground:set', fields: { 'task.kappa_c': [random(), random()], 'direct.sigma': random() } }),
+      () => ({ type: 'els-playground:set', preset: pick(['kappa-c', 'gentle-start', 'paper-printed', 'vessel-at-rest', 'nonsense', 7]) }),
+      () => ({ type: 'els-playground:set', schemes: pick([['direct'], ['direct', 'smc'], ['indirect'], [], ['bogus'], 'direct', [1]]) }),
+      () => ({ type: 'els-playground:set', fields: pick(['direct.k=5', [['direct.k', 5]], 5, true]) }),
+      () => ({ type: 'els-playground:run' }),
+      () => ({ type: 'els-playground:get-state', id: Math.floor(random() * 1e6) }),
+      () => pick([null, 42, 'els-playground:set', [], {}, { type: 7 }, { type: 'els-playground:bogus' }, { type: 'other:set', fields: { 'task.kappa_c': [0.1, 0.1] } }]),
+      () => JSON.parse('{"type":"els-playground:set","fields":{"__proto__":{"task.kappa_c":[0.2,0.2]},"direct.k":3}}'),
+    ];
+    // Messages from another origin that is not the frame's parent: a sibling frame
+    // on the frame's own origin (the docs page).
+    await parent.evaluate((src) => new Promise((resolve) => {
+      const sibling = document.createElement('iframe');
+      sibling.src = src;
+      sibling.addEventListener('load', resolve, { once: true });
+      document.body.append(sibling);
+    }), `${env.base}docs/embedding.md`);
+    const sibling = parent.frames().find((f) => f.url().endsWith('/docs/embedding.md'));
+    const BATCHES = 20;
+    const PER_BATCH = 150;
+    const started = Date.now();
+    for (let batch = 0; batch < BATCHES; batch++) {
+      const messages = Array.from({ length: PER_BATCH }, () => pick(generators)());
+      const foreign = Array.from({ length: 10 }, () => ({ type: 'els-playground:set', fields: { 'task.kappa_c': [random(), random()], 'direct.sigma': random() }, preset: 'gentle-start' }));
+      await parent.evaluate((ms) => { for (const m of ms) window.send(m); }, messages);
+      await sibling.evaluate((ms) => { for (const m of ms) window.parent.frames[0].postMessage(m, '*'); }, foreign);
+      // The student edits the fields the lesson gives them, and tries the locked one.
+      for (let i = 0; i < 3; i++) {
+        const path = pick(['direct.k', 'direct.rho']);
+        await frame.locator(`.field[data-path="${path}"] input`).fill(String(pick([random() * 20, -1, 'x', 12])));
+      }
+      if (random() < 0.5) await frame.locator('#scheme-toggles input[value=smc]').setChecked(random() < 0.5);
+      assert.equal(await frame.locator('.field[data-path="task.kappa_c"] input').first().isDisabled(), true);
+      const asked = Date.now();
+      const state = await api.state();
+      assert.ok(Date.now() - asked < 5000, `batch ${batch}: get-state answered after ${Date.now() - asked} ms`);
+      // The last run's scenario and the fields as they stand (the next run's).
+      assert.deepEqual(state.scenario.task.kappa_c, locked.kappa_c, `batch ${batch}: κ_c`);
+      assert.equal(state.scenario.direct.sigma, locked.sigma, `batch ${batch}: σ`);
+      assert.equal(state.changed['task.kappa_c'], '1.5,1.5', `batch ${batch}: ${JSON.stringify(state.changed)}`);
+      assert.equal(state.changed['direct.sigma'], '0.02', `batch ${batch}: ${JSON.stringify(state.changed)}`);
+      assert.deepEqual(await frame.locator('.field[data-path="task.kappa_c"] input').evaluateAll((xs) => xs.map((x) => x.value)), ['1.5', '1.5']);
+      assert.deepEqual(api.parent.errors, [], `batch ${batch}: console errors`);
+    }
+    // After the storm a valid change still runs to the end, the locks held.
+    await api.run(() => api.send({ type: 'els-playground:set', preset: 'kappa-c', schemes: ['direct'], fields: { 'direct.k': 4 } }));
+    const state = await api.state();
+    assert.equal(state.state, 'done');
+    assert.deepEqual(state.scenario.task.kappa_c, locked.kappa_c);
+    assert.equal(state.scenario.direct.sigma, locked.sigma);
+    console.log(`${BATCHES * PER_BATCH} random messages in ${Date.now() - started} ms`);
+    assert.deepEqual(api.parent.errors, []);
+    await api.parent.close();
+  });
 });
