@@ -7,7 +7,7 @@ const QUOTED = 24;
 
 /** Least and most width of a number's input, in characters: it widens to show its
  *  whole value (a vessel's -2.256194490192345), up to the most. */
-const INPUT_CHARS = [5, 22];
+const INPUT_CHARS = [3, 22];
 const fitInput = (input) => { input.size = Math.min(INPUT_CHARS[1], Math.max(INPUT_CHARS[0], input.value.length + 1)); };
 
 /** `text`, or its start with an ellipsis when it is longer than a message quotes. */
