@@ -49,6 +49,8 @@ export class RunView {
     const window = this.timeWindow() ?? (partial ? [0, session.scenarioUsed.sim.t_f] : null);
     const bounded = model.entry().bounded;
     if (names.length) {
+      // The room the charts' area held until they came (style.css) is theirs now.
+      $('plots').classList.remove('awaiting');
       this.plots.render(session.charts, { signals, schemes: names, view: state.view, window, scales: state.scales, bounded });
     } else {
       this.plots.clear();
@@ -81,6 +83,13 @@ export class RunView {
     ref.className = 'legend-item reference';
     ref.textContent = 'desired pose q_d';
     legend.append(ref);
+    // The vessel's hull is drawn at a size that shows, not at the ship's length.
+    if (session.charts.plantView().kind === 'vessel') {
+      const scale = document.createElement('span');
+      scale.className = 'legend-note';
+      scale.textContent = 'paths to scale (north up, east right); hulls not to scale';
+      legend.append(scale);
+    }
   }
 
   /** The chosen time window as [from, to], or null for the whole run; a window that
