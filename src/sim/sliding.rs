@@ -15,7 +15,9 @@
 //! the step's end extrapolated from the last two points (second-order accurate, so
 //! the scheme keeps its order):
 //!
-//!     M (V - V*) = a τ(S),   τ(S) = act(-A sig(S)^h - b_δ S/‖S‖ - Ŵᵀβ),
+//! ```text
+//! M (V - V*) = a τ(S),   τ(S) = act(-A sig(S)^h - b_δ S/‖S‖ - Ŵᵀβ),
+//! ```
 //!
 //! with S = (V - q̇_d) + λ sig(Q - q_d)^γ and act the actuator. It is solved in
 //! u = sig(e1)^γ, in which the terminal term is smooth: first S = 0 (the relay
@@ -217,7 +219,9 @@ impl<const N: usize, P: Plant<N>> Sliding<N, P> {
     /// the current point is left as it was on a breach. SBDF2 from the last two
     /// points, IMEX Euler from the first:
     ///
-    ///     (3 x⁺ - 4 x + x⁻) / 2h = 2 f_E(x) - f_E(x⁻) + f_I(x⁺),   x⁺ - x = h (f_E(x) + f_I(x⁺)),
+    /// ```text
+    /// (3 x⁺ - 4 x + x⁻) / 2h = 2 f_E(x) - f_E(x⁻) + f_I(x⁺),   x⁺ - x = h (f_E(x) + f_I(x⁺)),
+    /// ```
     ///
     /// with f_I = (q̇, M⁻¹(τ + τ_d), 0) and f_E = (0, -M⁻¹(C q̇ + G + F), Φ β Sᵀ): the
     /// disturbance, a known function of time, is taken at the step's end.
