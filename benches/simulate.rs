@@ -20,15 +20,15 @@ fn preset(name: &str) -> Scenario {
     Scenario::from_json(&text).expect("valid preset")
 }
 
-/// The reference: RK4 at 1e-5 s for the discontinuous law, ROS2 at tolerance 1e-8
-/// for the smooth ones, the tightest that every preset's run completes within the
-/// step budget (within 1.2e-7 of 1e-9 where that completes too; RK4 at 1e-6 over
-/// 40 s is past the 10-million-step limit).
+/// The reference: the sliding solution at 1e-4 s (ten times finer than the
+/// presets' step) for the discontinuous law, ROS2 at tolerance 1e-8 for the smooth
+/// ones, the tightest that every preset's run completes within the step budget
+/// (within 1.2e-7 of 1e-9 where that completes too).
 fn reference_scenario(s: &Scenario, scheme: Scheme) -> Scenario {
     let mut r = s.clone();
     if scheme.discontinuous() {
-        r.sim.integrator = Integrator::Rk4;
-        r.sim.dt = 1e-5;
+        r.sim.integrator = Integrator::Auto;
+        r.sim.dt = 1e-4;
     } else {
         r.sim.integrator = Integrator::Ros2;
         r.sim.dt = 1e-3;
@@ -108,8 +108,8 @@ fn main() {
                     "  (stopped early at a chaotic time: no reference)",
                 )
             } else {
-                let note = if scheme.discontinuous() {
-                    "  (MIAC of a discontinuous law depends on dt: exempt)"
+                let note = if scheme.discontinuous() && run.stats.integrator != Integrator::Sliding {
+                    "  (an explicit method's MIAC of a discontinuous law depends on dt)"
                 } else {
                     ""
                 };
@@ -210,8 +210,17 @@ fn main() {
             with("kappa-c", Integrator::Ros2, 1e-3, tol),
         ));
     }
-    // The discontinuous law: RK4 against forward Euler at equal and at lower cost.
+    // The discontinuous law: its sliding solution, then RK4 and forward Euler, which
+    // approach it only as their steps shrink.
     for name in ["kappa-c", "gentle-start"] {
+        for dt in [1e-3, 5e-4, 2.5e-4] {
+            rows.push((
+                name,
+                Scheme::Smc,
+                format!("sliding dt={dt:e}"),
+                with(name, Integrator::Auto, dt, 1e-3),
+            ));
+        }
         for dt in [2e-4, 1e-4, 5e-5] {
             rows.push((
                 name,

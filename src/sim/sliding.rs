@@ -45,6 +45,9 @@ const MAX_NEWTON: u32 = 60;
 /// A solve has converged when its last Newton step moved V by at most this share of
 /// |V| + 1 rad/s.
 const TOLERANCE: f64 = 1e-12;
+/// A full Newton step of at most this share of |V| + 1 rad/s ends a solve: the next
+/// would move V by its square.
+const QUADRATIC: f64 = 1e-7;
 
 /// The sliding-mode law's gains and network, as the implicit solve reads them.
 struct Law<const N: usize> {
@@ -109,6 +112,8 @@ pub(super) struct Sliding<const N: usize, P: Plant<N>> {
     before: Option<Point<N>>,
     /// The switching direction ξ ∈ ∂‖S‖ of the last solve, the next one's first guess.
     xi: Vector<N>,
+    /// Whether the last solve ended on S = 0.
+    slid: bool,
     /// The sample the last step ended on, for the grid point it reached.
     last: Option<Sample<N>>,
     work: Work,
@@ -143,6 +148,7 @@ impl<const N: usize, P: Plant<N>> Sliding<N, P> {
             now,
             before: None,
             xi: Vector::<N>::zeros(),
+            slid: false,
             last: None,
             work: Work::default(),
         };
@@ -261,10 +267,17 @@ impl<const N: usize, P: Plant<N>> Sliding<N, P> {
         let q_guess = q_star + a * v_guess;
         let at = self.smooth(t_next, &q_guess, &v_guess, &w)?;
         let v_star = v_star + a * at.chol.solve(&at.taud);
-        let mut xi = self.xi;
-        let end = self
-            .law
-            .solve(&self.actuator, &at, a, &q_star, &v_star, &v_guess, &mut xi)?;
+        let (mut xi, mut slid) = (self.xi, self.slid);
+        let end = self.law.solve(
+            &self.actuator,
+            &at,
+            a,
+            &q_star,
+            &v_star,
+            &v_guess,
+            &mut xi,
+            &mut slid,
+        )?;
         let sample = self.sample(&at, &end, &w);
         if !sample.is_finite() || !all_finite(&w) {
             return Err(Breach::NonFinite);
@@ -274,6 +287,7 @@ impl<const N: usize, P: Plant<N>> Sliding<N, P> {
         let next = self.point(&at, &end, w, w_rate);
         self.before = Some(std::mem::replace(&mut self.now, next));
         self.xi = xi;
+        self.slid = slid;
         Ok(sample)
     }
 
@@ -323,8 +337,9 @@ impl<const N: usize> Law<N> {
     }
 
     /// Solves M (V - V*) = a τ(S) at the smooth terms `at`, with the position
-    /// Q = `q_star` + a V, from the velocity `guess` and the switching direction `xi`
-    /// the last solve ended on (updated to this one's).
+    /// Q = `q_star` + a V, from the velocity `guess`, the switching direction `xi`
+    /// the last solve ended on and whether it `slid` (S = 0), both updated to this
+    /// one's.
     #[allow(clippy::too_many_arguments)]
     fn solve(
         &self,
@@ -335,6 +350,7 @@ impl<const N: usize> Law<N> {
         v_star: &Vector<N>,
         guess: &Vector<N>,
         xi: &mut Vector<N>,
+        slid: &mut bool,
     ) -> Result<Stage<N>, Breach> {
         let g = &self.gains;
         let problem = StageProblem {
@@ -347,16 +363,30 @@ impl<const N: usize> Law<N> {
             // Any μ > 0 gives the same solution; b_δ = 0 leaves ξ out of the torque.
             mu: at.m.amax() / (a * if g.b_delta > 0.0 { g.b_delta } else { 1.0 }),
         };
-        if let Some((stage, direction)) = problem.sliding() {
-            *xi = direction;
-            return Ok(stage);
-        }
         let e1 = problem.eps + a * guess;
-        let s = (guess - at.dqd) + g.lambda * sig(&e1, g.gamma);
-        let (stage, direction) = match problem.newton(sig(&s, g.h), *xi, sig(&e1, g.gamma)) {
-            Err(Breach::StepBudget) => problem.newton_in_error(&sig(&e1, g.gamma))?,
+        let u = sig(&e1, g.gamma);
+        // Where the last end slid, this one most likely does too: S = 0 first.
+        if *slid {
+            if let Some((stage, direction)) = problem.sliding(&u) {
+                *xi = direction;
+                return Ok(stage);
+            }
+        }
+        let s = (guess - at.dqd) + g.lambda * u;
+        let (stage, direction) = match problem.newton(sig(&s, g.h), *xi, u) {
+            Err(Breach::StepBudget) => problem.newton_in_error(&u)?,
             other => other?,
         };
+        // Newton's method reaches S = 0 only to rounding: where it ends inside the
+        // switching term's reach, the sliding case gives the end exactly.
+        *slid = (direction + problem.mu * stage.s).norm() <= 1.0;
+        if *slid {
+            if let Some((stage, direction)) = problem.sliding(&u) {
+                *xi = direction;
+                return Ok(stage);
+            }
+            *slid = false;
+        }
         *xi = direction;
         Ok(stage)
     }
@@ -422,13 +452,13 @@ impl<const N: usize> StageProblem<'_, N> {
 
     /// The sliding case S = 0 when the torque it needs is inside the switching
     /// term's reach (‖τ_c + Ŵᵀβ‖ ≤ b_δ), with its ξ.
-    fn sliding(&self) -> Option<(Stage<N>, Vector<N>)> {
+    fn sliding(&self, u_from: &Vector<N>) -> Option<(Stage<N>, Vector<N>)> {
         let g = &self.law.gains;
         if g.b_delta <= 0.0 {
             return None;
         }
         let zero = Vector::<N>::zeros();
-        let u = self.surface(&zero, &zero);
+        let u = self.surface(&zero, u_from);
         let v = self.at.dqd - g.lambda * u;
         let tau = self.at.m * (v - self.v_star) / self.a;
         let mut needed = Vector::<N>::zeros();
@@ -571,7 +601,10 @@ impl<const N: usize> StageProblem<'_, N> {
             if !point.residual().is_finite() {
                 return Err(Breach::NonFinite);
             }
-            if moved <= TOLERANCE * (1.0 + point.stage.v.amax()) {
+            // A full step this small lands, Newton converging quadratically, within
+            // rounding of the root; any step, once it is this small, ends the search.
+            let converged = if step == 1.0 { QUADRATIC } else { TOLERANCE };
+            if moved <= converged * (1.0 + point.stage.v.amax()) {
                 return Ok((point.stage, point.xi));
             }
         }
@@ -715,10 +748,10 @@ fn solve_dense(a: &mut [f64], b: &mut [f64]) -> Option<()> {
 }
 
 /// The u solving sig(u)^p + k u = r (p = 1/γ > 1, k > 0), from a guess `from`. The
-/// left side is increasing and convex on the side of r's sign, so one Newton step
-/// from anywhere on that side lands above the root, and from there Newton's method
-/// descends to it without overshooting; it stops when a step no longer moves u by
-/// more than a few ulp.
+/// left side is increasing and convex on the side of r's sign, so Newton's method
+/// from anywhere on that side lands above the root after one step and then descends
+/// to it without overshooting, converging quadratically: once a step moves u by at
+/// most 1e-9 of it, the point it reaches is the root to rounding.
 fn solve_surface(r: f64, k: f64, p: f64, from: f64) -> f64 {
     if r == 0.0 {
         return 0.0;
@@ -732,22 +765,16 @@ fn solve_surface(r: f64, k: f64, p: f64, from: f64) -> f64 {
     } else {
         bound
     };
-    let mut above = u == bound;
     for _ in 0..100 {
         let up = power(u, p);
-        let next = u - (up + k * u - target) / (p * up / u + k);
+        let next = (u - (up + k * u - target) / (p * up / u + k)).min(bound);
         if next.is_nan() || next <= 0.0 {
             break;
         }
-        if above {
-            let moved = u - next;
-            u = next.min(u);
-            if moved <= 4.0 * f64::EPSILON * u {
-                break;
-            }
-        } else {
-            u = next.min(bound);
-            above = true;
+        let moved = (u - next).abs();
+        u = next;
+        if moved <= 1e-9 * u {
+            break;
         }
     }
     u.copysign(r)

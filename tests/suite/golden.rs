@@ -33,12 +33,12 @@ const GOLDEN: &[(&str, &str, u64, u64)] = &[
     ("paper-printed", "iamwooc", 0xc2b8f8bb33aeb864, 0x584c189fd4ea3a54),
     ("kappa-c", "direct", 0xeb2ec768bb60ec5e, 0x9e02be1935d95a93),
     ("kappa-c", "indirect", 0x6497571ee31554c8, 0x0726a48b322e26bc),
-    ("kappa-c", "smc", 0x4e4067d7bea44949, 0x5cb09374b009c6ea),
+    ("kappa-c", "smc", 0xf51a8623d816e275, 0x3eb889d057789b2d),
     ("kappa-c", "damwooc", 0x04c19a2af5ffdc22, 0x15489dd2f531f87e),
     ("kappa-c", "iamwooc", 0x2f8fc3eb2b817e99, 0xf18c6fe91a4fad4d),
     ("gentle-start", "direct", 0xe60c0904f08ecbcc, 0x1e782f2b4c77bf42),
     ("gentle-start", "indirect", 0x46276623730c75b0, 0x13f5e00d5d49fc81),
-    ("gentle-start", "smc", 0x17a14585c087831b, 0xe4da14dedf026ba0),
+    ("gentle-start", "smc", 0xbfcd7794dddef460, 0x10429916a8428e3b),
     ("gentle-start", "damwooc", 0x91fcccaabc48e276, 0xd1d8323bea646875),
     ("gentle-start", "iamwooc", 0xd4fa58d14aa5871f, 0xe7390a71a5e091b0),
     (
@@ -56,8 +56,8 @@ const GOLDEN: &[(&str, &str, u64, u64)] = &[
     (
         "vessel-figure-eight",
         "smc",
-        0xbd135cb55fffe3f8,
-        0xc91dada3795c9b3f,
+        0xc248602cba893a99,
+        0xe6627ec9fe355fc2,
     ),
     (
         "vessel-figure-eight",
@@ -78,7 +78,7 @@ const GOLDEN: &[(&str, &str, u64, u64)] = &[
         0xb5222d0113ce03e3,
         0xea8a9689aaf6ced2,
     ),
-    ("vessel-at-rest", "smc", 0x5b51d3565ee35130, 0x05f47b871aa709a9),
+    ("vessel-at-rest", "smc", 0x954a1b72fef43a7d, 0xaa21fa53cd9da1fa),
     (
         "vessel-at-rest",
         "damwooc",
