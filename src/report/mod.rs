@@ -6,7 +6,7 @@ mod look_for;
 mod summary;
 mod table;
 
-pub use look_for::{look_for, RunEnd};
+pub use look_for::{look_for, sampled_view, Offer, RunEnd, SAMPLED_FIELD, SAMPLED_RATE};
 pub use summary::{metrics_json, summaries_json, Summary};
 pub use table::{comparison_table, metric_rows, Cell, Row};
 

@@ -13,5 +13,6 @@ import './hardening.test.mjs';
 import './live.test.mjs';
 import './look.test.mjs';
 import './playground.test.mjs';
+import './sampled.test.mjs';
 
 after(holdBrowser());

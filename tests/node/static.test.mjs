@@ -40,6 +40,8 @@ test('the page restates none of the limits, menus and words the module exports',
     [/max:\s*(256|1000|100)\b/, 'a form limit'],
     [/i \* ny \+ j/, 'the order of a map\'s cells'],
     [/'ran to the end'|`stopped at/, 'a status in words'],
+    [/['"`]digital\.ts['"`]|\b0\.001\b|1e-3\b/, 'the sampled view\'s field or period'],
+    [/Sample the controllers|continuous time['"`]/, 'the sampled view\'s words'],
   ];
   const dir = `${repo}www/js/`;
   for (const file of readdirSync(dir)) {

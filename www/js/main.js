@@ -144,7 +144,7 @@ async function start(module) {
   const view = new RunView(model, session, pins, () => {
     rates.when((panel) => panel.showReport());
     map.when((panel) => panel.draw());
-  });
+  }, (path, value) => toolbar.setField(path, value));
   const toolbar = new Toolbar(model, session, {
     plantShown: (plant) => view.player.showPlant(plant),
     plantChanged: () => map.when((panel) => panel.plantChanged()),

@@ -60,8 +60,9 @@ export class Plots {
   /**
    * `on` holds the page's handlers: error(message), hover(t) while a chart is
    * hovered or touched, window(from, to) after a drag, reset() on a double click,
-   * scale(signal, scale) when a chart's scale button is pressed, and theme() when
-   * the colour scheme changes.
+   * scale(signal, scale) when a chart's scale button is pressed, theme() when
+   * the colour scheme changes, mayOffer(path) whether the reader may change the
+   * field at `path`, and edit(path, value) when an offered change is taken.
    */
   constructor(container, on) {
     this.container = container;
@@ -98,6 +99,9 @@ export class Plots {
     this.container.style.setProperty('--columns', String(perRow));
     const gap = 12;
     const width = Math.max(240, Math.min(1400, Math.floor((available - gap * (perRow - 1)) / perRow) - 2));
+    // The change the module offers beside a chart (the sampled view of SMC's
+    // torque), under the first chart that has one only.
+    let offered = false;
     for (const signal of signals) {
       const scale = scales[signal];
       const yRange = view === 'side' && !window ? charts.yRange(signal, schemes, scale) : undefined;
@@ -112,13 +116,16 @@ export class Plots {
         }
         const alt = charts.describe(signal, only, window ?? undefined);
         const look = charts.lookFor(signal, only, window ?? undefined);
-        this.add({ signal, scheme, only, window, chart, width, alt, look, bounded: bounded.has(signal) });
+        const offer = offered ? undefined : charts.sampledView(signal, only);
+        const usable = offer && this.on.mayOffer(offer.path) ? offer : undefined;
+        offered ||= Boolean(usable);
+        this.add({ signal, scheme, only, window, chart, width, alt, look, offer: usable, bounded: bounded.has(signal) });
         chart.free();
       }
     }
   }
 
-  add({ signal, scheme, only, window, chart, width, alt, look, bounded }) {
+  add({ signal, scheme, only, window, chart, width, alt, look, offer, bounded }) {
     const blob = new Blob([chart.svg], { type: 'image/svg+xml' });
     const url = URL.createObjectURL(blob);
     this.urls.push(url);
@@ -174,12 +181,33 @@ export class Plots {
     lead.textContent = 'What to look for: ';
     hint.append(lead, look);
     hint.hidden = !look;
+    if (offer) hint.append(' ', this.offerButton(offer));
     figure.append(frame, hint, caption);
     this.container.append(figure);
     const area = { left: chart.left, right: chart.right, top: chart.top, bottom: chart.bottom, t0: chart.t0, t1: chart.t1 };
     const item = { signal, only, img, cursor, selection, readout, area, width };
     this.items.push(item);
     this.listen(frame, item);
+  }
+
+  /** The button of a change the module offers beside a chart (`offer`: its words,
+   *  what it does, the field's path and value). The charts are drawn again once
+   *  the change runs, so the button that takes its place keeps the keyboard focus. */
+  offerButton(offer) {
+    const b = button(offer.label, null, () => {
+      this.refocus = true;
+      this.on.edit(offer.path, offer.value);
+    });
+    b.className = 'offer';
+    b.title = offer.about;
+    b.dataset.path = offer.path;
+    b.dataset.value = String(offer.value);
+    const focusLost = !document.activeElement || document.activeElement === document.body;
+    if (this.refocus) {
+      this.refocus = false;
+      if (focusLost) requestAnimationFrame(() => b.isConnected && b.focus({ preventScroll: true }));
+    }
+    return b;
   }
 
   /** Focusable hotspots over the legend entries drawn in the SVG: each names its

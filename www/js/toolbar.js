@@ -1,7 +1,7 @@
 // The toolbar and the controls: plant, preset, view, time window and permalink,
 // the scheme toggles, the field controls with the preset's note and the input
 // errors, the warnings a link gave, and what an embed shows of them.
-import { buildControls, excerpt } from './controls.js';
+import { buildControls, excerpt, fieldText } from './controls.js';
 import { $, note } from './dom.js';
 
 /** Quiet time after the last keystroke before input errors are announced, in ms. */
@@ -163,6 +163,14 @@ export class Toolbar {
     this.fillPresets();
     $('plant').value = model.plant.name;
     this.on.plantShown(model.plant);
+  }
+
+  /** Sets the field at `path` to `value` as typing it at its control would: the
+   *  runs, the permalink, the pins and an embed's locks follow as for any edit. */
+  setField(path, value) {
+    this.dismissLinkWarning();
+    this.model.edit(path, fieldText(this.model.fieldByPath.get(path), value));
+    this.session.refresh();
   }
 
   fillPresets() {

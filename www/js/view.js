@@ -9,8 +9,9 @@ import { buildExports } from './exports.js';
 
 export class RunView {
   /** Draws the runs of `session` on the scenario of `model` with `pins`; `onTheme()`
-   *  redraws the other pictures when the colour scheme changes. */
-  constructor(model, session, pins, onTheme) {
+   *  redraws the other pictures when the colour scheme changes, and `edit(path,
+   *  value)` changes a field the way the controls do (a change a chart offers). */
+  constructor(model, session, pins, onTheme, edit) {
     this.model = model;
     this.session = session;
     this.pins = pins;
@@ -19,6 +20,9 @@ export class RunView {
       hover: (t) => this.player.hover(t),
       window: (from, to) => this.setWindow(from, to),
       reset: () => this.setWindow(null),
+      // A change a chart offers is one the reader could make at the field.
+      mayOffer: (path) => model.fieldByPath.has(path) && model.mayChange(path, 'student'),
+      edit,
       // The charts, the rate study and the map take the new colour scheme.
       theme: () => {
         this.draw();

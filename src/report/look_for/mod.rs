@@ -9,6 +9,7 @@ mod seen;
 mod torque;
 mod tracking;
 
+pub use torque::{sampled_view, Offer, SAMPLED_FIELD, SAMPLED_RATE};
 use seen::Seen;
 
 use crate::scenario::Scenario;

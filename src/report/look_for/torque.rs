@@ -5,7 +5,27 @@ use super::{Seen, Window};
 use crate::catalog::Dof;
 use crate::scenario::{Integrator, Scenario};
 use crate::scheme::Scheme;
-use crate::text::{brief, listed, percent, with_unit};
+use crate::sim::Signal;
+use crate::text::{brief, hertz, listed, percent, with_unit};
+
+/// The sampling rate of the torque chart's one-step sampled view, in Hz: the
+/// paper's chattering is a sampled controller's, and at 1 kHz it has converged
+/// (docs/reproduction.md).
+pub const SAMPLED_RATE: f64 = 1000.0;
+
+/// The field the sampled view sets: the controllers' sampling period T_s.
+pub const SAMPLED_FIELD: &str = "digital.ts";
+
+/// A change of one field the page offers beside a chart, as a button: its words,
+/// what it does (its tooltip and description), the field's path and the value it
+/// sets.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Offer {
+    pub label: String,
+    pub about: String,
+    pub path: &'static str,
+    pub value: f64,
+}
 
 /// A torque that changes by this many times its limit per second on average
 /// chatters.
@@ -32,6 +52,46 @@ fn sliding(window: &Window, scenario: &Scenario) -> Option<String> {
             smc.label
         )
     })
+}
+
+/// The one-step sampled view offered under the torque chart `signal` drawn for
+/// `schemes`: while the sliding-mode law is drawn as its sliding solution
+/// (continuous time under `auto`, when the chart's line says its torque does not
+/// chatter), sampling the controllers at [`SAMPLED_RATE`]; once they are sampled
+/// (T_s > 0, still under `auto`), the way back to continuous time. Nothing on
+/// another chart, without SMC, or under a fixed-step method.
+pub fn sampled_view(signal: Signal, scenario: &Scenario, schemes: &[Scheme]) -> Option<Offer> {
+    let torque = matches!(signal, Signal::Torque(_));
+    let solved = scenario.sim.integrator.for_law(true) == Integrator::Sliding;
+    if !(torque && solved && schemes.contains(&Scheme::Smc)) {
+        return None;
+    }
+    let ts = 1.0 / SAMPLED_RATE;
+    if scenario.digital.is_off() {
+        Some(Offer {
+            label: format!("Sample the controllers at {}", hertz(SAMPLED_RATE)),
+            about: format!(
+                "Sets the sampling period T_s to {} s: every controller is then computed every {} ms and held in between, and {}'s torque chatters as the paper reports.",
+                brief(ts),
+                brief(ts * 1e3),
+                Scheme::Smc.label()
+            ),
+            path: SAMPLED_FIELD,
+            value: ts,
+        })
+    } else if scenario.digital.ts > 0.0 {
+        Some(Offer {
+            label: "Back to continuous time".into(),
+            about: format!(
+                "Sets the sampling period T_s to 0: the controllers act in continuous time, {} as its sliding solution.",
+                Scheme::Smc.label()
+            ),
+            path: SAMPLED_FIELD,
+            value: 0.0,
+        })
+    } else {
+        None
+    }
 }
 
 /// How long each torque is at its limit, or its peak when it never reaches it.

@@ -120,6 +120,27 @@ impl Charts {
         ))
     }
 
+    /// The change of one field offered beside the chart of `signal` for `schemes`
+    /// (all when undefined), or undefined: under the torque chart while SMC is drawn
+    /// as its sliding solution, sampling the controllers at 1 kHz, and once they are
+    /// sampled the way back to continuous time (see `report::sampled_view`). {
+    /// label, about, path, value }: the button's words, what it does, the field's
+    /// path and the value to set, so that the page restates none of them.
+    #[wasm_bindgen(js_name = sampledView)]
+    pub fn sampled_view(&self, signal: &str, schemes: JsValue) -> Result<JsValue, JsError> {
+        let signal = self.signal(signal)?;
+        let drawn: Vec<Scheme> = self
+            .curves(&schemes)?
+            .iter()
+            .filter(|c| c.pin.is_none())
+            .map(|c| c.scheme)
+            .collect();
+        match crate::report::sampled_view(signal, &self.scenario, &drawn) {
+            Some(offer) => to_js(&offer),
+            None => Ok(JsValue::UNDEFINED),
+        }
+    }
+
     /// The curves of the chart of `signal` as a table of `rows` rows evenly spread over
     /// `t_range` (the whole run when undefined), each curve read at its sample nearest
     /// the row's time: { columns: [t, curve names…], rows: [[t, value or null…]],
