@@ -172,3 +172,46 @@ fn the_adaptive_lines_follow_the_estimates_and_say_when_no_scheme_has_them() {
     assert!(smc_only.starts_with("Only the neuroadaptive laws"), "{smc_only}");
     assert_eq!(line(Signal::Zeta, &s, &[], (0.0, 4.0)), "");
 }
+
+#[test]
+fn the_torque_chart_offers_the_sampled_view_while_smc_is_its_sliding_solution_and_the_way_back() {
+    use els_playground::report::{sampled_view, SAMPLED_FIELD, SAMPLED_RATE};
+    use els_playground::scenario::Integrator;
+    let mut s = preset("kappa-c", 4.0);
+    let drawn = [Scheme::Direct, Scheme::Smc];
+    let sample = sampled_view(Signal::Torque(0), &s, &drawn).expect("offered in continuous time");
+    assert_eq!(sample.label, "Sample the controllers at 1 kHz");
+    assert_eq!((sample.path, sample.value), ("digital.ts", 1e-3));
+    assert_eq!(sample.value, 1.0 / SAMPLED_RATE);
+    assert!(sample.about.contains("T_s to 0.001 s"), "{}", sample.about);
+    // The path is a field of both plants' scenarios, so the page can set it.
+    assert!(s.fields().any(|f| f.path == SAMPLED_FIELD));
+    let vessel = preset("vessel-figure-eight", 1.0);
+    assert!(vessel.fields().any(|f| f.path == SAMPLED_FIELD));
+    assert!(sampled_view(Signal::Torque(2), &vessel, &[Scheme::Smc]).is_some());
+    // On every torque chart, on no other, and only with SMC drawn.
+    assert_eq!(sampled_view(Signal::Torque(1), &s, &drawn), Some(sample.clone()));
+    assert_eq!(sampled_view(Signal::Error(0), &s, &drawn), None);
+    assert_eq!(sampled_view(Signal::Torque(0), &s, &[Scheme::Direct]), None);
+    // Once sampled, the way back; the line no longer calls SMC its sliding solution.
+    s.digital.ts = sample.value;
+    let back = sampled_view(Signal::Torque(0), &s, &drawn).expect("the way back");
+    assert_eq!(back.label, "Back to continuous time");
+    assert_eq!((back.path, back.value), ("digital.ts", 0.0));
+    // A fixed-step method draws SMC as that method's solution: nothing to offer.
+    for integrator in [Integrator::Euler, Integrator::Rk4, Integrator::Ros2] {
+        s.sim.integrator = integrator;
+        assert_eq!(
+            sampled_view(Signal::Torque(0), &s, &drawn),
+            None,
+            "{integrator:?}"
+        );
+        s.digital.ts = 0.0;
+        assert_eq!(
+            sampled_view(Signal::Torque(0), &s, &drawn),
+            None,
+            "{integrator:?}"
+        );
+        s.digital.ts = sample.value;
+    }
+}

@@ -337,3 +337,29 @@ fn each_map_axis_says_which_field_its_cells_set() {
     assert_eq!(get(&find("task.q0[1]"), "sets").as_string().unwrap(), "task.q0");
     assert_eq!(get(&find("direct.k"), "sets").as_string().unwrap(), "direct.k");
 }
+
+#[test]
+fn the_torque_chart_offers_the_sampled_view_as_data() {
+    let auto = || js(r#"{"task": {"kappa_d": [0, 0]}, "sim": {"t_f": 0.2, "integrator": "auto"}}"#);
+    let run = run_scheme(auto(), "smc", None, None, None).unwrap();
+    let mut charts = Charts::new(auto()).unwrap();
+    let none = charts.sampled_view("torque1", JsValue::UNDEFINED).unwrap();
+    assert!(none.is_undefined(), "nothing without SMC drawn");
+    charts
+        .set_run("smc", &run.columns().unwrap(), run.end().unwrap())
+        .unwrap();
+    let offer = charts.sampled_view("torque1", JsValue::UNDEFINED).unwrap();
+    let get = |key: &str| Reflect::get(&offer, &key.into()).unwrap();
+    assert_eq!(
+        get("label").as_string().unwrap(),
+        "Sample the controllers at 1 kHz"
+    );
+    assert_eq!(get("path").as_string().unwrap(), "digital.ts");
+    assert_eq!(get("value").as_f64().unwrap(), 1e-3);
+    assert!(get("about").as_string().is_some());
+    assert!(charts
+        .sampled_view("error1", JsValue::UNDEFINED)
+        .unwrap()
+        .is_undefined());
+    assert!(charts.sampled_view("nope", JsValue::UNDEFINED).is_err());
+}

@@ -9,8 +9,8 @@ mod seen;
 mod torque;
 mod tracking;
 
-pub use torque::{sampled_view, Offer, SAMPLED_FIELD, SAMPLED_RATE};
 use seen::Seen;
+pub use torque::{sampled_view, Offer, SAMPLED_FIELD, SAMPLED_RATE};
 
 use crate::scenario::Scenario;
 use crate::scheme::Scheme;
