@@ -66,16 +66,16 @@ fn kappa_c_all_five_run_keep_the_output_constraint_and_stay_bounded() {
     // the sampled controller's, over a hundred times more at 1 kHz.
     let smc = &by(Scheme::Smc).metrics.chattering;
     for k in [Scheme::Direct, Scheme::Indirect, Scheme::Damwooc, Scheme::Iamwooc] {
-        for i in 0..2 {
-            let ratio = smc[i] / by(k).metrics.chattering[i];
+        for (i, (c, other)) in smc.iter().zip(&by(k).metrics.chattering).enumerate() {
+            let ratio = c / other;
             assert!((0.5..2.0).contains(&ratio), "{k} joint {i}: {ratio}");
         }
     }
     let mut sampled = s.clone();
     sampled.digital.ts = 1e-3;
     let sampled = run(&sampled, Scheme::Smc);
-    for i in 0..2 {
-        assert!(sampled.metrics.chattering[i] > 100.0 * smc[i], "joint {i}");
+    for (i, (c, continuous)) in sampled.metrics.chattering.iter().zip(smc).enumerate() {
+        assert!(*c > 100.0 * continuous, "joint {i}");
     }
     // The paper: SMC's tracking accuracy is poorer than the proposed schemes'.
     // Ours disagrees: with these gains SMC's IAE is over 50 times smaller.
