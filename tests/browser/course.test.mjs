@@ -366,7 +366,8 @@ describe('course-ready page', () => {
     assert.equal(lines.length, 9);
     for (const l of lines) assert.match(l, /^What to look for: \S/);
     assert.match(await look('error1'), /^What to look for: Bound κ = 1\.22 rad\. Largest \|e1,1\|: Direct \(30\) 0\.2 rad, Indirect \(41\) 0\.2 rad and SMC \[20\] 0\.2 rad \(all inside, at least 1\.02 rad below κ\)\. In the last quarter of the window \(from 6 s\) \|e1,1\| stays below [\d.e-]+ rad for Direct \(30\), [\d.e-]+ rad for Indirect \(41\) and [\d.e-]+ rad for SMC \[20\]\.$/);
-    assert.match(await look('torque1'), /SMC \[20\]'s τ1 chatters: over its run it changes by \d+ N·m\/s on average, switching at the integrator's step of 2\.5e-5 s, faster than the chart's samples show\./);
+    // Under `auto` SMC is its sliding solution: no chattering, and where to see it.
+    assert.match(await look('torque1'), /No chattering: .* SMC \[20\] is drawn as its sliding solution, .* set the sampling period T_s to 1 ms to see it\./);
     assert.match(await look('tracking2'), /Every curve stays inside ±κ_c = ±1\.22 rad; .* the gap to q2_d stays below/);
     assert.match(await look('theta'), /^What to look for: Over the window Direct \(30\)'s Θ̂ from 0 to [\d.]+/);
     // The SMC's end error, read off the trace it exports.
