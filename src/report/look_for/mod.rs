@@ -10,6 +10,7 @@ mod torque;
 mod tracking;
 
 use seen::Seen;
+pub use torque::{sampled_view, Offer, SAMPLED_FIELD, SAMPLED_RATE};
 
 use crate::scenario::Scenario;
 use crate::scheme::Scheme;
