@@ -311,6 +311,8 @@ describe('map pictures as shown', () => {
 
   test('the map opens on the direct law over κ_c and the initial error\'s share of its bound, its axes named by the catalog', async () => {
     const page = await openPage(context, `${base}#preset=kappa-c&schemes=direct&sim.t_f=1`);
+    // The map's panel is built after the first screen: wait for its form.
+    await page.waitForFunction(() => !document.getElementById('map-section').inert && document.getElementById('map-x-field').value !== '');
     const form = async () => Object.fromEntries(await Promise.all(['x-field', 'x-from', 'x-to', 'x-n', 'y-field', 'y-from', 'y-to', 'y-n', 'scheme', 'metric']
       .map(async (id) => [id, await page.inputValue(`#map-${id}`)])));
     assert.deepEqual(await form(), {
