@@ -87,6 +87,8 @@ export class Plots {
    * chose one; `bounded` holds the signals that have bounds to show.
    */
   render(charts, { signals, schemes, view, window, scales, bounded }) {
+    // An offered change keeps the keyboard focus across the redraws its runs bring.
+    this.refocus ||= Boolean(document.activeElement?.classList.contains('offer'));
     this.clear();
     // Charts take the page's colour scheme.
     const theme = DARK.matches ? 'dark' : 'light';
@@ -203,9 +205,16 @@ export class Plots {
     b.dataset.path = offer.path;
     b.dataset.value = String(offer.value);
     const focusLost = !document.activeElement || document.activeElement === document.body;
+    if (this.refocus && !focusLost) this.refocus = false;
     if (this.refocus) {
-      this.refocus = false;
-      if (focusLost) requestAnimationFrame(() => b.isConnected && b.focus({ preventScroll: true }));
+      // After this draw has placed the button (a microtask: a hidden page runs no
+      // animation frames).
+      queueMicrotask(() => {
+        if (b.isConnected) {
+          b.focus({ preventScroll: true });
+          this.refocus = false;
+        }
+      });
     }
     return b;
   }
