@@ -60,6 +60,18 @@ pub fn power(x: f64, gamma: f64) -> f64 {
     libm::exp2(gamma * libm::log2(x))
 }
 
+/// The commanded torque (52) at the surface value `s` with the network's
+/// compensation Ŵᵀβ: τ_c = -A sig(S)^h - Ŵᵀβ - b_δ S/‖S‖, the switching term 0 at S = 0.
+pub fn torque<const N: usize>(g: &SmcGains, s: &Vector<N>, compensation: &Vector<N>) -> Vector<N> {
+    let s_norm = s.norm();
+    let robust = if s_norm > 0.0 {
+        (g.b_delta / s_norm) * s
+    } else {
+        Vector::<N>::zeros()
+    };
+    -g.a * sig(s, g.h) - compensation - robust
+}
+
 /// The sliding-mode scheme. State: Ŵ ∈ R^{ℓ×n}, stored row by row (node j, degree
 /// of freedom i at `j * n + i`).
 #[derive(Clone, Debug)]
@@ -112,14 +124,8 @@ impl<const N: usize> Controller<N> for Smc<N> {
                 dw[i] = g.phi * b * s[i]; // (53): dŴ/dt = Φ β Sᵀ
             }
         }
-        let s_norm = s.norm();
-        let robust = if s_norm > 0.0 {
-            (g.b_delta / s_norm) * s
-        } else {
-            Vector::<N>::zeros()
-        };
         Command {
-            tau_c: -g.a * sig(&s, g.h) - compensation - robust, // (52)
+            tau_c: torque(g, &s, &compensation),
             chi: s,
             estimate: weight_norm2.sqrt(),
             nussbaum: None,

@@ -33,7 +33,7 @@ const GOLDEN: &[(&str, &str, u64, u64)] = &[
     ("paper-printed", "iamwooc", 0xc2b8f8bb33aeb864, 0x584c189fd4ea3a54),
     ("kappa-c", "direct", 0xeb2ec768bb60ec5e, 0x9e02be1935d95a93),
     ("kappa-c", "indirect", 0x6497571ee31554c8, 0x0726a48b322e26bc),
-    ("kappa-c", "smc", 0xf51a8623d816e275, 0x3eb889d057789b2d),
+    ("kappa-c", "smc", 0xf51a8623d816e275, 0x17d834804effd942),
     ("kappa-c", "damwooc", 0x04c19a2af5ffdc22, 0x15489dd2f531f87e),
     ("kappa-c", "iamwooc", 0x2f8fc3eb2b817e99, 0xf18c6fe91a4fad4d),
     ("gentle-start", "direct", 0xe60c0904f08ecbcc, 0x1e782f2b4c77bf42),

@@ -25,7 +25,7 @@
 //! term's reach), otherwise by Newton's method on (u, ξ), ξ ∈ ∂‖S‖.
 
 use crate::control::rbf::Rbf;
-use crate::control::smc::{sig, SmcGains};
+use crate::control::smc::{sig, torque, SmcGains};
 use crate::control::Command;
 use crate::model::{Actuator, Matrix, Plant, Vector};
 use crate::scenario::{Integrator, Scenario};
@@ -292,7 +292,7 @@ impl<const N: usize, P: Plant<N>> Sliding<N, P> {
         let at = at?;
         let g = &self.law.gains;
         let s = (v - at.dqd) + g.lambda * sig(&(q - at.qd), g.gamma);
-        let tau_c = self.law.command(&s, &at.compensation);
+        let tau_c = torque(g, &s, &at.compensation);
         let stage = Stage {
             q,
             v,

@@ -3,7 +3,7 @@
 //! where that stalls; with the small dense solves and the terminal surface's scalar
 //! root they need.
 
-use crate::control::smc::{power, sig};
+use crate::control::smc::{power, sig, torque};
 use crate::model::{Actuator, Matrix, Vector};
 
 use super::super::integrator::Breach;
@@ -21,18 +21,6 @@ const TOLERANCE: f64 = 1e-12;
 const QUADRATIC: f64 = 1e-7;
 
 impl<const N: usize> Law<N> {
-    /// τ_c = -A sig(S)^h - b_δ S/‖S‖ - Ŵᵀβ, with the switching term 0 at S = 0.
-    pub(super) fn command(&self, s: &Vector<N>, compensation: &Vector<N>) -> Vector<N> {
-        let g = &self.gains;
-        let norm = s.norm();
-        let switching = if norm > 0.0 {
-            (g.b_delta / norm) * s
-        } else {
-            Vector::<N>::zeros()
-        };
-        -g.a * sig(s, g.h) - switching - compensation
-    }
-
     /// Solves M (V - V*) = a τ(S) at the smooth terms `at`, with the position
     /// Q = `q_star` + a V, from the velocity `guess`, the switching direction `xi`
     /// the last solve ended on and whether it `slid` (S = 0), both updated to this
@@ -317,7 +305,7 @@ impl<const N: usize> StageProblem<'_, N> {
         let e1 = sig(u, 1.0 / g.gamma);
         let v = (e1 - self.eps) / self.a;
         let s = (v - self.at.dqd) + g.lambda * u;
-        let tau_c = self.law.command(&s, &self.at.compensation);
+        let tau_c = torque(g, &s, &self.at.compensation);
         let tau = self.actuator.apply(&tau_c);
         let stage = Stage {
             q: e1 + self.at.qd,
