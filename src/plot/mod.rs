@@ -1,11 +1,13 @@
 //! The paper's figures as charts over any plotters `DrawingBackend`: the signals a
 //! panel shows and one function per figure, so the CLI draws SVG files and the page
 //! draws the same charts (`panel` draws one; `rates` the rate-study chart;
-//! `heatmap` a parameter map; `theme` the colours and text they share).
+//! `heatmap` a parameter map; `theme` the colours and text they share; `svg` the
+//! SVG they are drawn on, the same bytes on every target).
 
 mod heatmap;
 mod panel;
 mod rates;
+mod svg;
 mod theme;
 
 pub use heatmap::{describe_map, draw_map, map_svg, MapArea, MapMark, MARK_SYNTAX, NOT_ALLOWED};
@@ -13,6 +15,7 @@ pub use panel::{
     decimate, draw_panel, draw_panels, Band, LegendSpot, Line, Mark, Panel, PlotArea, Rect, Scale, YAxis,
 };
 pub use rates::{draw_rates, rates_svg};
+pub use svg::Svg;
 pub use theme::{color, Theme, REFERENCE};
 
 use plotters::coord::Shift;
@@ -251,7 +254,7 @@ pub fn figure_svg(figure: Figure, scenario: &Scenario, runs: &[Run]) -> Result<S
     let panels = figure.signals(scenario.dofs()).len() as u32;
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (900, 300 * panels)).into_drawing_area();
+        let root = Svg::new(&mut svg, (900, 300 * panels)).into_drawing_area();
         draw_figure(&root, figure, scenario, runs)
             .map_err(|e| format!("drawing {}: {e}", figure.file_stem()))?;
         root.present()

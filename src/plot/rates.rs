@@ -10,6 +10,7 @@ use plotters::prelude::*;
 
 use super::panel::{draw_head, LegendEntry, Mark};
 use super::theme::text_style;
+use super::Svg;
 use super::{color, DrawResult, Theme};
 use crate::rates::RateLine;
 use crate::sim::Status;
@@ -133,7 +134,7 @@ pub fn draw_rates<DB: DrawingBackend>(
 pub fn rates_svg(lines: &[RateLine], effort: &str, theme: &Theme) -> Result<String, String> {
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (900, 640)).into_drawing_area();
+        let root = Svg::new(&mut svg, (900, 640)).into_drawing_area();
         draw_rates(&root, lines, effort, theme).map_err(|e| format!("drawing the rate study: {e}"))?;
         root.present()
             .map_err(|e| format!("drawing the rate study: {e}"))?;

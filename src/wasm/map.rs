@@ -235,7 +235,7 @@ impl MapJob {
         let not_run: Vec<bool> = self.known.iter().map(Option::is_none).collect();
         let mut svg = String::new();
         let area = {
-            let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+            let root = plot::Svg::new(&mut svg, (width, height)).into_drawing_area();
             let drawing = |e: &dyn std::fmt::Display| JsError::new(&format!("drawing the map: {e}"));
             let area = plot::draw_map(&root, &self.sweep, &shown, &not_run, self.scheme, &theme, &[])
                 .map_err(|e| drawing(&e))?;

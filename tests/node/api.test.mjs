@@ -107,10 +107,22 @@ test('hostile values give a JS Error naming the field, and the module stays usab
   assert.throws(() => wasm.runScheme({ plant: { m1: -1 } }, 'direct'), (err) => err.field === 'plant.m1' && /must be > 0/.test(err.message), 'errors name their field');
   assert.throws(() => wasm.runScheme({ task: { kappa_d: [0, 1.5] } }, 'direct'), (err) => err.field === 'task.kappa_c[1]');
   assert.throws(() => wasm.runScheme(short, 'pid'), /scheme: unknown scheme "pid"/);
-  assert.throws(() => new wasm.Charts(short).svg('tracking1', 600, 300), /charts are drawn on a page/);
   const ok = wasm.runScheme(short, 'indirect');
   assert.equal(ok.metrics().status, 'ok');
   ok.free();
+});
+
+test('the charts are drawn where there is no document (node, a worker), their labels measured by the module', () => {
+  assert.equal(typeof globalThis.document, 'undefined');
+  const charts = new wasm.Charts(short);
+  const run = wasm.runScheme(short, 'direct');
+  charts.setRun('direct', run.columns(), run.end());
+  run.free();
+  const chart = charts.svg('tracking1', 600, 300);
+  assert.match(chart.svg, /^<svg width="600" height="300"/);
+  assert.match(chart.svg, /<text[^>]*>\s*Direct \(30\)\s*<\/text>/, 'the legend names the scheme');
+  chart.free();
+  charts.free();
 });
 
 test('the charts say what to look for, naming a stopped run once its metrics say how it ended', () => {

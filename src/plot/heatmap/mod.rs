@@ -20,7 +20,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::panel::{draw_head, LegendEntry, Mark};
-use super::Theme;
+use super::{Svg, Theme};
 use crate::scheme::Scheme;
 use crate::sweep::{Axis, Cell, Metric, NotAllowed, Sweep};
 use scale::{scale_color, short, value_range};
@@ -203,7 +203,7 @@ pub fn map_svg(
 ) -> Result<String, String> {
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (900, 720)).into_drawing_area();
+        let root = Svg::new(&mut svg, (900, 720)).into_drawing_area();
         let run = vec![false; cells.len()];
         draw_map(&root, sweep, cells, &run, scheme, theme, marks)
             .map_err(|e| format!("drawing the map: {e}"))?;

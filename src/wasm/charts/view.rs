@@ -2,7 +2,6 @@
 //! area and legend boxes, its y range, readout, table, text alternative and "what
 //! to look for" line.
 
-use js_sys::Reflect;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -248,12 +247,6 @@ impl Charts {
                 "chart size: width must be 100-4000 and height 80-4000 pixels",
             ));
         }
-        // plotters measures text with a DOM element on this target.
-        if !Reflect::has(&js_sys::global(), &"document".into()).unwrap_or(false) {
-            return Err(JsError::new(
-                "charts are drawn on a page with a document, not in a worker or node",
-            ));
-        }
         let (view, t_range) = self.view_over(signal, &schemes, &t_range)?;
         let mut panel = view.panel(&self.scenario);
         panel.scale = read_scale(&scale, view.signal)?;
@@ -265,7 +258,7 @@ impl Charts {
         let mut svg = String::new();
         let area = {
             use plotters::prelude::*;
-            let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+            let root = plot::Svg::new(&mut svg, (width, height)).into_drawing_area();
             root.fill(&theme.background)
                 .map_err(|e| JsError::new(&e.to_string()))?;
             let area = plot::draw_panel(&root, &panel, t_range, y_axis, &theme)
