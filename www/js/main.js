@@ -177,7 +177,7 @@ async function start(module) {
   await Promise.all([linked.ensemble && ensemble.load(), linked.map && map.load()]);
   embed.build();
   session.refresh();
-  new ResizeObserver(() => view.onResize()).observe($('plots'));
+  new ResizeObserver((entries) => view.onResize(entries.at(-1).target.clientWidth)).observe($('plots'));
 }
 
 async function boot() {

@@ -47,6 +47,18 @@ async function downloadPng(svgBlob, width, height, name) {
   }
 }
 
+/** Resolves in a new task, so that the page may handle input and paint before the
+ *  work that follows (scheduler.yield where there is one; a message elsewhere,
+ *  which, unlike a timeout, is not held back by nesting). */
+function nextTask() {
+  if (globalThis.scheduler?.yield) return scheduler.yield();
+  return new Promise((resolve) => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = () => resolve();
+    channel.port2.postMessage(null);
+  });
+}
+
 function button(text, label, onClick) {
   const b = document.createElement('button');
   b.type = 'button';
@@ -69,14 +81,17 @@ export class Plots {
     this.on = on;
     DARK.addEventListener('change', () => this.on.theme());
     this.items = [];
-    this.urls = [];
+    // Renders so far; the latest's promise, settled once its charts are all drawn.
+    this.generation = 0;
+    this.settled = Promise.resolve(true);
     // Ids of the legend explanations, unique on the page.
     this.tips = 0;
   }
 
   clear() {
-    for (const u of this.urls) URL.revokeObjectURL(u);
-    this.urls = [];
+    this.generation += 1;
+    this.settled = Promise.resolve(true);
+    this.container.removeAttribute('aria-busy');
     this.items = [];
     this.container.replaceChildren();
   }
@@ -84,30 +99,46 @@ export class Plots {
   /**
    * Draws every signal in `signals` for `schemes`: overlaid, or one column per
    * scheme. `scales` maps a signal's name to "fit" or "bounds" where the reader
-   * chose one; `bounded` holds the signals that have bounds to show.
+   * chose one; `bounded` holds the signals that have bounds to show; `available`
+   * is the width of the charts' area. Resolves once every chart is drawn, the
+   * charts' area `aria-busy` until then.
    */
-  render(charts, { signals, schemes, view, window, scales, bounded }) {
+  render(charts, { signals, schemes, view, window, scales, bounded, available }) {
+    this.generation += 1;
+    this.settled = this.paint(this.generation, charts, { signals, schemes, view, window, scales, bounded, available });
+    return this.settled;
+  }
+
+  /** The work of `render`, one chart per task: each new chart takes the place of
+   *  the one it replaces, so that nothing moves, and the page answers input between
+   *  two of them. A newer render (or a clear) takes over between two charts; the
+   *  promise then settles with the newer one. */
+  async paint(generation, charts, { signals, schemes, view, window, scales, bounded, available }) {
     // An offered change keeps the keyboard focus across the redraws its runs bring.
     this.refocus ||= Boolean(document.activeElement?.classList.contains('offer'));
-    this.clear();
     // Charts take the page's colour scheme.
     const theme = DARK.matches ? 'dark' : 'light';
     this.charts = charts;
     this.container.classList.toggle('side', view === 'side');
     const columns = view === 'side' ? schemes : [null];
-    const available = this.container.clientWidth || 800;
     // Overlaid charts pair up (joint 1 | joint 2) on a wide screen.
     const perRow = view === 'side' ? Math.max(1, columns.length) : available >= 1000 && signals.length > 1 ? 2 : 1;
     this.container.style.setProperty('--columns', String(perRow));
     const gap = 12;
     const width = Math.max(240, Math.min(1400, Math.floor((available - gap * (perRow - 1)) / perRow) - 2));
+    this.container.setAttribute('aria-busy', 'true');
     // The change the module offers beside a chart (the sampled view of SMC's
     // torque), under the first chart that has one only.
     let offered = false;
+    let placed = 0;
     for (const signal of signals) {
       const scale = scales[signal];
       const yRange = view === 'side' && !window ? charts.yRange(signal, schemes, scale) : undefined;
       for (const scheme of columns) {
+        if (placed > 0) {
+          await nextTask();
+          if (generation !== this.generation) return this.settled;
+        }
         const only = scheme ? [scheme] : schemes;
         let chart;
         try {
@@ -121,16 +152,33 @@ export class Plots {
         const offer = offered ? undefined : charts.sampledView(signal, only);
         const usable = offer && this.on.mayOffer(offer.path) ? offer : undefined;
         offered ||= Boolean(usable);
-        this.add({ signal, scheme, only, window, chart, width, alt, look, offer: usable, bounded: bounded.has(signal) });
+        this.place(placed, { signal, scheme, only, window, chart, width, alt, look, offer: usable, bounded: bounded.has(signal) });
+        placed += 1;
         chart.free();
       }
     }
+    while (this.container.children.length > placed) this.container.lastElementChild.remove();
+    this.items.length = placed;
+    this.container.removeAttribute('aria-busy');
+    return true;
   }
 
-  add({ signal, scheme, only, window, chart, width, alt, look, offer, bounded }) {
-    const blob = new Blob([chart.svg], { type: 'image/svg+xml' });
-    const url = URL.createObjectURL(blob);
-    this.urls.push(url);
+  /** Puts the chart of `drawn` (what `render` computed for it) at position `index`,
+   *  in place of the one there. */
+  place(index, drawn) {
+    const { figure, item } = this.figure(drawn);
+    const old = this.container.children[index];
+    if (old) old.replaceWith(figure);
+    else this.container.append(figure);
+    this.items[index] = item;
+  }
+
+  /** The figure of one chart, with its item (what the cursor and the readout need). */
+  figure({ signal, scheme, only, window, chart, width, alt, look, offer, bounded }) {
+    // A data: URL, not a blob: one: making a Blob and its URL costs the main thread
+    // a round trip to the browser per chart, each time the charts are drawn.
+    const { svg } = chart;
+    const blob = () => new Blob([svg], { type: 'image/svg+xml' });
     const figure = document.createElement('figure');
     figure.className = 'plot';
     figure.dataset.signal = signal;
@@ -149,7 +197,7 @@ export class Plots {
     img.height = HEIGHT;
     img.decoding = 'async';
     img.draggable = false;
-    img.src = url;
+    img.src = `data:image/svg+xml;charset=utf-8,${encodeURIComponent(svg)}`;
     img.addEventListener('load', () => { figure.dataset.ready = '1'; }, { once: true });
     const cursor = document.createElement('div');
     cursor.className = 'cursor';
@@ -173,8 +221,8 @@ export class Plots {
     }
     const file = `${signal}${scheme ? '-' + scheme : ''}`;
     caption.append(
-      button('SVG', `SVG: download ${name} as SVG`, () => download(blob, `${file}.svg`)),
-      button('PNG', `PNG: download ${name} as PNG`, () => downloadPng(blob, width, HEIGHT, `${file}.png`).catch((e) => this.on.error(`PNG export: ${e.message}`))),
+      button('SVG', `SVG: download ${name} as SVG`, () => download(blob(), `${file}.svg`)),
+      button('PNG', `PNG: download ${name} as PNG`, () => downloadPng(blob(), width, HEIGHT, `${file}.png`).catch((e) => this.on.error(`PNG export: ${e.message}`))),
     );
     // What to look for, in words from the run's own numbers (over the time window).
     const hint = document.createElement('p');
@@ -185,11 +233,10 @@ export class Plots {
     hint.hidden = !look;
     if (offer) hint.append(' ', this.offerButton(offer));
     figure.append(frame, hint, caption);
-    this.container.append(figure);
     const area = { left: chart.left, right: chart.right, top: chart.top, bottom: chart.bottom, t0: chart.t0, t1: chart.t1 };
     const item = { signal, only, img, cursor, selection, readout, area, width };
-    this.items.push(item);
     this.listen(frame, item);
+    return { figure, item };
   }
 
   /** The button of a change the module offers beside a chart (`offer`: its words,
@@ -204,8 +251,11 @@ export class Plots {
     b.title = offer.about;
     b.dataset.path = offer.path;
     b.dataset.value = String(offer.value);
-    const focusLost = !document.activeElement || document.activeElement === document.body;
-    if (this.refocus && !focusLost) this.refocus = false;
+    // The reader moved on if the focus is elsewhere than on the page or the button
+    // this one replaces.
+    const focus = document.activeElement;
+    const elsewhere = focus && focus !== document.body && !focus.classList.contains('offer');
+    if (this.refocus && elsewhere) this.refocus = false;
     if (this.refocus) {
       // After this draw has placed the button (a microtask: a hidden page runs no
       // animation frames).
@@ -404,14 +454,14 @@ export class Plots {
     this.on.hover(t);
   }
 
-  /** Moves the time cursor of every chart to `t`. */
+  /** Moves the time cursor of every chart to `t`: in percent of the chart, so that
+   *  moving it never has the page laid out again to measure the chart. */
   setCursor(t) {
-    for (const { img, cursor, area, width } of this.items) {
-      const scale = (img.clientWidth || width) / width;
+    for (const { cursor, area, width } of this.items) {
       const f = Math.min(1, Math.max(0, (t - area.t0) / (area.t1 - area.t0 || 1)));
-      cursor.style.left = `${(area.left + f * (area.right - area.left)) * scale}px`;
-      cursor.style.top = `${area.top * scale}px`;
-      cursor.style.height = `${(area.bottom - area.top) * scale}px`;
+      cursor.style.left = `${((area.left + f * (area.right - area.left)) / width) * 100}%`;
+      cursor.style.top = `${(area.top / HEIGHT) * 100}%`;
+      cursor.style.height = `${((area.bottom - area.top) / HEIGHT) * 100}%`;
     }
   }
 }

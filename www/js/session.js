@@ -11,6 +11,45 @@ import { $, fatal, note } from './dom.js';
 /** Least time between two draws of partial curves, in ms. */
 const PARTIAL_MS = 150;
 
+/**
+ * A run in progress, as far as its chunks have got: its columns grow by doubling, so
+ * that a long run's chunks cost what they hold, not what came before them.
+ */
+class PartialRun {
+  constructor() {
+    this.length = 0;
+    this.buffers = {};
+    // Rows not yet handed to the charts.
+    this.fresh = false;
+  }
+
+  /** Appends the chunk `rows` (name → Float64Array) that starts at row `from`;
+   *  false for a chunk out of order, which is dropped. */
+  append(from, rows) {
+    if (from !== this.length) return false;
+    const n = Object.values(rows)[0]?.length ?? 0;
+    for (const [name, values] of Object.entries(rows)) {
+      let buffer = this.buffers[name];
+      if (!buffer || buffer.length < from + n) {
+        const grown = new Float64Array(Math.max(1024, 2 * (from + n)));
+        if (buffer) grown.set(buffer.subarray(0, from));
+        buffer = grown;
+        this.buffers[name] = buffer;
+      }
+      buffer.set(values, from);
+    }
+    this.length = from + n;
+    this.fresh = true;
+    return true;
+  }
+
+  /** The rows so far, column by column (views of the buffers), taken by the charts. */
+  columns() {
+    this.fresh = false;
+    return Object.fromEntries(Object.entries(this.buffers).map(([name, b]) => [name, b.subarray(0, this.length)]));
+  }
+}
+
 export class RunSession {
   /**
    * `model` is the scenario model and `runner` the main worker pool. `on` holds the
@@ -39,6 +78,8 @@ export class RunSession {
 
   /** Reads the scenario again and runs it, or says why it cannot run. */
   refresh() {
+    // Each change is numbered: the work of an older one stops where it sees a newer.
+    this.change = (this.change ?? 0) + 1;
     this.changedAt = performance.now();
     performance.mark('els:change');
     this.awaitingFeedback = true;
@@ -60,6 +101,8 @@ export class RunSession {
   }
 
   async run(scenario) {
+    const { change } = this;
+    this.finishing = false;
     const schemes = this.model.enabledSchemes();
     const started = this.changedAt;
     const runStart = performance.now();
@@ -77,7 +120,7 @@ export class RunSession {
       this.on.charts(true);
     }
     this.results = new Map();
-    // Runs in progress, as far as they have got: scheme → columns.
+    // Runs in progress, as far as they have got: scheme → a PartialRun.
     this.partial = new Map();
     this.statuses(schemes);
     const inputsKey = (s) => JSON.stringify(s.inputs.map((group) => scenario[group]));
@@ -99,20 +142,9 @@ export class RunSession {
         this.statusOf(scheme, `running… ${Math.round(f * 100)} %`);
       },
       onChunk: (scheme, from, rows) => {
-        // Append the new rows and draw the curves as far as they have got.
-        const have = this.partial.get(scheme) ?? {};
-        if ((have.t?.length ?? 0) !== from) return;
-        const grown = {};
-        for (const [name, values] of Object.entries(rows)) {
-          const old = have[name] ?? new Float64Array(0);
-          const all = new Float64Array(old.length + values.length);
-          all.set(old);
-          all.set(values, old.length);
-          grown[name] = all;
-        }
-        this.partial.set(scheme, grown);
-        this.charts.setRun(scheme, grown);
-        this.scheduleDraw();
+        // Append the new rows; the curves are drawn as far as they have got.
+        if (!this.partial.has(scheme)) this.partial.set(scheme, new PartialRun());
+        if (this.partial.get(scheme).append(from, rows)) this.scheduleDraw();
       },
       onResult: (scheme, data) => {
         if (scheme === null) return fatal(data.message);
@@ -130,7 +162,10 @@ export class RunSession {
     if (outcome.cancelled) return;
     bar.hidden = true;
     const simulated = performance.now();
-    this.on.redraw();
+    // The last draw, of every run complete: no partial one starts after it.
+    this.finishing = true;
+    await this.on.redraw();
+    if (change !== this.change) return;
     const drawn = performance.now();
     if (this.awaitingFeedback) {
       // Every scheme was reused or finished before a frame was drawn: this is the first.
@@ -169,20 +204,29 @@ export class RunSession {
   }
 
   /** Draws the curves as far as the runs have got on the next frame: the first
-   *  time at once, then at most every PARTIAL_MS, so that drawing leaves the cores
-   *  to the runs. */
+   *  time at once, then at most every PARTIAL_MS after the last draw ended (one at
+   *  a time: rows that come during a draw are drawn by the next), so that drawing
+   *  leaves the cores to the runs. */
   scheduleDraw() {
-    if (this.drawPending) return;
+    if (this.drawPending) {
+      this.drawAgain = true;
+      return;
+    }
     this.drawPending = true;
+    this.drawAgain = false;
+    const { change } = this;
     const wait = this.awaitingFeedback ? 0 : Math.max(0, (this.drawnAt ?? 0) + PARTIAL_MS - performance.now());
-    setTimeout(() => requestAnimationFrame(() => {
-      this.drawPending = false;
-      if (document.body.dataset.state === 'running') this.on.redraw();
-      this.drawnAt = performance.now();
-      if (this.awaitingFeedback) {
-        this.awaitingFeedback = false;
-        performance.measure('els:first-feedback', 'els:change');
+    setTimeout(() => requestAnimationFrame(async () => {
+      if (change === this.change && !this.finishing && document.body.dataset.state === 'running') {
+        await this.on.redraw();
+        if (this.awaitingFeedback && change === this.change) {
+          this.awaitingFeedback = false;
+          performance.measure('els:first-feedback', 'els:change');
+        }
       }
+      this.drawPending = false;
+      this.drawnAt = performance.now();
+      if (this.drawAgain) this.scheduleDraw();
     }), wait);
   }
 
@@ -211,6 +255,14 @@ export class RunSession {
 
   enabledWithResults() {
     return this.model.schemes.filter((s) => this.results.has(s.name));
+  }
+
+  /** Hands the charts the rows of the runs in progress that came since they were
+   *  last drawn: once per draw, not once per chunk. */
+  syncPartial() {
+    for (const [scheme, run] of this.partial ?? []) {
+      if (run.fresh) this.charts.setRun(scheme, run.columns());
+    }
   }
 
   /** The schemes with a finished run or one in progress, in the page's order. */

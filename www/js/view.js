@@ -40,10 +40,19 @@ export class RunView {
     this.player = new Player(session, this.plots);
   }
 
+  /** Draws the charts and what goes with them; resolves once all of it is drawn
+   *  (with the newer draw's, if one took over). */
   draw() {
+    this.draws = (this.draws ?? 0) + 1;
+    this.drawing = this.paint(this.draws);
+    return this.drawing;
+  }
+
+  async paint(draw) {
     const { model, session, pins } = this;
     const { state } = model;
     if (!session.charts) return;
+    session.syncPartial();
     const shown = session.enabledWithResults();
     // Curves include the runs still in progress, drawn as far as they have got.
     const names = session.enabledWithCurves().map((s) => s.name);
@@ -53,9 +62,11 @@ export class RunView {
     const window = this.timeWindow() ?? (partial ? [0, session.scenarioUsed.sim.t_f] : null);
     const bounded = model.entry().bounded;
     if (names.length) {
+      this.plotWidth ??= $('plots').clientWidth;
+      await this.plots.render(session.charts, { signals, schemes: names, view: state.view, window, scales: state.scales, bounded, available: this.plotWidth || 800 });
+      if (draw !== this.draws) return this.drawing;
       // The room the charts' area held until they came (style.css) is theirs now.
       $('plots').classList.remove('awaiting');
-      this.plots.render(session.charts, { signals, schemes: names, view: state.view, window, scales: state.scales, bounded });
     } else {
       this.plots.clear();
       const empty = document.createElement('p');
@@ -65,7 +76,6 @@ export class RunView {
         : 'No scheme is selected: tick one under Schemes to see its runs here.';
       $('plots').append(empty);
     }
-    this.plotWidth = $('plots').clientWidth;
     renderMetrics($('metrics'), session.enabledWithCurves(), session.results, pins.shown().map((p) => ({ label: pins.label(p), results: p.results })));
     pins.render();
     $('metrics-section').dataset.partial = String(partial);
@@ -121,10 +131,12 @@ export class RunView {
     this.draw();
   }
 
-  /** Draws again once the charts' width has settled after a resize. */
-  onResize() {
-    const width = $('plots').clientWidth;
-    if (this.session.results.size && Math.abs(width - (this.plotWidth ?? width)) > 40) {
+  /** Takes the charts' area's new `width` (read in a ResizeObserver, when the page
+   *  is laid out already) and draws again once it has settled. */
+  onResize(width) {
+    const before = this.plotWidth ?? width;
+    this.plotWidth = width;
+    if (this.session.results.size && Math.abs(width - before) > 40) {
       clearTimeout(this.resizeTimer);
       this.resizeTimer = setTimeout(() => this.draw(), 150);
     }
