@@ -15,12 +15,40 @@ export function sampleAt(ts, t) {
   return lo;
 }
 
+/** The displayed size of each canvas drawn on, [width, height] in CSS pixels, kept
+ *  by a ResizeObserver (read when the page is laid out already), so that drawing a
+ *  frame never has the page laid out again to measure its canvas. */
+const sizes = new WeakMap();
+const sizeWatch = new ResizeObserver((entries) => {
+  for (const { target } of entries) sizes.set(target, [target.clientWidth, target.clientHeight]);
+});
+
+/** Forgets the size kept for `canvas`, which the caller has just restyled: the next
+ *  frame measures it. */
+export function resized(canvas) {
+  sizes.delete(canvas);
+}
+
+/** The colour of each canvas's text (its lines are drawn in it), read once per
+ *  colour scheme rather than with a style recalculation per frame. */
+let inks = new WeakMap();
+window.matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => { inks = new WeakMap(); });
+export function inkOf(canvas) {
+  if (!inks.has(canvas)) inks.set(canvas, getComputedStyle(canvas).color);
+  return inks.get(canvas);
+}
+
 /** Sizes `canvas` to its displayed size at the screen's pixel ratio, clears it and
  *  returns [width, height] in CSS pixels. */
 export function clearFrame(canvas, ctx) {
+  if (!sizes.has(canvas)) {
+    sizes.set(canvas, [canvas.clientWidth, canvas.clientHeight]);
+    sizeWatch.observe(canvas);
+  }
   const dpr = window.devicePixelRatio || 1;
-  const width = canvas.clientWidth || 320;
-  const height = canvas.clientHeight || width;
+  const [shownWidth, shownHeight] = sizes.get(canvas);
+  const width = shownWidth || 320;
+  const height = shownHeight || width;
   if (canvas.width !== Math.round(width * dpr) || canvas.height !== Math.round(height * dpr)) {
     canvas.width = Math.round(width * dpr);
     canvas.height = Math.round(height * dpr);
@@ -81,7 +109,7 @@ export class Arm {
       return points.map(toPx);
     };
     const at = (c, stem, k) => links.map((_, i) => c[`${stem}${i + 1}`][k]);
-    const stroke = getComputedStyle(canvas).color;
+    const stroke = inkOf(canvas);
     ctx.strokeStyle = stroke;
     ctx.globalAlpha = 0.25;
     ctx.beginPath();

@@ -1,7 +1,7 @@
 // The animation player: the plant's view, the time slider, play and pause, and the
 // cursor that moves over every chart and the plant's view.
 import { $ } from './dom.js';
-import { Arm } from './arm.js';
+import { Arm, resized } from './arm.js';
 import { VesselView } from './vessel.js';
 
 export class Player {
@@ -50,6 +50,7 @@ export class Player {
     $('arm-canvas').setAttribute('aria-label', `${plant.label} at the cursor time`);
     // The arm's view is square; another view takes the aspect it draws (style.css).
     $('arm-canvas').dataset.view = plant.view.kind;
+    resized($('arm-canvas'));
     $('arm-section').classList.toggle('no-view', !this.views[plant.view.kind]);
   }
 

@@ -2,7 +2,7 @@
 // follows, one hull per scheme in its colour (faded and crossed out once its run
 // has stopped, as the arm view marks it), the desired pose dashed. North (x) is
 // up and east (y) to the right, so a heading ψ points sin ψ to the right and cos ψ up.
-import { clearFrame, crossOut, sampleAt, stoppedAt } from './arm.js';
+import { clearFrame, crossOut, inkOf, resized, sampleAt, stoppedAt } from './arm.js';
 
 export class VesselView {
   constructor(canvas) {
@@ -27,11 +27,14 @@ export class VesselView {
     const [east, north] = [2 * (view.east + margin), 2 * (view.north + margin)];
     // The canvas takes the path's aspect: its height follows its width.
     const aspect = `${east.toFixed(3)} / ${north.toFixed(3)}`;
-    if (canvas.style.aspectRatio !== aspect) canvas.style.aspectRatio = aspect;
+    if (canvas.style.aspectRatio !== aspect) {
+      canvas.style.aspectRatio = aspect;
+      resized(canvas);
+    }
     const [width, height] = clearFrame(canvas, ctx);
     const scale = Math.min(width / east, height / north);
     const toPx = (x, y) => [width / 2 + y * scale, height / 2 - x * scale];
-    const stroke = getComputedStyle(canvas).color;
+    const stroke = inkOf(canvas);
     if (withData.length === 0) return;
     // The path, from the reference columns of the longest run.
     const c = withData.reduce((a, b) => (b.columns.t.length > a.columns.t.length ? b : a)).columns;
