@@ -11,35 +11,67 @@ import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { start, openPage, finished, setField } from '../tests/browser/harness.mjs';
 
+/** Records the page's main-thread tasks over 50 ms (Long Tasks API) and its layout
+ *  shifts, from its first script on: `window.__elsLong` and `window.__elsShift`. */
+function watchMainThread(context) {
+  return context.addInitScript(() => {
+    window.__elsLong = [];
+    window.__elsShift = 0;
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) window.__elsLong.push(e.duration);
+    }).observe({ type: 'longtask', buffered: true });
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) if (!e.hadRecentInput) window.__elsShift += e.value;
+    }).observe({ type: 'layout-shift', buffered: true });
+  });
+}
+
+/** The longest main-thread task so far (0 when none took over 50 ms), and the count
+ *  of those over 50 ms; the list starts over. */
+const longTasks = (page) => page.evaluate(() => {
+  const tasks = window.__elsLong.splice(0);
+  return { longest: Math.max(0, ...tasks), over: tasks.length };
+});
+
 async function changes(page, path, value) {
   const times = [];
   for (let i = 0; i < 20; i++) {
     const n = await page.evaluate(() => window.__els.runs);
+    await longTasks(page);
     await setField(page, path, String(value(i)));
     const run = await finished(page, n);
     const measured = await page.evaluate(() => Object.fromEntries(['els:first-feedback', 'els:complete'].map((name) => [name, performance.getEntriesByName(name).at(-1).duration])));
-    times.push({ ...run, firstMs: measured['els:first-feedback'], completeMs: measured['els:complete'] });
+    const { longest, over } = await longTasks(page);
+    times.push({ ...run, firstMs: measured['els:first-feedback'], completeMs: measured['els:complete'], longest, over });
   }
   const median = (key) => times.map((t) => t[key]).sort((a, b) => a - b)[10];
   const last = times[19];
   console.log(`  ${path} (${last.reused.length ? `reused: ${last.reused.join(', ')}` : 'nothing reused'}): els:first-feedback median ${median('firstMs').toFixed(0)} ms, els:complete median ${median('completeMs').toFixed(0)} ms (= ${median('startMs').toFixed(0)} ms to start + ${median('simulateMs').toFixed(0)} ms simulating in workers + ${median('drawMs').toFixed(0)} ms drawing the last time)`);
   console.log(`    per scheme simulated, in its worker (last change): ${Object.entries(last.schemeMs).map(([k, v]) => `${k} ${v.toFixed(0)} ms`).join(', ')}`);
+  const worst = Math.max(...times.map((t) => t.longest));
+  console.log(`    longest main-thread task per change: median ${median('longest').toFixed(0)} ms, worst ${worst.toFixed(0)} ms (goal ≤ 50 ms: ${worst <= 50 ? 'met' : 'missed'}); changes with a task over 50 ms: ${times.filter((t) => t.over > 0).length} of 20`);
 }
 
 /** Opening the page to the three default schemes drawn: from navigation start to
  *  the end of the first `els:complete`, median of 5 fresh pages. */
 async function opening(context, url) {
   const times = [];
+  const longest = [];
+  const shifts = [];
   for (let i = 0; i < 5; i++) {
     const page = await openPage(context, url);
     times.push(await page.evaluate(() => {
       const done = performance.getEntriesByName('els:complete')[0];
       return done.startTime + done.duration;
     }));
+    longest.push((await longTasks(page)).longest);
+    shifts.push(await page.evaluate(() => window.__elsShift));
     await page.close();
   }
-  times.sort((a, b) => a - b);
-  console.log(`  opening the page to the three default schemes drawn: median ${times[2].toFixed(0)} ms of 5 (${times.map((t) => t.toFixed(0)).join(', ')})`);
+  const mid = (list) => [...list].sort((a, b) => a - b)[2];
+  const all = (list, digits = 0) => list.map((t) => t.toFixed(digits)).join(', ');
+  console.log(`  opening the page to the three default schemes drawn: median ${mid(times).toFixed(0)} ms of 5 (${all(times)})`);
+  console.log(`    longest main-thread task while opening: median ${mid(longest).toFixed(0)} ms (${all(longest)}; goal ≤ 50 ms); layout shift ${all(shifts, 3)} (goal ≤ 0.05)`);
 }
 
 /** The explorer's goals, each on a fresh page. */
@@ -69,6 +101,7 @@ async function explorer(context, base) {
 }
 
 const env = await start();
+await watchMainThread(env.context);
 try {
   await opening(env.context, env.base);
   const page = await openPage(env.context, env.base);
