@@ -65,7 +65,7 @@ fn scenario_error(e: ScenarioError) -> JsValue {
 /// config files, so unknown keys, arrays of the wrong length and non-numbers are
 /// refused with the field named, exactly as in a file (NaN and ±Infinity become
 /// null there and are refused as "invalid type: null"). A getter that throws or a
-/// cyclic object is refused as unreadable.
+/// cyclic object is refused as unreadable. The text read last is not read again.
 fn read_scenario(value: JsValue) -> Result<Scenario, JsValue> {
     if value.is_undefined() || value.is_null() {
         return Ok(Scenario::default());
@@ -83,7 +83,21 @@ fn read_scenario(value: JsValue) -> Result<Scenario, JsValue> {
         })?
         .as_string()
         .ok_or_else(|| field_error("scenario", "scenario: expected an object"))?;
-    Scenario::from_json(&text).map_err(scenario_error)
+    LAST_READ.with_borrow_mut(|last| match last {
+        Some((read, scenario)) if *read == text => Ok(scenario.clone()),
+        _ => {
+            let scenario = Scenario::from_json(&text).map_err(scenario_error)?;
+            *last = Some((text, scenario.clone()));
+            Ok(scenario)
+        }
+    })
+}
+
+thread_local! {
+    /// The last scenario text read and what it reads as: an edit is validated once,
+    /// though the page's model checks it and its charts then take it (a scenario is
+    /// a pure function of its text).
+    static LAST_READ: std::cell::RefCell<Option<(String, Scenario)>> = const { std::cell::RefCell::new(None) };
 }
 
 fn read_scheme(name: &str) -> Result<Scheme, JsError> {

@@ -86,6 +86,27 @@ fn progress_is_reported() {
     assert!(calls.get() >= 50, "{} progress calls", calls.get());
 }
 
+/// The module reads a scenario text once (the page's model checks an edit, then its
+/// charts take it): what it gives back is always that of the text read now.
+#[test]
+fn a_scenario_read_again_reads_as_itself_never_as_the_one_before() {
+    let m2 = |scenario: &JsValue| {
+        let plant = Reflect::get(scenario, &"plant".into()).unwrap();
+        Reflect::get(&plant, &"m2".into()).unwrap().as_f64().unwrap()
+    };
+    let a = js(r#"{"plant": {"m2": 0.8}}"#);
+    let b = js(r#"{"plant": {"m2": 0.9}}"#);
+    for (scenario, expected) in [(&a, 0.8), (&a, 0.8), (&b, 0.9), (&a, 0.8)] {
+        assert_eq!(m2(&validate_scenario(scenario.clone()).unwrap()), expected);
+    }
+    let bad = js(r#"{"plant": {"m2": -0.8}}"#);
+    for _ in 0..2 {
+        let error = validate_scenario(bad.clone()).expect_err("refused each time");
+        assert_eq!(field_of(&error), "plant.m2");
+    }
+    assert_eq!(m2(&validate_scenario(a).unwrap()), 0.8);
+}
+
 #[test]
 fn bad_values_are_errors_that_name_the_field_and_the_module_stays_usable() {
     for (scenario, field) in [
