@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what the build and the tests need, when it is missing: the wasm32
 # target, the wasm-bindgen CLI at the exact version Cargo.lock pins, wasm-pack,
-# the npm packages, the reference simulator's Python venv (reference/.venv, from
-# reference/requirements.txt via PyPI) and (with --browser) Debian's chromium.
+# the npm packages (every devDependency at its pinned version), the reference
+# simulator's Python venv (reference/.venv, from reference/requirements.txt via
+# PyPI) and (with --browser) Debian's chromium.
 # Safe to run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,7 +35,16 @@ if ! command -v wasm-pack >/dev/null; then
   cargo install wasm-pack --version 0.15.1 --locked || fail "cargo install wasm-pack failed"
 fi
 
-if [ ! -x node_modules/.bin/wasm-opt ] || [ ! -d node_modules/playwright-core ] || [ ! -d node_modules/axe-core ] || [ ! -d node_modules/html-validate ]; then
+# npm ci (about 15 s) only when a devDependency of package.json is missing or at
+# another version than the one pinned there (lighthouse, added later, included).
+if ! node -e '
+  const fs = require("fs");
+  const pins = JSON.parse(fs.readFileSync("package.json", "utf8")).devDependencies;
+  const off = Object.entries(pins).filter(([name, pin]) => {
+    try { return JSON.parse(fs.readFileSync(`node_modules/${name}/package.json`, "utf8")).version !== pin; } catch { return true; }
+  });
+  if (off.length) { console.log(`[setup] npm packages missing or at another version: ${off.map(([n, p]) => `${n} ${p}`).join(", ")}`); process.exit(1); }
+'; then
   say "installing npm packages"
   if [ -f package-lock.json ]; then npm ci --no-audit --no-fund; else npm install --no-audit --no-fund; fi
 fi
