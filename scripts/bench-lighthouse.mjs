@@ -153,6 +153,10 @@ for (const [name] of PRESETS) {
     if (lhr.runtimeError) console.log(`  run ${i + 1}: failed, ${lhr.runtimeError.code}: ${lhr.runtimeError.message}`);
     else console.log(`${row(`run ${i + 1}`, figures(lhr))}   (${seconds.toFixed(0)} s)`);
     for (const warning of lhr.runWarnings) console.log(`    warning: ${warning}`);
+    // Lighthouse's own CLI warns below this index when it slows the CPU down
+    // (core/gather/driver/environment.js); through the Node API it does not.
+    const slowdown = lhr.configSettings.throttling.cpuSlowdownMultiplier;
+    if (slowdown > 1 && lhr.environment.benchmarkIndex < 1000) console.log(`    benchmarkIndex under 1000: Lighthouse calls such a host too slow for its ${slowdown}x CPU slowdown, so this run's CPU figures are pessimistic`);
   });
 }
 
