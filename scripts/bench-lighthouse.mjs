@@ -69,7 +69,7 @@ function median(values) {
 
 /** The figures printed per run, from the report's audits. */
 const FIGURES = [
-  ['score', 'score', (lhr) => lhr.categories.performance.score * 100, (v) => v.toFixed(0)],
+  ['score', null, (lhr) => lhr.categories.performance.score * 100, (v) => v.toFixed(0)],
   ['FCP', 'first-contentful-paint', null, (v) => `${v.toFixed(0)} ms`],
   ['LCP', 'largest-contentful-paint', null, (v) => `${v.toFixed(0)} ms`],
   ['TBT', 'total-blocking-time', null, (v) => `${v.toFixed(0)} ms`],
@@ -77,7 +77,7 @@ const FIGURES = [
   ['SI', 'speed-index', null, (v) => `${v.toFixed(0)} ms`],
   ['TTI', 'interactive', null, (v) => `${v.toFixed(0)} ms`],
   ['transfer', 'total-byte-weight', null, (v) => `${(v / 1000).toFixed(1)} KB`],
-  ['benchmarkIndex', 'benchmarkIndex', (lhr) => lhr.environment.benchmarkIndex, (v) => v.toFixed(0)],
+  ['benchmarkIndex', null, (lhr) => lhr.environment.benchmarkIndex, (v) => v.toFixed(0)],
 ];
 
 function figures(lhr) {
@@ -136,19 +136,18 @@ console.log(`\nLighthouse ${last.lighthouseVersion} on the built site (dist/, mo
 console.log(`  ${browserVersion} headless (${chromeFlags.join(' ')}, ${chromePath}), ${cpus().length} cores, load average ${loadStart.toFixed(1)} at the start and ${loadavg()[0].toFixed(1)} at the end`);
 console.log(`  performance category only; Lighthouse's default throttling, simulated (throttlingMethod ${last.configSettings.throttlingMethod}): the page loads unthrottled and the metrics are estimated from its trace for the preset's network and CPU`);
 console.log(`  baseline in the same run: each run's benchmarkIndex (Lighthouse's measure of chromium's speed at that moment; higher is faster); the native direct run on kappa-c (els run --scheme direct, 40 s, writing its CSV), median of 5: ${directBefore.toFixed(0)} ms before the Lighthouse runs, ${directAfter.toFixed(0)} ms after`);
+/** The median of figure `f` over the preset's runs that did not fail, or null. */
+function med(name, f) {
+  const values = results[name].filter(({ lhr }) => !lhr.runtimeError).map(({ lhr }) => figures(lhr)[f]).filter((v) => v !== null);
+  return values.length ? median(values) : null;
+}
 for (const [name] of PRESETS) {
   const done = results[name].filter(({ lhr }) => !lhr.runtimeError);
   const s = results[name][0].lhr.configSettings;
   const t = s.throttling;
   console.log(`\n${name}: ${s.screenEmulation.width} × ${s.screenEmulation.height} at ${s.screenEmulation.deviceScaleFactor}x, ${t.rttMs} ms RTT, ${(t.throughputKbps / 1000).toFixed(1)} Mbit/s, CPU slowdown ${t.cpuSlowdownMultiplier}x; median of ${done.length} run${done.length === 1 ? '' : 's'}${done.length < runs ? ` (${runs - done.length} failed)` : ''}:`);
   console.log(header);
-  const per = done.map(({ lhr }) => figures(lhr));
-  if (per.length) {
-    console.log(row('median', Object.fromEntries(FIGURES.map(([f]) => {
-      const values = per.map((p) => p[f]).filter((v) => v !== null);
-      return [f, values.length ? median(values) : null];
-    }))));
-  }
+  if (done.length) console.log(row('median', Object.fromEntries(FIGURES.map(([f]) => [f, med(name, f)]))));
   results[name].forEach(({ lhr, seconds }, i) => {
     if (lhr.runtimeError) console.log(`  run ${i + 1}: failed, ${lhr.runtimeError.code}: ${lhr.runtimeError.message}`);
     else console.log(`${row(`run ${i + 1}`, figures(lhr))}   (${seconds.toFixed(0)} s)`);
@@ -160,10 +159,6 @@ for (const [name] of PRESETS) {
   });
 }
 
-const med = (name, f) => {
-  const values = results[name].filter(({ lhr }) => !lhr.runtimeError).map(({ lhr }) => figures(lhr)[f]).filter((v) => v !== null);
-  return values.length ? median(values) : null;
-};
 const goal = (text, value, ok, shown) => `${text}: ${value === null ? 'n/a' : `${shown(value)}, ${ok(value) ? 'met' : 'missed'}`}`;
 console.log(`\ngoals (issue 23, medians): ${[
   goal('desktop score ≥ 90', med('desktop', 'score'), (v) => v >= 90, (v) => v.toFixed(0)),
