@@ -13,7 +13,7 @@
 // when their section scrolls near), or at start when a permalink asks for an
 // ensemble or a map (see LazyPanel).
 import init from '../pkg/els_playground.js';
-import { $, fatal } from './dom.js';
+import { $, fatal, nextTask } from './dom.js';
 import { Runner } from './runner.js';
 import { ScenarioModel } from './model.js';
 import { RunSession } from './session.js';
@@ -101,8 +101,9 @@ const reveal = () => document.body.classList.remove('booting');
 
 /** Builds the page's parts on the compiled `module`, wires them and runs the scenario. */
 async function start(module) {
-  const model = new ScenarioModel();
+  // The workers first: they compile their instances while the page is built.
   const runner = new Runner(module, Math.min(navigator.hardwareConcurrency || 2, 5));
+  const model = new ScenarioModel();
   // A link's ensemble and map run once the first runs are done.
   let linked = null;
   const session = new RunSession(model, runner, {
@@ -166,12 +167,16 @@ async function start(module) {
   });
   const embed = new EmbedApi(model, session, toolbar);
 
+  // The page is built in a few tasks, so that no one of them holds the main thread
+  // long (the page is hidden until the first run starts: `reveal`).
+  await nextTask();
   toolbar.build();
   toolbar.buildSchemeToggles();
   toolbar.buildFieldControls();
   toolbar.applyEmbed();
   view.player.build();
   pins.build();
+  await nextTask();
   // A link's ensemble or map: its panel is part of this first screen.
   linked = { ensemble: Boolean(model.state.ensemble), map: Boolean(model.state.map) };
   await Promise.all([linked.ensemble && ensemble.load(), linked.map && map.load()]);

@@ -6,6 +6,8 @@
 // the chart from the module, the same text the SVG shows; so does the line under
 // each chart saying what to look for, and what each legend entry means.
 
+import { nextTask } from './dom.js';
+
 const HEIGHT = 270;
 const DARK = window.matchMedia('(prefers-color-scheme: dark)');
 /** Rows of a chart's data table. */
@@ -45,18 +47,6 @@ async function downloadPng(svgBlob, width, height, name) {
   } finally {
     URL.revokeObjectURL(url);
   }
-}
-
-/** Resolves in a new task, so that the page may handle input and paint before the
- *  work that follows (scheduler.yield where there is one; a message elsewhere,
- *  which, unlike a timeout, is not held back by nesting). */
-function nextTask() {
-  if (globalThis.scheduler?.yield) return scheduler.yield();
-  return new Promise((resolve) => {
-    const channel = new MessageChannel();
-    channel.port1.onmessage = () => resolve();
-    channel.port2.postMessage(null);
-  });
 }
 
 function button(text, label, onClick) {
