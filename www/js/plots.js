@@ -18,6 +18,10 @@ const DRAG = 6;
  *  target (WCAG 2.5.8), and no more than the legend's rows are apart, so that the
  *  hotspots of two rows never overlap. */
 const SPOT_HEIGHT = 24;
+/** The main thread's time a draw takes before it lets the page handle input and
+ *  paint (a task under the 50 ms that makes input feel late, with room for the
+ *  frame that follows). */
+const SLICE_MS = 16;
 
 function download(blob, name) {
   const a = document.createElement('a');
@@ -99,10 +103,10 @@ export class Plots {
     return this.settled;
   }
 
-  /** The work of `render`, one chart per task: each new chart takes the place of
-   *  the one it replaces, so that nothing moves, and the page answers input between
-   *  two of them. A newer render (or a clear) takes over between two charts; the
-   *  promise then settles with the newer one. */
+  /** The work of `render`, in tasks of about SLICE_MS: each new chart takes the
+   *  place of the one it replaces, so that nothing moves, and the page answers input
+   *  between two tasks. A newer render (or a clear) takes over between two tasks;
+   *  the promise then settles with the newer one. */
   async paint(generation, charts, { signals, schemes, view, window, scales, bounded, available }) {
     // An offered change keeps the keyboard focus across the redraws its runs bring.
     this.refocus ||= Boolean(document.activeElement?.classList.contains('offer'));
@@ -121,13 +125,15 @@ export class Plots {
     // torque), under the first chart that has one only.
     let offered = false;
     let placed = 0;
+    let sliceStart = performance.now();
     for (const signal of signals) {
       const scale = scales[signal];
       const yRange = view === 'side' && !window ? charts.yRange(signal, schemes, scale) : undefined;
       for (const scheme of columns) {
-        if (placed > 0) {
+        if (performance.now() - sliceStart > SLICE_MS) {
           await nextTask();
           if (generation !== this.generation) return this.settled;
+          sliceStart = performance.now();
         }
         const only = scheme ? [scheme] : schemes;
         let chart;
