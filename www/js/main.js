@@ -122,7 +122,7 @@ async function start(module) {
       embed.emit('run-started', { schemes });
       pins.render();
     },
-    redraw: () => view.draw(),
+    redraw: (firstShown) => view.draw(firstShown),
     finished: async () => {
       const { metrics, statuses } = session.snapshot();
       embed.emit('run-finished', { metrics, statuses });

@@ -94,12 +94,13 @@ export class Plots {
    * Draws every signal in `signals` for `schemes`: overlaid, or one column per
    * scheme. `scales` maps a signal's name to "fit" or "bounds" where the reader
    * chose one; `bounded` holds the signals that have bounds to show; `available`
-   * is the width of the charts' area. Resolves once every chart is drawn, the
-   * charts' area `aria-busy` until then.
+   * is the width of the charts' area; `shown()`, if given, is called once the first
+   * charts are in place. Resolves once every chart is drawn, the charts' area
+   * `aria-busy` until then.
    */
-  render(charts, { signals, schemes, view, window, scales, bounded, available }) {
+  render(charts, { signals, schemes, view, window, scales, bounded, available, shown }) {
     this.generation += 1;
-    this.settled = this.paint(this.generation, charts, { signals, schemes, view, window, scales, bounded, available });
+    this.settled = this.paint(this.generation, charts, { signals, schemes, view, window, scales, bounded, available, shown });
     return this.settled;
   }
 
@@ -107,7 +108,7 @@ export class Plots {
    *  place of the one it replaces, so that nothing moves, and the page answers input
    *  between two tasks. A newer render (or a clear) takes over between two tasks;
    *  the promise then settles with the newer one. */
-  async paint(generation, charts, { signals, schemes, view, window, scales, bounded, available }) {
+  async paint(generation, charts, { signals, schemes, view, window, scales, bounded, available, shown }) {
     // An offered change keeps the keyboard focus across the redraws its runs bring.
     this.refocus ||= Boolean(document.activeElement?.classList.contains('offer'));
     // Charts take the page's colour scheme.
@@ -131,6 +132,8 @@ export class Plots {
       const yRange = view === 'side' && !window ? charts.yRange(signal, schemes, scale) : undefined;
       for (const scheme of columns) {
         if (performance.now() - sliceStart > SLICE_MS) {
+          if (shown) shown();
+          shown = null;
           await nextTask();
           if (generation !== this.generation) return this.settled;
           sliceStart = performance.now();
@@ -153,6 +156,7 @@ export class Plots {
         chart.free();
       }
     }
+    if (shown) shown();
     while (this.container.children.length > placed) this.container.lastElementChild.remove();
     this.items.length = placed;
     this.container.removeAttribute('aria-busy');

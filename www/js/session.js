@@ -56,7 +56,8 @@ export class RunSession {
    * handlers of the parts above: inputs(errors) after each change is read,
    * invalid() when it cannot run, scenario(scenario) before a run takes it,
    * charts(fresh) once the charts hold it (fresh: new charts for another plant),
-   * started(schemes), redraw() for the charts to be drawn again, and finished()
+   * started(schemes), redraw(firstShown) for the charts to be drawn again
+   * (`firstShown()` called once the first of them are), and finished()
    * when every scheme has arrived.
    */
   constructor(model, runner, on) {
@@ -164,14 +165,10 @@ export class RunSession {
     const simulated = performance.now();
     // The last draw, of every run complete: no partial one starts after it.
     this.finishing = true;
-    await this.on.redraw();
+    // Every scheme was reused or finished before a frame was drawn: this is the first.
+    await this.on.redraw(() => this.feedback(change));
     if (change !== this.change) return;
     const drawn = performance.now();
-    if (this.awaitingFeedback) {
-      // Every scheme was reused or finished before a frame was drawn: this is the first.
-      this.awaitingFeedback = false;
-      performance.measure('els:first-feedback', 'els:change');
-    }
     performance.measure('els:complete', 'els:change');
     this.runs += 1;
     window.__els = {
@@ -218,16 +215,19 @@ export class RunSession {
     const wait = this.awaitingFeedback ? 0 : Math.max(0, (this.drawnAt ?? 0) + PARTIAL_MS - performance.now());
     setTimeout(() => requestAnimationFrame(async () => {
       if (change === this.change && !this.finishing && document.body.dataset.state === 'running') {
-        await this.on.redraw();
-        if (this.awaitingFeedback && change === this.change) {
-          this.awaitingFeedback = false;
-          performance.measure('els:first-feedback', 'els:change');
-        }
+        await this.on.redraw(() => this.feedback(change));
       }
       this.drawPending = false;
       this.drawnAt = performance.now();
       if (this.drawAgain) this.scheduleDraw();
     }), wait);
+  }
+
+  /** Marks the first charts drawn with the data of change number `change`. */
+  feedback(change) {
+    if (!this.awaitingFeedback || change !== this.change) return;
+    this.awaitingFeedback = false;
+    performance.measure('els:first-feedback', 'els:change');
   }
 
   statuses(schemes) {

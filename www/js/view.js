@@ -41,14 +41,15 @@ export class RunView {
   }
 
   /** Draws the charts and what goes with them; resolves once all of it is drawn
-   *  (with the newer draw's, if one took over). */
-  draw() {
+   *  (with the newer draw's, if one took over). `firstShown()`, if given, is called
+   *  once the first charts are. */
+  draw(firstShown) {
     this.draws = (this.draws ?? 0) + 1;
-    this.drawing = this.paint(this.draws);
+    this.drawing = this.paint(this.draws, firstShown);
     return this.drawing;
   }
 
-  async paint(draw) {
+  async paint(draw, firstShown) {
     const { model, session, pins } = this;
     const { state } = model;
     if (!session.charts) return;
@@ -63,7 +64,7 @@ export class RunView {
     const bounded = model.entry().bounded;
     if (names.length) {
       this.plotWidth ??= $('plots').clientWidth;
-      await this.plots.render(session.charts, { signals, schemes: names, view: state.view, window, scales: state.scales, bounded, available: this.plotWidth || 800 });
+      await this.plots.render(session.charts, { signals, schemes: names, view: state.view, window, scales: state.scales, bounded, available: this.plotWidth || 800, shown: firstShown });
       if (draw !== this.draws) return this.drawing;
       // The room the charts' area held until they came (style.css) is theirs now.
       $('plots').classList.remove('awaiting');
