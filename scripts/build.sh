@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # npm run build: the finished static site in dist/ (page, scripts, WASM, presets,
-# docs), ready to copy to any static host. The module is named by its content hash
-# (pkg/els_playground_bg.<16 hex>.wasm, main.js pointed at it), so a host may cache
-# it for good; every compressible file gets a brotli (.br) and a gzip (.gz) copy
-# beside it for hosts that serve those (scripts/serve.mjs does).
+# docs), ready to copy to any static host. Each of the two modules (the first
+# screen's and the explorer's) is named by its content hash
+# (pkg/els_playground_bg.<16 hex>.wasm, pkg/els_explorer_bg.<16 hex>.wasm, main.js
+# pointed at them), so a host may cache them for good; every compressible file
+# gets a brotli (.br) and a gzip (.gz) copy beside it for hosts that serve those
+# (scripts/serve.mjs does).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -14,11 +16,16 @@ cp -r www/. dist/
 rm -f dist/pkg/.gitignore
 cp -r scenarios dist/scenarios
 mkdir -p dist/docs && cp -r docs/. dist/docs/
-hash=$(sha256sum dist/pkg/els_playground_bg.wasm | cut -c1-16)
-mv dist/pkg/els_playground_bg.wasm "dist/pkg/els_playground_bg.$hash.wasm"
-grep -q "'../pkg/els_playground_bg.wasm'" dist/js/main.js \
-  || { echo "[build] dist/js/main.js does not name ../pkg/els_playground_bg.wasm: cannot point it at the hashed module" >&2; exit 1; }
-sed -i "s|'../pkg/els_playground_bg.wasm'|'../pkg/els_playground_bg.$hash.wasm'|" dist/js/main.js
+# Each module named by its content hash, and main.js pointed at it.
+modules=()
+for name in els_playground els_explorer; do
+  hash=$(sha256sum "dist/pkg/${name}_bg.wasm" | cut -c1-16)
+  mv "dist/pkg/${name}_bg.wasm" "dist/pkg/${name}_bg.$hash.wasm"
+  grep -q "'../pkg/${name}_bg.wasm'" dist/js/main.js \
+    || { echo "[build] dist/js/main.js does not name ../pkg/${name}_bg.wasm: cannot point it at the hashed module" >&2; exit 1; }
+  sed -i "s|'../pkg/${name}_bg.wasm'|'../pkg/${name}_bg.$hash.wasm'|" dist/js/main.js
+  modules+=("pkg/${name}_bg.$hash.wasm")
+done
 node --input-type=module - dist <<'JS'
 import { readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { extname, join } from 'node:path';
@@ -37,4 +44,4 @@ for (const file of walk(process.argv[2]).filter((f) => COMPRESSIBLE.has(extname(
 }
 console.log(`[build] .br and .gz beside every compressible file: ${raw} B raw, ${br} B brotli, ${gz} B gzip`);
 JS
-echo "[build] static site written to dist/ ($(du -sh dist | cut -f1)); module pkg/els_playground_bg.$hash.wasm; serve it with: node scripts/serve.mjs dist"
+echo "[build] static site written to dist/ ($(du -sh dist | cut -f1)); modules ${modules[*]}; serve it with: node scripts/serve.mjs dist"

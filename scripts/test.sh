@@ -57,6 +57,8 @@ if wanted lint; then
   step "scheme colours: 3:1 contrast on both themes, apart under colour-vision deficiencies (python3)" python3 scripts/colour-check.py
   step "clippy, native" cargo clippy --release --all-targets -- -D warnings
   step "clippy, wasm32 (library and its WASM tests)" cargo clippy --release --lib --tests --target wasm32-unknown-unknown -- -D warnings
+  step "clippy, wasm32, the first screen's module (the library without its explorer feature)" \
+    cargo clippy --release --lib --target wasm32-unknown-unknown --no-default-features -- -D warnings
 fi
 
 if wanted native; then

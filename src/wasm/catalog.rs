@@ -362,6 +362,7 @@ pub fn forms() -> Result<JsValue, JsError> {
 /// field once per degree of freedom and once whole; a field's range runs from a
 /// quarter to four times its value (log spaced) when positive, ±1 around it
 /// otherwise.
+#[cfg(feature = "explorer")]
 #[wasm_bindgen(js_name = mapAxes)]
 pub fn map_axes(scenario: JsValue) -> Result<JsValue, JsValue> {
     use crate::catalog::FieldKind;

@@ -7,6 +7,12 @@
 //! drawn by the same chart functions the CLI uses. Every failure reaches JS as an
 //! `Error` carrying the Rust message and, for a scenario's, a `field` property with
 //! the field's dotted path.
+//!
+//! The page's first screen loads a module built without the `explorer` feature:
+//! it leaves out the rate study (`rates`), the map (`map`, `mapAxes`) and the
+//! ensemble members' runs (`members`), and with them the code only they reach
+//! (sweeps, perturbation draws, the heat map and rate charts); the explorer's
+//! panels and workers load the module built with it when first opened.
 
 use js_sys::{Reflect, JSON};
 use serde::Serialize;
@@ -19,16 +25,24 @@ use crate::scheme::Scheme;
 mod catalog;
 mod charts;
 mod ensemble;
+#[cfg(feature = "explorer")]
 mod map;
+#[cfg(feature = "explorer")]
+mod members;
+#[cfg(feature = "explorer")]
 mod rates;
 mod run;
 
-pub use catalog::{
-    default_scenario, fields, forms, map_axes, plants, presets, schemes, validate_scenario, MAX_SEED,
-};
+#[cfg(feature = "explorer")]
+pub use catalog::map_axes;
+pub use catalog::{default_scenario, fields, forms, plants, presets, schemes, validate_scenario, MAX_SEED};
 pub use charts::{Chart, Charts};
-pub use ensemble::{EnsembleMembers, PAGE_MEMBERS};
+pub use ensemble::PAGE_MEMBERS;
+#[cfg(feature = "explorer")]
 pub use map::{MapCells, MapJob};
+#[cfg(feature = "explorer")]
+pub use members::EnsembleMembers;
+#[cfg(feature = "explorer")]
 pub use rates::{rate_report, rate_study};
 pub use run::{run_scheme, RunResult};
 

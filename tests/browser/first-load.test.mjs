@@ -1,14 +1,18 @@
-// The first screen: every request until the default charts are drawn, none of them
-// the explorer's or the rate study's scripts (they arrive after it), and the bytes
-// those requests take compressed, beside the same page served uncompressed.
+// The first screen: every request until the default charts are drawn, the workers'
+// too, none of them the explorer's or the rate study's scripts or the explorer's
+// WASM module (they arrive after it), and the bytes those requests take
+// compressed, beside the same page served uncompressed.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { serve } from '../../scripts/serve.mjs';
 import { start, openPage, repo } from './harness.mjs';
 
-/** Scripts that are not part of the first screen. */
-const LATER = ['/js/explorer.js', '/js/robustness.js', '/js/maps.js', '/js/rates.js'];
+/** Scripts and the module that are not part of the first screen. */
+const LATER = [
+  '/js/explorer.js', '/js/robustness.js', '/js/maps.js', '/js/rates.js', '/js/explore-worker.js',
+  '/pkg/els_explorer.js', '/pkg/els_explorer_bg.wasm',
+];
 
 const kb = (n) => `${(n / 1000).toFixed(1)} KB`;
 const total = (list) => list.reduce((sum, r) => sum + r.bytes, 0);
@@ -51,7 +55,7 @@ describe('first screen', () => {
     return { context, page, first: answered.filter((r) => r.at <= drawnAt && r.plain === plain) };
   }
 
-  test('requests no explorer or rate-study script, compressed; the explorer arrives after it and works', async () => {
+  test('requests no explorer or rate-study script or module, compressed; the explorer arrives after it and works', async () => {
     const { context, page, first } = await firstScreen();
     const paths = first.map((r) => r.path);
     for (const script of LATER) assert.ok(!paths.includes(script), `the first screen requests ${script}: ${paths.join(', ')}`);
@@ -69,14 +73,15 @@ describe('first screen', () => {
     assert.ok(total(first) < total(plain.first) / 2);
     await plain.context.close();
 
-    // After the first screen the explorer's and rate study's scripts come on their
-    // own, and the ensemble panel works.
+    // After the first screen the explorer's and rate study's scripts and the
+    // explorer's module come on their own, and the ensemble panel works (its
+    // members run in the explorer's workers).
     await page.waitForFunction(() => ['ens-section', 'map-section', 'rate-section'].every((id) => !document.getElementById(id).inert));
-    for (const script of LATER) assert.ok(answered.some((r) => r.path === script), `${script} was not loaded after the first screen`);
     await page.fill('#ens-seeds', '2');
     await page.click('#ens-run');
     await page.waitForFunction(() => document.getElementById('ens-section').dataset.state === 'done', null, { timeout: 120_000 });
     assert.match(await page.locator('#ens-state').innerText(), /^Done: 6 runs/);
+    for (const path of LATER) assert.ok(answered.some((r) => r.path === path), `${path} was not loaded after the first screen`);
     assert.deepEqual(page.errors, []);
     await context.close();
   });

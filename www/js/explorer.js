@@ -1,11 +1,16 @@
-// What the robustness panel and the map share: a worker pool each (so the main
-// runs, an ensemble and a map never cancel each other), the reading of their
-// form's numbers, and the definition text a permalink keeps.
+// What the rate study, the robustness panel and the map share: a worker pool each
+// (so the main runs, a rate study, an ensemble and a map never cancel each other)
+// on the explorer's module, the reading of their form's numbers, and the
+// definition text a permalink keeps.
 import { Runner } from './runner.js';
+
+/** The explorer's worker script. */
+const WORKER = new URL('./explore-worker.js', import.meta.url);
 
 /** A worker pool of its own for one panel, made on first use. */
 export class PanelPool {
-  /** Workers instantiate `module`; the pool has as many as `size`. */
+  /** Workers instantiate `module` (the explorer's compiled module); the pool has
+   *  as many as `size`. */
   constructor(module, size) {
     this.module = module;
     this.size = size;
@@ -13,7 +18,7 @@ export class PanelPool {
 
   /** The pool, made now if it is not yet. */
   runner() {
-    this.made ??= new Runner(this.module, this.size);
+    this.made ??= new Runner(this.module, this.size, WORKER);
     return this.made;
   }
 

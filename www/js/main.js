@@ -9,9 +9,10 @@
 // run is ever inserted as HTML.
 //
 // The rate study and the explorer are not part of the first screen: their scripts
-// are imported once the default charts are drawn (when the page is idle, or at once
-// when their section scrolls near), or at start when a permalink asks for an
-// ensemble or a map (see LazyPanel).
+// and the explorer's WASM module (els_explorer: the first screen's module,
+// els_playground, leaves out their code) are loaded once the default charts are
+// drawn (when the page is idle, or at once when their section scrolls near), or at
+// start when a permalink asks for an ensemble or a map (see LazyPanel, explorer()).
 import init from '../pkg/els_playground.js';
 import { $, fatal } from './dom.js';
 import { Runner } from './runner.js';
@@ -84,8 +85,8 @@ class LazyPanel {
   }
 }
 
-async function loadModule() {
-  const url = new URL('../pkg/els_playground_bg.wasm', import.meta.url);
+/** The compiled WebAssembly.Module at `url`. */
+async function compile(url) {
   const response = await fetch(url);
   if (!response.ok) throw new Error(`${url.pathname} answered ${response.status}`);
   try {
@@ -93,6 +94,24 @@ async function loadModule() {
   } catch {
     return WebAssembly.compile(await response.arrayBuffer()); // a host without the wasm MIME type
   }
+}
+
+/** The first screen's module. */
+const loadModule = () => compile(new URL('../pkg/els_playground_bg.wasm', import.meta.url));
+
+/** The explorer's module, compiled and instantiated on this thread (its panels'
+ *  handles) on the first call; its workers instantiate the compiled module. */
+let explorerLoading = null;
+function explorer() {
+  explorerLoading ??= (async () => {
+    const [module, { default: init }] = await Promise.all([
+      compile(new URL('../pkg/els_explorer_bg.wasm', import.meta.url)),
+      import('../pkg/els_explorer.js'),
+    ]);
+    await init({ module_or_path: module });
+    return module;
+  })();
+  return explorerLoading;
 }
 
 /** Shows the page once its parts are built and the first run has started (or been
@@ -111,10 +130,14 @@ async function start(module) {
       embed.reportInvalid(errors);
     },
     invalid: () => {
+      rates.when((panel) => panel.cancel());
       reveal();
       pins.render();
     },
-    scenario: (scenario) => ensemble.when((panel) => panel.checkScenario(scenario)),
+    scenario: (scenario) => {
+      rates.when((panel) => panel.cancel());
+      ensemble.when((panel) => panel.checkScenario(scenario));
+    },
     charts: (fresh) => (fresh ? pins.showAll() : pins.relabel()),
     started: (schemes) => {
       reveal();
@@ -150,19 +173,20 @@ async function start(module) {
     plantChanged: () => map.when((panel) => panel.plantChanged()),
     view: () => view.draw(),
   });
+  // The rate study, the ensemble and the map have a worker pool each on the
+  // explorer's module, so that the main runs, a rate study, an ensemble and a map
+  // never cancel each other (a change of the page cancels the rate study).
   const rates = new LazyPanel('rate-section', async () => {
-    const { RateStudy } = await import('./rates.js');
-    return new RateStudy(session);
+    const [explorerModule, { PanelPool }, { RateStudy }] = await Promise.all([explorer(), import('./explorer.js'), import('./rates.js')]);
+    return new RateStudy(session, new PanelPool(explorerModule, runner.size));
   });
-  // The ensemble and the map have a worker pool each, so that the main runs, an
-  // ensemble and a map never cancel each other.
   const ensemble = new LazyPanel('ens-section', async () => {
-    const [{ PanelPool }, { EnsemblePanel }] = await Promise.all([import('./explorer.js'), import('./robustness.js')]);
-    return new EnsemblePanel(model, session, new PanelPool(module, runner.size), () => view.draw());
+    const [explorerModule, { PanelPool }, { EnsemblePanel }] = await Promise.all([explorer(), import('./explorer.js'), import('./robustness.js')]);
+    return new EnsemblePanel(model, session, new PanelPool(explorerModule, runner.size), () => view.draw());
   });
   const map = new LazyPanel('map-section', async () => {
-    const [{ PanelPool }, { MapPanel }] = await Promise.all([import('./explorer.js'), import('./maps.js')]);
-    return new MapPanel(model, session, new PanelPool(module, runner.size));
+    const [explorerModule, { PanelPool }, { MapPanel }] = await Promise.all([explorer(), import('./explorer.js'), import('./maps.js')]);
+    return new MapPanel(model, session, new PanelPool(explorerModule, runner.size));
   });
   const embed = new EmbedApi(model, session, toolbar);
 

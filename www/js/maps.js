@@ -7,8 +7,9 @@
 // module's, as `els sweep` writes them; hovering a cell reads it, clicking it loads
 // its scenario into the main view (Back returns). A map is a `MapJob` handle that
 // holds its definition and the cells finished so far; the form's fields, limits,
-// menus and default are the module's (`mapAxes`, `forms().map`).
-import { MapJob, forms, mapAxes } from '../pkg/els_playground.js';
+// menus and default are the modules' (the explorer's `mapAxes`, `forms().map`).
+import { forms } from '../pkg/els_playground.js';
+import { MapJob, mapAxes } from '../pkg/els_explorer.js';
 import { $ } from './dom.js';
 import { download } from './plots.js';
 import { readNumber, writeDefinition, readDefinition, button } from './explorer.js';

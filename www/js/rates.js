@@ -1,18 +1,24 @@
 // The rate study: each enabled scheme run as a sampled-data controller over the
 // 1-2-5 series of rates of the module's page range (`forms().rates`; the digital
-// group's other fields kept) beside its continuous-time run, in the worker pool;
-// the chart, summary and CSV are the module's, as `els rates` writes them. A
-// change on the page cancels it.
-import { forms, rateReport } from '../pkg/els_playground.js';
+// group's other fields kept) beside its continuous-time run, in a worker pool of
+// its own on the explorer's module; the chart, summary and CSV are that module's,
+// as `els rates` writes them. A change on the page cancels it (`cancel`).
+import { forms } from '../pkg/els_playground.js';
+import { rateReport } from '../pkg/els_explorer.js';
 import { $ } from './dom.js';
 import { DARK, download } from './plots.js';
 
 export class RateStudy {
-  /** Runs the scenario and schemes of `session` in its worker pool, so that a change
-   *  of the scenario cancels the study. */
-  constructor(session) {
+  /** Runs the scenario and schemes of `session` in `pool` (a PanelPool). */
+  constructor(session, pool) {
     this.session = session;
+    this.pool = pool;
     this.range = forms().rates;
+  }
+
+  /** Stops the study in flight, if any: the page changed. */
+  cancel() {
+    this.pool.cancel();
   }
 
   build() {
@@ -35,7 +41,7 @@ export class RateStudy {
     state.textContent = `Running ${schemes.join(', ')} at every rate from ${this.range.label}…`;
     const lines = new Map();
     const failures = [];
-    const outcome = await session.runner.run(scenario, schemes, {
+    const outcome = await this.pool.runner().run(scenario, schemes, {
       onProgress: () => {},
       onResult: (scheme, data) => {
         if (data.type === 'failed') failures.push(`${scheme}: ${data.message}`);

@@ -1,10 +1,15 @@
 // A pool of simulation workers. A new job supersedes the one in flight: workers
 // still busy with it are terminated (that is the cancellation) and replaced.
 
+/** The main runs' worker script (explorer.js names the explorer's). */
+const WORKER = new URL('./worker.js', import.meta.url);
+
 export class Runner {
-  /** `module` is the compiled WebAssembly.Module every worker instantiates. */
-  constructor(module, size) {
+  /** `module` is the compiled WebAssembly.Module every worker instantiates, in
+   *  `script` (a module worker's URL). */
+  constructor(module, size, script = WORKER) {
     this.module = module;
+    this.script = script;
     this.size = Math.max(1, size);
     this.workers = [];
     this.job = 0;
@@ -12,7 +17,7 @@ export class Runner {
   }
 
   spawn() {
-    const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    const worker = new Worker(this.script, { type: 'module' });
     worker.postMessage({ type: 'init', module: this.module });
     const slot = { worker, busy: false };
     worker.onmessage = ({ data }) => this.onMessage(slot, data);

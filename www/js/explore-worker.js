@@ -1,0 +1,62 @@
+// A worker of the explorer's pools (the rate study's, the ensemble's and the
+// map's: explorer.js PanelPool): runs one job's part at a time in its own instance
+// of the explorer's WASM module. A rate study's lines, an ensemble member's line
+// and band signals (transferred bytes) and a map cell leave as plain objects. An
+// ensemble's members and a map's cells are run through a handle that reads the
+// job's scenario and definition once.
+import { initSync, rateStudy, EnsembleMembers, MapCells } from '../pkg/els_explorer.js';
+
+const text = (err) => String(err?.message ?? err);
+
+/** The handle of the job in flight: { id, type, handle }. */
+let job = null;
+
+/** The handle for the job of `msg`, made by `make` when the job is new. */
+function jobHandle(msg, make) {
+  if (job?.id !== msg.id || job.type !== msg.type) {
+    job?.handle.free();
+    job = null; // so that a job whose handle cannot be made keeps no freed one
+    job = { id: msg.id, type: msg.type, handle: make() };
+  }
+  return job.handle;
+}
+
+self.onmessage = ({ data: msg }) => {
+  if (msg.type === 'init') {
+    try {
+      initSync({ module: msg.module });
+    } catch (err) {
+      self.postMessage({ type: 'failed', id: -1, message: `the explorer's simulator failed to start: ${text(err)}` });
+    }
+    return;
+  }
+  const { id, scheme, scenario } = msg;
+  if (msg.type === 'rates') {
+    try {
+      const started = performance.now();
+      const lines = rateStudy(scenario, scheme, msg.from, msg.to);
+      self.postMessage({ type: 'done', id, scheme, lines, ms: performance.now() - started });
+    } catch (err) {
+      self.postMessage({ type: 'failed', id, scheme, message: text(err) });
+    }
+    return;
+  }
+  if (msg.type === 'member') {
+    try {
+      const members = jobHandle(msg, () => new EnsembleMembers(scenario, msg.definition));
+      const run = members.run(scheme, msg.k);
+      self.postMessage({ type: 'done', id, scheme, k: msg.k, run }, [run.signals.buffer]);
+    } catch (err) {
+      self.postMessage({ type: 'failed', id, scheme, k: msg.k, message: text(err) });
+    }
+    return;
+  }
+  if (msg.type === 'cell') {
+    try {
+      const cells = jobHandle(msg, () => new MapCells(scenario, msg.definition));
+      self.postMessage({ type: 'done', id, c: msg.c, cell: cells.run(msg.c) });
+    } catch (err) {
+      self.postMessage({ type: 'failed', id, c: msg.c, message: text(err) });
+    }
+  }
+};
