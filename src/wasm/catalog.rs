@@ -237,6 +237,9 @@ pub fn validate_scenario(scenario: JsValue) -> Result<JsValue, JsValue> {
 /// 2^53 − 1 exactly, and a seed must reach the module unchanged.
 pub const MAX_SEED: f64 = 9_007_199_254_740_991.0;
 
+/// The most members of an ensemble on the page (`els ensemble` takes more).
+pub const PAGE_MEMBERS: u64 = 1000;
+
 /// The forms of the explorer and the rate study: every number's label and range,
 /// every menu's choices and words, so that the page restates none of them.
 /// { ensemble: { fields: [FormField], groups: [Choice], laws: [Choice], level:
@@ -295,7 +298,7 @@ pub fn forms() -> Result<JsValue, JsError> {
     to_js(&Forms {
         ensemble: EnsembleForm {
             fields: [
-                whole("seeds", "Runs per scheme", 1.0, super::PAGE_MEMBERS as f64),
+                whole("seeds", "Runs per scheme", 1.0, PAGE_MEMBERS as f64),
                 whole("first_seed", "First noise seed", 0.0, MAX_SEED),
                 whole("draw_seed", "Draw seed", 0.0, MAX_SEED),
             ],

@@ -1,7 +1,7 @@
 //! The JS boundary: the only module with `#[wasm_bindgen]`, split by concern —
 //! [`catalog`] (the names, fields, presets and limits the page shows), [`run`] (one
-//! scheme's run, streamed), [`rates`] (rate studies), [`charts`] (the runs the page
-//! draws, reads and exports), [`ensemble`] and [`map`] (the explorer's work).
+//! scheme's run, streamed), `rates` (rate studies), [`charts`] (the runs the page
+//! draws, reads and exports), `ensemble`, `members` and `map` (the explorer's work).
 //! Scenarios come in as JS objects of the CLI's JSON shape; runs go out as status,
 //! metrics and traces copied into owned `Float64Array`s; charts go out as SVG text
 //! drawn by the same chart functions the CLI uses. Every failure reaches JS as an
@@ -10,9 +10,10 @@
 //!
 //! The page's first screen loads a module built without the `explorer` feature:
 //! it leaves out the rate study (`rates`), the map (`map`, `mapAxes`) and the
-//! ensemble members' runs (`members`), and with them the code only they reach
-//! (sweeps, perturbation draws, the heat map and rate charts); the explorer's
-//! panels and workers load the module built with it when first opened.
+//! ensembles (`ensemble`, `members`), and with them the code only they reach
+//! (sweeps, perturbation draws, the band reducer, the heat map and rate charts);
+//! the explorer's panels and workers load the module built with it when first
+//! opened, and the charts draw an ensemble's bands as it gives them.
 
 use js_sys::{Reflect, JSON};
 use serde::Serialize;
@@ -24,6 +25,7 @@ use crate::scheme::Scheme;
 
 mod catalog;
 mod charts;
+#[cfg(feature = "explorer")]
 mod ensemble;
 #[cfg(feature = "explorer")]
 mod map;
@@ -35,9 +37,12 @@ mod run;
 
 #[cfg(feature = "explorer")]
 pub use catalog::map_axes;
-pub use catalog::{default_scenario, fields, forms, plants, presets, schemes, validate_scenario, MAX_SEED};
+pub use catalog::{
+    default_scenario, fields, forms, plants, presets, schemes, validate_scenario, MAX_SEED, PAGE_MEMBERS,
+};
 pub use charts::{Chart, Charts};
-pub use ensemble::PAGE_MEMBERS;
+#[cfg(feature = "explorer")]
+pub use ensemble::EnsembleRuns;
 #[cfg(feature = "explorer")]
 pub use map::{MapCells, MapJob};
 #[cfg(feature = "explorer")]
@@ -124,6 +129,7 @@ fn hex(scheme: Scheme) -> String {
 }
 
 /// A JS `Error` about part `part` of an ensemble or a map definition.
+#[cfg(feature = "explorer")]
 fn part_error(part: &str, message: &str) -> JsValue {
     field_error(part, &format!("{part}: {message}"))
 }

@@ -208,16 +208,16 @@ fn get(value: &JsValue, key: &str) -> JsValue {
 }
 
 #[test]
-fn ensemble_members_join_the_charts_in_member_order_whatever_order_they_come_in() {
-    use els_playground::wasm::EnsembleMembers;
+fn ensemble_members_join_the_ensemble_in_member_order_whatever_order_they_come_in() {
+    use els_playground::wasm::{EnsembleMembers, EnsembleRuns};
     let definition = || {
         js(r#"{"seeds": 3, "first_seed": 1, "fixed_seed": false, "perturb": ["plant=20%"], "draw_seed": 1}"#)
     };
     let schemes = || js(r#"["direct"]"#);
     let members = EnsembleMembers::new(short(), definition()).unwrap();
     let runs: Vec<JsValue> = (0..3).map(|k| members.run("direct", k).unwrap().into()).collect();
-    let mut in_order = Charts::new(short()).unwrap();
-    let description = in_order.start_ensemble(definition(), schemes()).unwrap();
+    let mut in_order = EnsembleRuns::new(short(), definition(), schemes()).unwrap();
+    let description = in_order.description();
     assert!(
         description.starts_with("3 members, noise seeds 1-3"),
         "{description}"
@@ -227,7 +227,7 @@ fn ensemble_members_join_the_charts_in_member_order_whatever_order_they_come_in(
         "no runs.csv before the first member"
     );
     for (k, run) in runs.iter().enumerate() {
-        in_order.add_member("direct", k as u32, run.clone()).unwrap();
+        in_order.add("direct", k as u32, run.clone()).unwrap();
     }
     let csv = in_order.runs_csv().unwrap();
     assert!(csv.starts_with("scheme,seed,member,plant.m1,"), "{csv}");
@@ -236,20 +236,19 @@ fn ensemble_members_join_the_charts_in_member_order_whatever_order_they_come_in(
     let bands = in_order.bands_csv("direct").unwrap();
     assert!(bands.lines().nth(1).unwrap().starts_with("0,3,"), "{bands}");
     // Members that come out of order (one failed) join in their turn.
-    let mut shuffled = Charts::new(short()).unwrap();
-    shuffled.start_ensemble(definition(), schemes()).unwrap();
-    shuffled.add_member("direct", 2, runs[2].clone()).unwrap();
-    shuffled.add_member("direct", 1, JsValue::NULL).unwrap();
+    let mut shuffled = EnsembleRuns::new(short(), definition(), schemes()).unwrap();
+    shuffled.add("direct", 2, runs[2].clone()).unwrap();
+    shuffled.add("direct", 1, JsValue::NULL).unwrap();
     assert!(shuffled.runs_csv().is_none(), "member 0 has not come");
-    shuffled.add_member("direct", 0, runs[0].clone()).unwrap();
+    shuffled.add("direct", 0, runs[0].clone()).unwrap();
     let lines: Vec<String> = shuffled.runs_csv().unwrap().lines().map(String::from).collect();
     let expected: Vec<String> = csv.lines().map(String::from).collect();
     assert_eq!(lines, [&expected[..2], &expected[3..]].concat());
     assert!(
-        shuffled.add_member("direct", 0, runs[0].clone()).is_err(),
+        shuffled.add("direct", 0, runs[0].clone()).is_err(),
         "a member twice"
     );
-    let table = Array::from(&in_order.ensemble_table().unwrap());
+    let table = Array::from(&in_order.table().unwrap());
     assert_eq!(table.length(), 1);
     assert_eq!(get(&table.get(0), "runs").as_f64(), Some(3.0));
     let rows = Array::from(&get(&table.get(0), "rows"));
@@ -262,16 +261,81 @@ fn ensemble_members_join_the_charts_in_member_order_whatever_order_they_come_in(
     assert!(get(&iae1, "p5").as_f64().unwrap() <= get(&iae1, "median").as_f64().unwrap());
     assert!(get(&iae1, "text").as_string().unwrap().contains(" ["));
     // A bad part is named.
-    let mut charts = Charts::new(short()).unwrap();
-    let err = charts
-        .start_ensemble(
-            js(r#"{"seeds": 0, "first_seed": 1, "fixed_seed": false, "perturb": [], "draw_seed": 1}"#),
-            schemes(),
-        )
-        .unwrap_err();
+    let refused = |definition: &str| {
+        EnsembleRuns::new(short(), js(definition), schemes())
+            .err()
+            .expect("refused")
+    };
+    let err = refused(r#"{"seeds": 0, "first_seed": 1, "fixed_seed": false, "perturb": [], "draw_seed": 1}"#);
     assert_eq!(field_of(&err), "seeds");
-    let err = charts.start_ensemble(js(r#"{"seeds": 2, "first_seed": 1, "fixed_seed": false, "perturb": ["plant=500%"], "draw_seed": 1}"#), schemes()).unwrap_err();
+    let err = refused(
+        r#"{"seeds": 2, "first_seed": 1, "fixed_seed": false, "perturb": ["plant=500%"], "draw_seed": 1}"#,
+    );
     assert_eq!(field_of(&err), "perturb");
+    let err = EnsembleRuns::new(js(r#"{"plant": {"m1": -1}}"#), definition(), schemes())
+        .err()
+        .expect("refused");
+    assert_eq!(field_of(&err), "plant.m1");
+}
+
+#[test]
+fn the_charts_draw_the_bands_an_ensemble_gives_until_they_are_dropped() {
+    use els_playground::wasm::{EnsembleMembers, EnsembleRuns};
+    let definition =
+        || js(r#"{"seeds": 2, "first_seed": 1, "fixed_seed": false, "perturb": [], "draw_seed": 1}"#);
+    let members = EnsembleMembers::new(short(), definition()).unwrap();
+    let mut runs = EnsembleRuns::new(short(), definition(), js(r#"["direct"]"#)).unwrap();
+    for k in 0..2 {
+        runs.add("direct", k, members.run("direct", k).unwrap().into())
+            .unwrap();
+    }
+    let given = JsValue::from(runs.bands("e1_1").unwrap());
+    assert_eq!(Array::from(&given).length(), 1, "one scheme's bands");
+    assert_eq!(Array::from(&runs.bands("nope").unwrap()).length(), 0);
+    // The bands of e1,1 as the ensemble gave them, from a source that hands them
+    // over (a function of the band signal's name).
+    let source = js_sys::Function::new_with_args("name", "return name === 'e1_1' ? this : [];").bind0(&given);
+    let mut charts = Charts::new(short()).unwrap();
+    let run = run_scheme(short(), "direct", None, None, None).unwrap();
+    charts
+        .set_run("direct", &run.columns().unwrap(), run.end().unwrap())
+        .unwrap();
+    let text = |charts: &Charts| {
+        charts
+            .describe("error1", JsValue::UNDEFINED, JsValue::UNDEFINED)
+            .unwrap()
+    };
+    let plain = text(&charts);
+    assert!(!plain.contains("band"), "{plain}");
+    charts.show_bands(Some(source.clone()));
+    let banded = text(&charts);
+    assert!(
+        banded.contains("median of 2 runs") && banded.contains("the 5-95 % band is widest"),
+        "{banded}"
+    );
+    assert_eq!(text(&charts), banded, "asked once, kept");
+    charts.show_bands(None);
+    assert_eq!(text(&charts), plain);
+    // Another scenario drops them; the same one keeps them (the runs go either way).
+    charts.show_bands(Some(source.clone()));
+    charts.set_scenario(short()).unwrap();
+    charts
+        .set_run("direct", &run.columns().unwrap(), run.end().unwrap())
+        .unwrap();
+    assert_eq!(text(&charts), banded);
+    charts
+        .set_scenario(js(r#"{"task": {"kappa_d": [0, 0]}, "sim": {"t_f": 0.4}}"#))
+        .unwrap();
+    charts
+        .set_run("direct", &run.columns().unwrap(), run.end().unwrap())
+        .unwrap();
+    assert!(!text(&charts).contains("band"));
+    // A source that gives something else is refused by name.
+    charts.show_bands(Some(js_sys::Function::new_with_args("name", "return 3;")));
+    let err = charts
+        .describe("error1", JsValue::UNDEFINED, JsValue::UNDEFINED)
+        .unwrap_err();
+    assert!(message(err.into()).starts_with("bands: expected"));
 }
 
 #[test]

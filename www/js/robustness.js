@@ -1,12 +1,14 @@
 // The robustness panel: an ensemble of the current scenario (noise seeds, and plant,
 // actuator and noise parameters drawn around their values; the controllers never
 // see the drawn values) run member by member in the explorer's worker pool. The
-// members are handed to the charts' ensemble as the workers finish them, and it
-// joins them in member order, so the bands, runs.csv and the table are those
-// `els ensemble` writes for the same definition. The form's limits, groups and
-// words are the module's (`forms().ensemble`). A change of the scenario drops the
-// ensemble; Stop keeps what finished.
+// members are handed to an `EnsembleRuns` of the explorer's module as the workers
+// finish them, and it joins them in member order, so the bands (which the charts
+// draw as it gives them), runs.csv and the table are those `els ensemble` writes
+// for the same definition. The form's limits, groups and words are the module's
+// (`forms().ensemble`). A change of the scenario drops the ensemble; Stop keeps
+// what finished.
 import { forms } from '../pkg/els_playground.js';
+import { EnsembleRuns } from '../pkg/els_explorer.js';
 import { $ } from './dom.js';
 import { download } from './plots.js';
 import { readNumber, writeDefinition, readDefinition, button } from './explorer.js';
@@ -104,10 +106,10 @@ export class EnsemblePanel {
       return;
     }
     const form = this.readForm();
-    let description;
+    let runs;
     try {
       if (form.error) throw new Error(form.error);
-      description = this.session.charts.startEnsemble(form.definition, schemes);
+      runs = new EnsembleRuns(scenario, form.definition, schemes);
     } catch (err) {
       const label = this.fields[err.field]?.label ?? this.form.parts[err.field];
       $('ens-error').textContent = label ? `${label}: ${err.message.replace(/^\w+: /, '')}` : err.message;
@@ -115,6 +117,8 @@ export class EnsemblePanel {
       return;
     }
     this.drop();
+    this.showRuns(runs);
+    const { description } = runs;
     this.model.state.ensemble = form.text;
     this.model.writeUrl();
     const n = form.definition.seeds;
@@ -143,7 +147,8 @@ export class EnsemblePanel {
       onResult: (scheme, data) => this.takeMember(ens, scheme, data),
     }, { type: 'member', definition: form.definition });
     if (this.ensemble !== ens) return;
-    this.session.charts.flushEnsemble();
+    this.runs.flush();
+    this.session.charts.bandsChanged();
     $('ens-stop').disabled = true;
     bar.hidden = true;
     const kept = ens.finished - ens.failures.length;
@@ -160,13 +165,14 @@ export class EnsemblePanel {
     this.show();
   }
 
-  /** Takes one finished member: the charts' ensemble joins it in its turn. */
+  /** Takes one finished member: the ensemble joins it in its turn. */
   takeMember(ens, scheme, data) {
     if (this.ensemble !== ens) return;
     ens.finished += 1;
     $('ens-progress').value = ens.finished / ens.total;
     if (data.type === 'failed') ens.failures.push(`${scheme}, run ${data.k + 1}: ${data.message}`);
-    this.session.charts.addMember(scheme, data.k, data.type === 'failed' ? null : data.run);
+    this.runs.add(scheme, data.k, data.type === 'failed' ? null : data.run);
+    this.session.charts.bandsChanged();
     // Drawing takes the main thread, which shares the cores with the workers: at
     // most a fifth of the time goes to it.
     const now = performance.now();
@@ -183,11 +189,20 @@ export class EnsemblePanel {
 
   /** Drops the ensemble, its bands and its table; `why` says so. */
   clear(why = '') {
-    this.session.charts?.clearEnsemble();
+    this.showRuns(null);
     this.drop(why);
   }
 
-  /** Stops and forgets the panel's ensemble, leaving the charts' as it is. */
+  /** Makes `runs` (an EnsembleRuns, or null) the ensemble whose bands the charts
+   *  draw and whose table and files the panel shows. */
+  showRuns(runs) {
+    this.session.charts?.showBands(runs ? (name) => runs.bands(name) : undefined);
+    this.runs?.free();
+    this.runs = runs;
+  }
+
+  /** Stops and forgets the panel's run of an ensemble, leaving its bands and
+   *  files as they are. */
   drop(why = '') {
     const running = $('ens-section').dataset.state === 'running';
     this.ensemble = null;
@@ -211,16 +226,16 @@ export class EnsemblePanel {
   show() {
     const ens = this.ensemble;
     this.redraw();
-    const csv = ens && this.session.charts.runsCsv();
+    const csv = ens && this.runs.runsCsv();
     const out = $('ens-result');
     out.replaceChildren();
     if (!csv) return;
-    out.append(ensembleTableElement(this.session.charts.ensembleTable(), this.model.schemes));
+    out.append(ensembleTableElement(this.runs.table(), this.model.schemes));
     const files = document.createElement('p');
     files.className = 'exports';
     files.append(button('runs.csv', () => download(new Blob([csv], { type: 'text/csv' }), 'runs.csv'), 'One line per run: its seed, drawn values, status and metrics, as els ensemble writes it'));
     for (const s of ens.schemes) {
-      files.append(' ', button(`bands-${s}.csv`, () => download(new Blob([this.session.charts.bandsCsv(s)], { type: 'text/csv' }), `bands-${s}.csv`), `The quantiles of q, e1 and τ over time for ${s}`));
+      files.append(' ', button(`bands-${s}.csv`, () => download(new Blob([this.runs.bandsCsv(s)], { type: 'text/csv' }), `bands-${s}.csv`), `The quantiles of q, e1 and τ over time for ${s}`));
     }
     if (ens.failures.length) {
       const failed = document.createElement('p');

@@ -1,16 +1,15 @@
-//! The runs the page shows, current and pinned, with an ensemble of the current
-//! scenario: kept in WASM for drawing charts ([`view`]), reading values off them
-//! and exporting CSV; the ensemble is fed member by member ([`ensemble`]).
+//! The runs the page shows, current and pinned, with the bands of an ensemble of
+//! the current scenario: kept in WASM for drawing charts ([`view`]), reading
+//! values off them and exporting CSV; the bands come from the explorer's module
+//! ([`ensemble`]).
 
 use std::cell::RefCell;
-use std::rc::Rc;
 
-use js_sys::{Float64Array, Reflect};
+use js_sys::{Float64Array, Function, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::{read_scenario, read_scheme, to_js};
-use crate::ensemble::{BandSeries, Reduction};
 use crate::plot;
 use crate::report::RunEnd;
 use crate::scenario::Scenario;
@@ -61,10 +60,11 @@ pub struct Charts {
     /// How the finished current runs ended (a run still in progress has none).
     ends: Vec<(Scheme, RunEnd)>,
     pins: Vec<Pin>,
-    /// An ensemble of the current scenario, reduced as its members come.
-    ensemble: Option<Reduction>,
-    /// The band series drawn so far since the bands last changed.
-    band_series: RefCell<Vec<(Scheme, String, Rc<BandSeries>)>>,
+    /// Where the bands of an ensemble of the current scenario come from: a
+    /// function of a band signal's name (see `showBands`).
+    bands: Option<Function>,
+    /// Per band signal, the band series drawn so far since the bands last changed.
+    band_series: RefCell<Vec<(String, Vec<ensemble::BandCurves>)>>,
 }
 
 /// How a run ended, from `RunResult.end()`'s { status (the status as data),
@@ -113,7 +113,7 @@ impl Charts {
             traces: Vec::new(),
             ends: Vec::new(),
             pins: Vec::new(),
-            ensemble: None,
+            bands: None,
             band_series: RefCell::new(Vec::new()),
         })
     }
@@ -128,7 +128,7 @@ impl Charts {
         }
         // The bands belong to an ensemble of one scenario; they stay while it does.
         if scenario != self.scenario {
-            self.clear_ensemble();
+            self.show_bands(None);
         }
         self.scenario = scenario;
         self.traces.clear();

@@ -353,7 +353,7 @@ impl Charts {
         Ok(View {
             signal,
             curves: self.curves(only)?,
-            bands: self.bands_of(signal, &Self::chosen(only)?),
+            bands: self.bands_of(signal, &Self::chosen(only)?)?,
         })
     }
 
