@@ -5,7 +5,7 @@
 // Text and WASM go out gzip- or brotli-compressed when the client accepts it
 // (Accept-Encoding, with its q-values), each file compressed once per version (by
 // path, size and mtime) or read from the `.br`/`.gz` beside it that `npm run build`
-// writes. A file named by its content hash (`name.<16 hex>.ext`, the module in
+// writes. A file named by its content hash (`name.<16 hex>.ext`, the modules in
 // dist/) is cached for a year as immutable; everything else is revalidated on
 // every use (no-cache, with an ETag).
 import { createServer } from 'node:http';

@@ -1,6 +1,6 @@
 //! An ensemble's members as a page's worker runs them: a handle that holds the
 //! parsed scenario and definition for the whole job and runs member k of a scheme,
-//! giving its line and band signals as values for `Charts.addMember`.
+//! giving its line and band signals as values for `EnsembleRuns.add`.
 
 use js_sys::{Object, Reflect, Uint8Array};
 use wasm_bindgen::prelude::*;

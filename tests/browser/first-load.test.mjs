@@ -20,8 +20,8 @@ const total = (list) => list.reduce((sum, r) => sum + r.bytes, 0);
 describe('first screen', () => {
   let env, server, base;
   // What the server answered, as { path, encoding, bytes (the body sent), at, plain
-  // (whether the request accepted no encoding) }.
-  let answered = [];
+  // (whether the request accepted no encoding) }, from the start.
+  const answered = [];
   before(async () => {
     env = await start();
     // A server of this test's own, so that it sees every request, the workers' too.
@@ -44,7 +44,7 @@ describe('first screen', () => {
    *  returns it with the answers sent before its first `els:complete`. */
   async function firstScreen(headers = {}) {
     const context = await env.context.browser().newContext({ viewport: { width: 1400, height: 1000 }, extraHTTPHeaders: headers });
-    answered = [];
+    const since = Date.now();
     const page = await openPage(context, base);
     const drawnAt = await page.evaluate(() => {
       const m = performance.getEntriesByName('els:complete')[0];
@@ -52,7 +52,7 @@ describe('first screen', () => {
     });
     // Only this context's requests: another page may still be fetching meanwhile.
     const plain = headers['accept-encoding'] === 'identity';
-    return { context, page, first: answered.filter((r) => r.at <= drawnAt && r.plain === plain) };
+    return { context, page, first: answered.filter((r) => r.at >= since && r.at <= drawnAt && r.plain === plain) };
   }
 
   test('requests no explorer or rate-study script or module, compressed; the explorer arrives after it and works', async () => {
@@ -81,7 +81,7 @@ describe('first screen', () => {
     await page.click('#ens-run');
     await page.waitForFunction(() => document.getElementById('ens-section').dataset.state === 'done', null, { timeout: 120_000 });
     assert.match(await page.locator('#ens-state').innerText(), /^Done: 6 runs/);
-    for (const path of LATER) assert.ok(answered.some((r) => r.path === path), `${path} was not loaded after the first screen`);
+    for (const path of LATER) assert.ok(answered.some((r) => r.path === path && !r.plain), `${path} was not loaded after the first screen`);
     assert.deepEqual(page.errors, []);
     await context.close();
   });

@@ -336,6 +336,17 @@ fn the_charts_draw_the_bands_an_ensemble_gives_until_they_are_dropped() {
         .describe("error1", JsValue::UNDEFINED, JsValue::UNDEFINED)
         .unwrap_err();
     assert!(message(err.into()).starts_with("bands: expected"));
+    charts.show_bands(Some(js_sys::Function::new_with_args(
+        "name",
+        "throw new Error('freed');",
+    )));
+    let err = charts
+        .describe("error1", JsValue::UNDEFINED, JsValue::UNDEFINED)
+        .unwrap_err();
+    assert_eq!(
+        message(err.into()),
+        "bands: the ensemble gave no bands of e1_1: freed"
+    );
 }
 
 #[test]

@@ -91,10 +91,12 @@ impl Charts {
                 let given = source
                     .call1(&JsValue::UNDEFINED, &name.as_str().into())
                     .map_err(|e| {
-                        JsError::new(&format!(
-                            "bands: {}",
-                            e.as_string().unwrap_or_else(|| "the source failed".into())
-                        ))
+                        let why = Reflect::get(&e, &"message".into())
+                            .ok()
+                            .and_then(|m| m.as_string())
+                            .or_else(|| e.as_string())
+                            .unwrap_or_default();
+                        JsError::new(&format!("bands: the ensemble gave no bands of {name}: {why}"))
                     })?;
                 let all = read_bands(&given)?;
                 cache.push((name, all.clone()));
