@@ -1,12 +1,19 @@
 //! The JS boundary: the only module with `#[wasm_bindgen]`, split by concern —
 //! [`catalog`] (the names, fields, presets and limits the page shows), [`run`] (one
-//! scheme's run, streamed), [`rates`] (rate studies), [`charts`] (the runs the page
-//! draws, reads and exports), [`ensemble`] and [`map`] (the explorer's work).
+//! scheme's run, streamed), `rates` (rate studies), [`charts`] (the runs the page
+//! draws, reads and exports), `ensemble`, `members` and `map` (the explorer's work).
 //! Scenarios come in as JS objects of the CLI's JSON shape; runs go out as status,
 //! metrics and traces copied into owned `Float64Array`s; charts go out as SVG text
 //! drawn by the same chart functions the CLI uses. Every failure reaches JS as an
 //! `Error` carrying the Rust message and, for a scenario's, a `field` property with
 //! the field's dotted path.
+//!
+//! The page's first screen loads a module built without the `explorer` feature:
+//! it leaves out the rate study (`rates`), the map (`map`, `mapAxes`) and the
+//! ensembles (`ensemble`, `members`), and with them the code only they reach
+//! (sweeps, perturbation draws, the band reducer, the heat map and rate charts);
+//! the explorer's panels and workers load the module built with it when first
+//! opened, and the charts draw an ensemble's bands as it gives them.
 
 use js_sys::{Reflect, JSON};
 use serde::Serialize;
@@ -18,17 +25,29 @@ use crate::scheme::Scheme;
 
 mod catalog;
 mod charts;
+#[cfg(feature = "explorer")]
 mod ensemble;
+#[cfg(feature = "explorer")]
 mod map;
+#[cfg(feature = "explorer")]
+mod members;
+#[cfg(feature = "explorer")]
 mod rates;
 mod run;
 
+#[cfg(feature = "explorer")]
+pub use catalog::map_axes;
 pub use catalog::{
-    default_scenario, fields, forms, map_axes, plants, presets, schemes, validate_scenario, MAX_SEED,
+    default_scenario, fields, forms, plants, presets, schemes, validate_scenario, MAX_SEED, PAGE_MEMBERS,
 };
 pub use charts::{Chart, Charts};
-pub use ensemble::{EnsembleMembers, PAGE_MEMBERS};
+#[cfg(feature = "explorer")]
+pub use ensemble::EnsembleRuns;
+#[cfg(feature = "explorer")]
 pub use map::{MapCells, MapJob};
+#[cfg(feature = "explorer")]
+pub use members::EnsembleMembers;
+#[cfg(feature = "explorer")]
 pub use rates::{rate_report, rate_study};
 pub use run::{run_scheme, RunResult};
 
@@ -124,6 +143,7 @@ fn hex(scheme: Scheme) -> String {
 }
 
 /// A JS `Error` about part `part` of an ensemble or a map definition.
+#[cfg(feature = "explorer")]
 fn part_error(part: &str, message: &str) -> JsValue {
     field_error(part, &format!("{part}: {message}"))
 }
