@@ -200,10 +200,10 @@ export class RunSession {
     this.statusOf(scheme, m.plain, m.status);
   }
 
-  /** Draws the curves as far as the runs have got on the next frame: the first
-   *  time at once, then at most every PARTIAL_MS after the last draw ended (one at
-   *  a time: rows that come during a draw are drawn by the next), so that drawing
-   *  leaves the cores to the runs. */
+  /** Draws the curves as far as the runs have got: the first time at once, then
+   *  at most every PARTIAL_MS after the last draw ended (one at a time: rows that
+   *  come during a draw are drawn by the next), so that drawing leaves the cores to
+   *  the runs. */
   scheduleDraw() {
     if (this.drawPending) {
       this.drawAgain = true;
@@ -213,14 +213,16 @@ export class RunSession {
     this.drawAgain = false;
     const { change } = this;
     const wait = this.awaitingFeedback ? 0 : Math.max(0, (this.drawnAt ?? 0) + PARTIAL_MS - performance.now());
-    setTimeout(() => requestAnimationFrame(async () => {
+    // A task of its own, not an animation frame's callback: the frame that shows
+    // the new charts then lays them out and paints them in another task.
+    setTimeout(async () => {
       if (change === this.change && !this.finishing && document.body.dataset.state === 'running') {
         await this.on.redraw(() => this.feedback(change));
       }
       this.drawPending = false;
       this.drawnAt = performance.now();
       if (this.drawAgain) this.scheduleDraw();
-    }), wait);
+    }, wait);
   }
 
   /** Marks the first charts drawn with the data of change number `change`. */

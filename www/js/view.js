@@ -1,7 +1,7 @@
 // The run view: the charts of the session's runs (overlaid or side by side, in the
 // chosen time window), the metrics table, the legend of the plant's view, the
 // downloads and the cursor, drawn again as runs, pins and bands arrive.
-import { $, note } from './dom.js';
+import { $, nextTask, note } from './dom.js';
 import { Plots } from './plots.js';
 import { Player } from './player.js';
 import { renderMetrics } from './metrics.js';
@@ -68,6 +68,9 @@ export class RunView {
       if (draw !== this.draws) return this.drawing;
       // The room the charts' area held until they came (style.css) is theirs now.
       $('plots').classList.remove('awaiting');
+      // What goes with the charts, in a task of its own.
+      await nextTask();
+      if (draw !== this.draws) return this.drawing;
     } else {
       this.plots.clear();
       const empty = document.createElement('p');
