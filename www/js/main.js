@@ -146,6 +146,7 @@ async function start(module) {
       pins.render();
     },
     redraw: (firstShown) => view.draw(firstShown),
+    stopDrawing: () => view.stop(),
     finished: async () => {
       const { metrics, statuses } = session.snapshot();
       embed.emit('run-finished', { metrics, statuses });

@@ -83,9 +83,7 @@ export class Plots {
   }
 
   clear() {
-    this.generation += 1;
-    this.settled = Promise.resolve(true);
-    this.container.removeAttribute('aria-busy');
+    this.cancel();
     this.items = [];
     this.container.replaceChildren();
   }
@@ -102,6 +100,14 @@ export class Plots {
     this.generation += 1;
     this.settled = this.paint(this.generation, charts, { signals, schemes, view, window, scales, bounded, available, shown });
     return this.settled;
+  }
+
+  /** Stops the render in progress, if any, between two of its tasks: the charts
+   *  stay as far as they were drawn. */
+  cancel() {
+    this.generation += 1;
+    this.settled = Promise.resolve(true);
+    this.container.removeAttribute('aria-busy');
   }
 
   /** The work of `render`, in tasks of about SLICE_MS: each new chart takes the

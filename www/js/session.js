@@ -54,7 +54,8 @@ export class RunSession {
   /**
    * `model` is the scenario model and `runner` the main worker pool. `on` holds the
    * handlers of the parts above: inputs(errors) after each change is read,
-   * invalid() when it cannot run, scenario(scenario) before a run takes it,
+   * invalid() when it cannot run, stopDrawing() before the runs being drawn are
+   * replaced, scenario(scenario) before a run takes it,
    * charts(fresh) once the charts hold it (fresh: new charts for another plant),
    * started(schemes), redraw(firstShown) for the charts to be drawn again
    * (`firstShown()` called once the first of them are), and finished()
@@ -108,6 +109,8 @@ export class RunSession {
     const started = this.changedAt;
     const runStart = performance.now();
     this.scenarioUsed = scenario;
+    // A draw of the runs before (and of charts about to be freed) goes no further.
+    this.on.stopDrawing();
     this.on.scenario(scenario);
     // The charts keep the pins across runs; another plant needs new charts.
     const plant = this.model.plant.name;

@@ -54,7 +54,7 @@ export class RunView {
     const { state } = model;
     if (!session.charts) return;
     session.syncPartial();
-    const shown = session.enabledWithResults();
+    let shown = session.enabledWithResults();
     // Curves include the runs still in progress, drawn as far as they have got.
     const names = session.enabledWithCurves().map((s) => s.name);
     const signals = state.embed && state.plots ? state.plots.filter((p) => model.signals.includes(p)) : model.signals;
@@ -71,6 +71,7 @@ export class RunView {
       // What goes with the charts, in a task of its own.
       await nextTask();
       if (draw !== this.draws) return this.drawing;
+      shown = session.enabledWithResults();
     } else {
       this.plots.clear();
       const empty = document.createElement('p');
@@ -108,6 +109,13 @@ export class RunView {
       scale.textContent = 'paths to scale (north up, east right); hulls not to scale';
       legend.append(scale);
     }
+  }
+
+  /** Stops the draw in progress, if any, where it stands (its charts stay as far as
+   *  they were drawn): the runs it was drawing are being replaced. */
+  stop() {
+    this.draws = (this.draws ?? 0) + 1;
+    this.plots.cancel();
   }
 
   /** The chosen time window as [from, to], or null for the whole run; a window that
