@@ -136,10 +136,8 @@ pub struct EnsembleArgs {
     /// Seed of the perturbation draws.
     #[arg(long, value_name = "N", default_value_t = 1)]
     pub draw_seed: u64,
-    /// Run only the I-th of N contiguous slices of the members and write a
-    /// partial output for `els merge`.
-    #[arg(long, value_name = "I/N")]
-    pub shard: Option<String>,
+    #[command(flatten)]
+    pub sharding: Sharding,
     /// Output folder.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
@@ -173,13 +171,36 @@ pub struct SweepArgs {
          within its axis. Example: --mark paper-printed=1.22,0.909"
     ))]
     pub marks: Vec<String>,
-    /// Run only the I-th of N contiguous slices of the cells and write a
-    /// partial output for `els merge`.
-    #[arg(long, value_name = "I/N")]
-    pub shard: Option<String>,
+    #[command(flatten)]
+    pub sharding: Sharding,
     /// Output folder.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+}
+
+/// Which slice of an ensemble's members or a sweep's cells to run, for `els merge`.
+#[derive(Args)]
+pub struct Sharding {
+    /// Run only the I-th of N contiguous slices of the work (the members or the
+    /// cells) and write a partial output for `els merge`. I/N with I from 1; or
+    /// `auto`: I and N from the job array that started els, read from its
+    /// variables: a Slurm job array (SLURM_ARRAY_TASK_ID, counted from
+    /// SLURM_ARRAY_TASK_MIN, of SLURM_ARRAY_TASK_COUNT or up to
+    /// SLURM_ARRAY_TASK_MAX, step 1), a Kubernetes Indexed Job
+    /// (JOB_COMPLETION_INDEX from 0, with --shards N), AWS Batch
+    /// (AWS_BATCH_JOB_ARRAY_INDEX from 0 of AWS_BATCH_JOB_ARRAY_SIZE), Google Cloud
+    /// Batch (BATCH_TASK_INDEX from 0 of BATCH_TASK_COUNT) or GNU parallel
+    /// (PARALLEL_SEQ from 1, with --shards N). shard.json records what was read.
+    #[arg(long, value_name = "I/N|auto")]
+    pub shard: Option<String>,
+    /// Run shard K of --shards N, counted from 0: an index a job system passes as
+    /// an argument, such as HTCondor's $(Process).
+    #[arg(long, value_name = "K")]
+    pub shard_index: Option<u64>,
+    /// The number of shards, for --shard-index and for --shard auto under a job
+    /// system that gives no count (Kubernetes, GNU parallel).
+    #[arg(long, value_name = "N")]
+    pub shards: Option<u64>,
 }
 
 #[derive(Args)]

@@ -19,7 +19,8 @@ use serde::{Deserialize, Serialize};
 use crate::cli::{parse_schemes, EnsembleArgs};
 use crate::files::{about, create, read, read_bytes, say, write, Appender};
 use crate::interrupt::{catch_interrupt, in_order, interrupted};
-use crate::shard::{parse_shard, read_scenario, slice, write_manifest, Shards};
+use crate::job_array::env_var;
+use crate::shard::{pick, read_scenario, slice, write_manifest, Shard, Shards};
 
 /// The command a shard manifest names for an ensemble.
 pub const COMMAND: &str = "ensemble";
@@ -79,16 +80,12 @@ pub fn ensemble(args: &EnsembleArgs) -> Result<ExitCode, String> {
         schemes: args.schemes.clone(),
     };
     let (def, schemes) = spec.build()?;
-    let shard = args
-        .shard
-        .as_ref()
-        .map(|s| parse_shard(s, def.size(), "members"))
-        .transpose()?;
+    let shard = pick(&args.sharding, env_var, def.size(), "members")?;
     let out = &args.out;
     create(out)?;
     catch_interrupt()?;
     let start = Instant::now();
-    let (runs, exact) = match shard {
+    let (runs, exact) = match &shard {
         Some(shard) => run_shard(out, &spec, &def, &schemes, shard)?,
         None => run_whole(out, &spec, &def, &schemes)?,
     };
@@ -103,7 +100,7 @@ pub fn ensemble(args: &EnsembleArgs) -> Result<ExitCode, String> {
     let Some(end) = runs.interrupted_at else {
         return Ok(ExitCode::SUCCESS);
     };
-    let first = shard.map_or(0, |(i, n)| slice(i, n, def.size()).start);
+    let first = shard.map_or(0, |s| slice(s.i, s.n, def.size()).start);
     eprintln!(
         "interrupted: wrote the runs of members {first} to {end} (exclusive) of the {} asked for",
         def.size()
@@ -111,16 +108,17 @@ pub fn ensemble(args: &EnsembleArgs) -> Result<ExitCode, String> {
     Ok(ExitCode::from(130))
 }
 
-/// Shard `i` of `n`: its manifest, its runs.csv and each scheme's band signals
-/// for `els merge`; the runs, and whether the whole ensemble's bands are exact.
+/// One shard: its manifest, its runs.csv and each scheme's band signals for
+/// `els merge`; the runs, and whether the whole ensemble's bands are exact.
 fn run_shard(
     out: &Path,
     spec: &EnsembleSpec,
     def: &Ensemble,
     schemes: &[Scheme],
-    (i, n): (u64, u64),
+    shard: &Shard,
 ) -> Result<(EnsembleRuns, bool), String> {
-    write_manifest(out, COMMAND, (i, n), spec)?;
+    write_manifest(out, COMMAND, shard, spec)?;
+    let (i, n) = (shard.i, shard.n);
     let mut files = schemes
         .iter()
         .map(|&s| Appender::create(out.join(signals_file(s)), b""))

@@ -11,6 +11,7 @@ mod cli;
 mod ensemble;
 mod files;
 mod interrupt;
+mod job_array;
 mod rates;
 mod run;
 mod shard;

@@ -1,5 +1,7 @@
-//! Sharding: `--shard I/N` runs the I-th of N contiguous slices of an ensemble's
-//! members or a sweep's cells and writes shard.json beside its partial files;
+//! Sharding: `--shard I/N` (or `--shard auto` from a job array's variables, or
+//! `--shard-index K --shards N` from 0) runs the I-th of N contiguous slices of an
+//! ensemble's members or a sweep's cells and writes shard.json beside its partial
+//! files;
 //! `els merge` reads the manifests back, checks that they are the shards of one
 //! run, each of 1..N once, and hands each shard's slice to its family to join.
 
@@ -10,27 +12,93 @@ use els_playground::Scenario;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
+use crate::cli::Sharding;
 use crate::files::{about, read, write};
+use crate::job_array::{self, Job};
 
 /// shard.json, beside a shard's partial files: which shard of how many, of which
-/// definition.
+/// definition, and for `--shard auto` what the job system said.
 #[derive(Serialize, Deserialize)]
 struct Manifest {
     command: String,
     shard: u64,
     of: u64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    job: Option<Job>,
     definition: serde_json::Value,
 }
 
+/// One shard: the `i`-th (from 1) of `n`, and under `--shard auto` the job
+/// system's variables it was read from.
+pub struct Shard {
+    pub i: u64,
+    pub n: u64,
+    pub job: Option<Job>,
+}
+
+/// The shard the flags name against `work` items (`what`), None without any;
+/// `var` reads the job system's variables for `--shard auto`.
+pub fn pick(
+    flags: &Sharding,
+    var: impl Fn(&str) -> Option<String>,
+    work: u64,
+    what: &str,
+) -> Result<Option<Shard>, String> {
+    let more = |flag: String, n: u64| format!("{flag}: N = {n} is more than the {work} {what}");
+    if flags.shards == Some(0) {
+        return Err("--shards 0: the count of shards must be at least 1".into());
+    }
+    let shard = match (flags.shard.as_deref(), flags.shard_index, flags.shards) {
+        (None, None, None) => return Ok(None),
+        (Some(_), Some(k), _) => return Err(format!("--shard-index {k}: give it or --shard, not both")),
+        (None, None, Some(n)) => {
+            return Err(format!("--shards {n}: goes with --shard auto or --shard-index K"))
+        }
+        (None, Some(k), None) => return Err(format!("--shard-index {k}: give the count with --shards N")),
+        (None, Some(k), Some(n)) if k >= n => {
+            return Err(format!(
+                "--shard-index {k}: must be below --shards {n} (it counts from 0)"
+            ))
+        }
+        (None, Some(_), Some(n)) if n > work => return Err(more(format!("--shards {n}"), n)),
+        (None, Some(k), Some(n)) => Shard {
+            i: k + 1,
+            n,
+            job: None,
+        },
+        (Some("auto"), None, shards) => {
+            let found = job_array::find(var, shards).map_err(|e| format!("--shard auto: {e}"))?;
+            if found.n > work {
+                return Err(more(format!("--shard auto ({})", found.count_from), found.n));
+            }
+            Shard {
+                i: found.i,
+                n: found.n,
+                job: Some(found.job),
+            }
+        }
+        (Some(text), None, Some(n)) => {
+            return Err(format!(
+                "--shards {n}: goes with --shard auto or --shard-index K, not with --shard {text}"
+            ))
+        }
+        (Some(text), None, None) => {
+            let (i, n) = parse_shard(text, work, what)?;
+            Shard { i, n, job: None }
+        }
+    };
+    Ok(Some(shard))
+}
+
 /// `--shard I/N` against `work` items (`what`): I and N.
-pub fn parse_shard(text: &str, work: u64, what: &str) -> Result<(u64, u64), String> {
+fn parse_shard(text: &str, work: u64, what: &str) -> Result<(u64, u64), String> {
     let parsed = text
         .split_once('/')
         .and_then(|(i, n)| Some((i.trim().parse::<u64>().ok()?, n.trim().parse::<u64>().ok()?)));
     match parsed {
         Some((i, n)) if 1 <= i && i <= n && n <= work => Ok((i, n)),
         Some((_, n)) if n > work => Err(format!("--shard {text}: N = {n} is more than the {work} {what}")),
-        _ => Err(format!("--shard {text}: write I/N with 1 ≤ I ≤ N")),
+        _ => Err(format!("--shard {text}: write I/N with 1 ≤ I ≤ N, or auto")),
     }
 }
 
@@ -39,17 +107,18 @@ pub fn slice(i: u64, n: u64, len: u64) -> Range<u64> {
     (i - 1) * len / n..i * len / n
 }
 
-/// Writes shard.json into `out`: shard `i` of `n` of `command` under `definition`.
+/// Writes shard.json into `out`: `shard` of `command` under `definition`.
 pub fn write_manifest(
     out: &Path,
     command: &str,
-    (i, n): (u64, u64),
+    shard: &Shard,
     definition: &impl Serialize,
 ) -> Result<(), String> {
     let manifest = Manifest {
         command: command.into(),
-        shard: i,
-        of: n,
+        shard: shard.i,
+        of: shard.n,
+        job: shard.job.clone(),
         definition: serde_json::to_value(definition).expect("a definition serialises"),
     };
     let text = serde_json::to_string_pretty(&manifest).expect("a manifest serialises");

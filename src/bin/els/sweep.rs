@@ -16,7 +16,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::cli::{parse_schemes, SweepArgs};
 use crate::files::{about, create, read, say, write, Appender};
-use crate::shard::{parse_shard, read_scenario, slice, write_manifest, Shards};
+use crate::job_array::env_var;
+use crate::shard::{pick, read_scenario, slice, write_manifest, Shards};
 
 /// The command a shard manifest names for a sweep.
 pub const COMMAND: &str = "sweep";
@@ -71,18 +72,14 @@ pub fn sweep(args: &SweepArgs) -> Result<(), String> {
         marks: args.marks.clone(),
     };
     let (sweep, scheme, marks) = spec.build()?;
-    let shard = args
-        .shard
-        .as_ref()
-        .map(|s| parse_shard(s, sweep.len() as u64, "cells"))
-        .transpose()?;
+    let shard = pick(&args.sharding, env_var, sweep.len() as u64, "cells")?;
     let out = &args.out;
     create(out)?;
     let start = Instant::now();
-    let range = match shard {
-        Some((i, n)) => {
-            write_manifest(out, COMMAND, (i, n), &spec)?;
-            let r = slice(i, n, sweep.len() as u64);
+    let range = match &shard {
+        Some(shard) => {
+            write_manifest(out, COMMAND, shard, &spec)?;
+            let r = slice(shard.i, shard.n, sweep.len() as u64);
             r.start as usize..r.end as usize
         }
         None => 0..sweep.len(),
