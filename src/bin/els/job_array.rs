@@ -95,13 +95,15 @@ pub fn find(var: impl Fn(&str) -> Option<String>, shards: Option<u64>) -> Result
             .collect::<Vec<_>>()
             .join(", ")
     };
-    match found.len() {
-        0 => Err(format!(
+    if found.len() > 1 {
+        return agree(found, looked_for());
+    }
+    match found.pop() {
+        Some((_, one)) => one,
+        None => Err(format!(
             "no job system's array index is set (looked for {}); outside a job array write --shard I/N, or --shard-index K --shards N with K from 0",
             looked_for()
         )),
-        1 => found.pop().map(|(_, f)| f).expect("one found"),
-        _ => agree(found, looked_for()),
     }
 }
 

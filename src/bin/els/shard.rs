@@ -1,9 +1,8 @@
 //! Sharding: `--shard I/N` (or `--shard auto` from a job array's variables, or
 //! `--shard-index K --shards N` from 0) runs the I-th of N contiguous slices of an
 //! ensemble's members or a sweep's cells and writes shard.json beside its partial
-//! files;
-//! `els merge` reads the manifests back, checks that they are the shards of one
-//! run, each of 1..N once, and hands each shard's slice to its family to join.
+//! files; `els merge` reads the manifests back, checks that they are the shards of
+//! one run, each of 1..N once, and hands each shard's slice to its family to join.
 
 use std::ops::Range;
 use std::path::{Path, PathBuf};
