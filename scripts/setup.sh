@@ -3,13 +3,37 @@
 # target, the wasm-bindgen CLI at the exact version Cargo.lock pins, wasm-pack,
 # the npm packages (every devDependency at its pinned version), the reference
 # simulator's Python venv (reference/.venv, from reference/requirements.txt via
-# PyPI) and (with --browser) Debian's chromium.
-# Safe to run again.
+# PyPI), with --browser Debian's chromium and with --parallel Debian's GNU parallel
+# (npm test runs docs/sharding.md's job-array line with it). Safe to run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 say() { printf '[setup] %s\n' "$*"; }
 fail() { printf '[setup] ERROR: %s\n' "$*" >&2; exit 1; }
+
+browser=false
+parallel=false
+for flag in "$@"; do
+  case "$flag" in
+    --browser) browser=true ;;
+    --parallel) parallel=true ;;
+    *) fail "unknown option '$flag': the options are --browser and --parallel" ;;
+  esac
+done
+
+# Installs the Debian package $1 (for what $2 says), as root or through sudo.
+debian_install() {
+  say "installing Debian's $1 for $2"
+  if [ "$(id -u)" = 0 ]; then
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$1" >/dev/null \
+      || fail "apt-get could not install $1"
+  elif command -v sudo >/dev/null; then
+    sudo apt-get update -qq && sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$1" >/dev/null \
+      || fail "apt-get could not install $1"
+  else
+    fail "$1 is missing and this user cannot install it: run 'apt-get install $1' as root"
+  fi
+}
 
 command -v cargo >/dev/null || fail "cargo is not on PATH: install Rust (rustup) first"
 command -v npm >/dev/null || fail "npm is not on PATH: install Node.js 20 or later first"
@@ -64,16 +88,10 @@ if [ ! -x "$venv/bin/python" ] || ! cmp -s reference/requirements.txt "$venv/req
   cp reference/requirements.txt "$venv/requirements.txt"
 fi
 
-if [ "${1:-}" = "--browser" ] && ! command -v chromium >/dev/null; then
-  say "installing Debian's chromium for the browser tests"
-  if [ "$(id -u)" = 0 ]; then
-    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null \
-      || fail "apt-get could not install chromium"
-  elif command -v sudo >/dev/null; then
-    sudo apt-get update -qq && sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null \
-      || fail "apt-get could not install chromium"
-  else
-    fail "chromium is missing and this user cannot install it: run 'apt-get install chromium' as root"
-  fi
+if $browser && ! command -v chromium >/dev/null; then
+  debian_install chromium "the browser tests"
+fi
+if $parallel && ! command -v parallel >/dev/null; then
+  debian_install parallel "the job-array check (docs/sharding.md)"
 fi
 say "toolchain ready"

@@ -49,7 +49,7 @@ report() {
 trap report EXIT
 
 if wanted setup; then
-  step "set-up" bash scripts/setup.sh --browser
+  step "set-up" bash scripts/setup.sh --browser --parallel
 fi
 
 if wanted lint; then
@@ -64,6 +64,7 @@ fi
 if wanted native; then
   step "native tests: build (cargo test --release --no-run)" cargo test --release --no-run
   step "native tests: run, property tests printing their case counts" cargo test --release -- --nocapture
+  step "job arrays: docs/sharding.md's GNU parallel line, merged = the unsharded sweep" bash scripts/sharding-check.sh
 fi
 
 if wanted reference; then
