@@ -11,6 +11,7 @@ mod determinism;
 mod digital;
 mod ensemble;
 mod golden;
+mod job_array;
 mod look_for;
 mod physics;
 mod pieces;
