@@ -7,6 +7,7 @@
 
 pub mod actuator;
 pub mod disturbance;
+pub mod nlink;
 pub mod two_link;
 pub mod vessel;
 
@@ -41,6 +42,11 @@ pub trait Plant<const N: usize> {
     fn mass_matrix(&self, q: &Vector<N>) -> Matrix<N>;
     /// Coriolis and centripetal matrix C(q, q̇).
     fn coriolis(&self, q: &Vector<N>, dq: &Vector<N>) -> Matrix<N>;
+    /// The Coriolis and centripetal forces C(q, q̇) q̇, which a plant may compute
+    /// without the matrix.
+    fn coriolis_forces(&self, q: &Vector<N>, dq: &Vector<N>) -> Vector<N> {
+        self.coriolis(q, dq) * dq
+    }
     /// Gravity vector G(q).
     fn gravity(&self, q: &Vector<N>) -> Vector<N>;
     /// Friction and damping vector F(q, q̇).

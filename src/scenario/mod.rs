@@ -17,6 +17,7 @@ use crate::control::rbf::RbfParams;
 use crate::control::smc::SmcGains;
 use crate::model::actuator::Actuator;
 use crate::model::disturbance::DisturbanceParams;
+use crate::model::nlink::{self, NLinkArm};
 use crate::model::vessel::Vessel;
 use crate::model::{vessel, TwoLinkArm};
 use digital::DigitalParams;
@@ -341,6 +342,7 @@ impl Scenario {
         let own: &'static [FieldSpec] = match self.plant {
             PlantModel::TwoLinkArm(_) => TwoLinkArm::FIELDS,
             PlantModel::Vessel(_) => Vessel::FIELDS,
+            PlantModel::NLinkArm(_) => NLinkArm::FIELDS,
         };
         own.iter().chain(
             [
@@ -396,6 +398,29 @@ impl Scenario {
                         t_f: d.t_f,
                         ..SimParams::default()
                     },
+                    ..Scenario::default()
+                }
+            }
+            PlantModel::NLinkArm(ref arm) => {
+                let (d, n) = (nlink::DEFAULTS, arm.links);
+                let q0 = NLinkArm::reference_start(n).iter().map(|q| q + d.e0).collect();
+                Scenario {
+                    actuator: Actuator {
+                        tau_m: vec![d.tau_m; n],
+                        ..Actuator::default()
+                    },
+                    disturbance: DisturbanceParams {
+                        v: (0..n).map(|i| d.noise[i % 2]).collect(),
+                        ..DisturbanceParams::default()
+                    },
+                    task: Task {
+                        q0,
+                        dq0: vec![0.0; n],
+                        kappa_c: vec![d.kappa_c; n],
+                        kappa_d: vec![d.kappa_d; n],
+                        delta: vec![0.3; n],
+                    },
+                    plant,
                     ..Scenario::default()
                 }
             }

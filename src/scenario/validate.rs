@@ -3,7 +3,6 @@
 
 use super::digital::RateMeasure;
 use super::{PlantModel, Scenario, ScenarioError, MAX_OUTPUT_POINTS, MAX_STEPS, MAX_TEXT};
-use crate::model::{Plant, PlantVisitor};
 use crate::scenario::Integrator;
 
 /// Whether `x` is a whole multiple of `step`, to rounding.
@@ -224,14 +223,7 @@ impl Scenario {
 
     /// The desired position q_d(0) of the plant's reference at t = 0.
     pub fn reference_start(&self) -> Vec<f64> {
-        struct Start;
-        impl PlantVisitor for Start {
-            type Output = Vec<f64>;
-            fn visit<const N: usize, P: Plant<N> + Clone>(self, plant: &P) -> Vec<f64> {
-                plant.reference(0.0).q.as_slice().to_vec()
-            }
-        }
-        self.plant.accept(Start)
+        self.plant.reference_start()
     }
 
     /// The initial error e1(0) = q0 - q_d(0).

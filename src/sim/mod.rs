@@ -189,7 +189,7 @@ pub fn initial_evaluation(scenario: &Scenario, scheme: Scheme) -> Result<(Trace,
             initial_evaluation_of::<N, P>(plant.clone(), self.0, self.1)
         }
     }
-    scenario.plant.accept(Initial(scenario, scheme))
+    scenario.plant.accept(Initial(scenario, scheme))?
 }
 
 fn initial_evaluation_of<const N: usize, P: Plant<N>>(
@@ -265,7 +265,7 @@ pub fn simulate_watched(
             run::<N, P>(plant.clone(), self.0, self.1, self.2)
         }
     }
-    scenario.plant.accept(Simulation(scenario, scheme, watch))
+    scenario.plant.accept(Simulation(scenario, scheme, watch))?
 }
 
 /// The run loop for the plant `plant` of N degrees of freedom, moved by the

@@ -13,6 +13,7 @@ mod ensemble;
 mod golden;
 mod job_array;
 mod look_for;
+mod nlink;
 mod physics;
 mod pieces;
 mod properties;

@@ -153,7 +153,7 @@ impl<const N: usize, P: Plant<N>> Sliding<N, P> {
         let plant = self.sys.plant();
         let m = plant.mass_matrix(q);
         let chol = m.cholesky().ok_or(Breach::NonFinite)?;
-        let forces = plant.coriolis(q, v) * v + plant.gravity(q) + plant.friction(q, v);
+        let forces = plant.coriolis_forces(q, v) + plant.gravity(q) + plant.friction(q, v);
         let law = &mut self.law;
         crate::control::neuroadaptive::network_input(&mut law.z, q, v);
         law.rbf.basis(&law.z, &mut law.beta);
