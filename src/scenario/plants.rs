@@ -181,6 +181,11 @@ impl PlantModel {
         }
     }
 
+    /// Whether this build has the plant's simulation ([`PlantModel::accept`]).
+    pub fn simulated(&self) -> bool {
+        !matches!(self, PlantModel::NLinkArm(_)) || cfg!(feature = "nlink")
+    }
+
     /// The desired position q_d(0) of the plant's reference at t = 0.
     pub fn reference_start(&self) -> Vec<f64> {
         match self {

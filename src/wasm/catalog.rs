@@ -19,7 +19,7 @@ struct Shipped {
     json: &'static str,
 }
 
-const PRESETS: [Shipped; 5] = [
+const PRESETS: [Shipped; 8] = [
     Shipped {
         name: "kappa-c",
         lead: "All five schemes track the paper's arm for 40 s: change a gain or a bound and watch the charts follow.",
@@ -49,6 +49,24 @@ const PRESETS: [Shipped; 5] = [
         lead: "Starting at rest with the model ship's small force limits, the constrained schemes break down within 1.5 s: see when they stop, then raise the force limits.",
         menu: "vessel-at-rest: from rest",
         json: include_str!("../../scenarios/vessel-at-rest.json"),
+    },
+    Shipped {
+        name: "nlink-3",
+        lead: "An arm of three links follows a wave along its joints under all five schemes: watch the chain move, then add links with the plant menu.",
+        menu: "nlink-3: all five schemes run",
+        json: include_str!("../../scenarios/nlink-3.json"),
+    },
+    Shipped {
+        name: "nlink-4",
+        lead: "Four links, the same reach and mass as the paper's arm: all five schemes run the 40 s; compare the joints' errors, tip to base.",
+        menu: "nlink-4: all five schemes run",
+        json: include_str!("../../scenarios/nlink-4.json"),
+    },
+    Shipped {
+        name: "nlink-6",
+        lead: "Six links: all five schemes still run, but at about 35.5 s the indirect law's Nussbaum gain N(ζ) jumps to about −1500; set the joints' viscous damping to 0 and see which laws stop.",
+        menu: "nlink-6: all five schemes run",
+        json: include_str!("../../scenarios/nlink-6.json"),
     },
 ];
 
@@ -87,8 +105,9 @@ pub fn schemes() -> Result<JsValue, JsError> {
     to_js(&list)
 }
 
-/// The plants: name, label, how their degrees of freedom are named, and whether
-/// the paper speaks of them.
+/// The plants the page offers (those with a shipped preset): name, label, how
+/// their degrees of freedom are named, whether the paper speaks of them, and
+/// whether this module simulates them.
 #[wasm_bindgen]
 pub fn plants() -> Result<JsValue, JsError> {
     #[derive(Serialize)]
@@ -100,11 +119,24 @@ pub fn plants() -> Result<JsValue, JsError> {
         in_the_paper: bool,
         /// How the animation draws it, with its default parameters.
         view: crate::scenario::PlantView,
+        /// Whether this module simulates it (the first screen's module leaves the
+        /// n-link arm to the explorer's).
+        simulates: bool,
     }
+    let shipped: Vec<String> = PRESETS
+        .iter()
+        .map(|p| {
+            let tree: serde_json::Value = serde_json::from_str(p.json).unwrap_or_default();
+            let model = tree.pointer("/plant/model").and_then(serde_json::Value::as_str);
+            model.unwrap_or(PlantModel::default().name()).to_string()
+        })
+        .collect();
     let list: Vec<PlantInfo> = PlantModel::NAMES
         .iter()
+        .filter(|&&n| shipped.iter().any(|s| s == n))
         .filter_map(|&n| PlantModel::from_name(n))
         .map(|p| PlantInfo {
+            simulates: p.simulated(),
             name: p.name(),
             label: p.label(),
             dofs: p.dof_names(),

@@ -409,6 +409,44 @@ describe('plants', () => {
     await again.close();
     await bare.close();
   });
+
+  test('an arm of six links: its runs on the explorer\'s module, charts named joint 1 to joint 6, the chain drawn', async () => {
+    const page = await openPage(env.context, env.base);
+    const armFrame = await page.locator('#arm-canvas').evaluate((c) => c.toDataURL());
+    const n = await runs(page);
+    await page.locator('#plant').selectOption('nlink_arm_6');
+    await finished(page, n);
+    assert.equal(await page.locator('#preset').inputValue(), 'nlink-6');
+    assert.equal(await page.locator('.field[data-path="plant.m"] input[type=text]').count(), 6, 'a mass per link');
+    assert.equal(await page.locator('.field[data-path="task.q0"] input[type=text]').count(), 6, 'six degrees of freedom');
+    const signals = await page.locator('figure.plot').evaluateAll((fs) => fs.map((f) => f.dataset.signal));
+    assert.deepEqual(signals.filter((s) => s.startsWith('tracking')), [1, 2, 3, 4, 5, 6].map((i) => `tracking${i}`));
+    for (const i of [1, 6]) {
+      assert.match(await page.locator(`figure.plot[data-signal=tracking${i}] img`).getAttribute('alt'), new RegExp(`^Joint ${i}: q${i} and q${i}_d`));
+    }
+    assert.match(await metricsText(page), /IAE e1,6 \[rad·s\]/);
+    for (const s of ['direct', 'indirect', 'smc']) {
+      assert.match(await page.locator(`#statuses li[data-scheme=${s}]`).innerText(), /ran the 40 s/);
+    }
+    // The explorer's module was fetched for these runs.
+    const fetched = await page.evaluate(() => performance.getEntriesByType('resource').map((r) => r.name));
+    assert.ok(fetched.some((u) => /els_explorer_bg[.\w]*\.wasm$/.test(u)), 'the explorer\'s module ran them');
+    // The chain is drawn and moves with the cursor.
+    const first = await page.locator('#arm-canvas').evaluate((c) => c.toDataURL());
+    assert.notEqual(first, armFrame, 'six links are drawn instead of two');
+    await page.locator('#scrubber').fill('500');
+    assert.notEqual(await page.locator('#arm-canvas').evaluate((c) => c.toDataURL()), first);
+    // Back on the two-link arm, the first screen's module runs again.
+    const m = await runs(page);
+    await page.locator('#plant').selectOption('two_link_arm');
+    await finished(page, m);
+    for (const s of ['direct', 'indirect', 'smc']) {
+      assert.match(await page.locator(`#statuses li[data-scheme=${s}]`).innerText(), /ran the 40 s/);
+    }
+    await page.screenshot({ path: join(artifacts, 'nlink-view.png'), fullPage: true });
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
 });
 
 describe('streaming', () => {

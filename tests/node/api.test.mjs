@@ -2,7 +2,7 @@
 // the traces, and JS Errors with readable messages for hostile input.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { wasm } from './wasm.mjs';
+import { wasm, explorer } from './wasm.mjs';
 
 const short = { task: { kappa_d: [0, 0] }, sim: { t_f: 0.2 } };
 
@@ -28,7 +28,7 @@ test('fields carry label, unit, range and the paper default', () => {
 });
 
 test('plants, their fields and the metric rows of a run come from the module', () => {
-  assert.deepEqual(wasm.plants().map((p) => p.name), ['two_link_arm', 'vessel']);
+  assert.deepEqual(wasm.plants().map((p) => p.name), ['two_link_arm', 'vessel', 'nlink_arm_3', 'nlink_arm_4', 'nlink_arm_6'], 'the plants with a preset');
   assert.deepEqual(wasm.plants()[1].dofs.map((d) => d.symbol), ['x', 'y', 'ψ']);
   const vessel = wasm.fields('vessel');
   assert.ok(vessel.some((f) => f.path === 'plant.Iz' && f.default === 1.76));
@@ -43,11 +43,26 @@ test('plants, their fields and the metric rows of a run come from the module', (
   assert.match(iae.cells[0].text, /^\d\.\d{4}$/);
 });
 
+test('the n-link arm: its catalog in the first screen\'s module, its runs in the explorer\'s', () => {
+  const [arm] = wasm.plants().filter((p) => p.name === 'nlink_arm_4');
+  assert.deepEqual([arm.label, arm.simulates, arm.view.kind, arm.view.links.length], ['Planar arm, 4 links', false, 'arm', 4]);
+  assert.deepEqual(arm.dofs.map((d) => d.name), ['joint 1', 'joint 2', 'joint 3', 'joint 4']);
+  assert.deepEqual(wasm.plants().filter((p) => p.simulates).map((p) => p.name), ['two_link_arm', 'vessel'], 'every plant but the n-link arm');
+  const fields = wasm.fields('nlink_arm_4');
+  assert.deepEqual(fields.find((f) => f.path === 'plant.m').default, [0.6, 0.6, 0.6, 0.6]);
+  assert.equal(fields.find((f) => f.path === 'task.q0').default.length, 4);
+  const scenario = { plant: { model: 'nlink_arm_4' }, task: { kappa_d: [0, 0, 0, 0] }, sim: { t_f: 0.2 } };
+  assert.throws(() => wasm.runScheme(scenario, 'direct'), (err) => err.field === 'plant.model' && /explorer/.test(err.message), 'the first screen\'s module names where the run is');
+  const run = explorer.runScheme(scenario, 'direct');
+  assert.equal(run.columns().q4.length, 21);
+  run.free();
+});
+
 test('schemes and presets', () => {
   assert.deepEqual(wasm.schemes().map((s) => s.name), ['direct', 'indirect', 'smc', 'damwooc', 'iamwooc']);
   const presets = wasm.presets();
-  assert.deepEqual(presets.map((p) => p.name), ['kappa-c', 'paper-printed', 'gentle-start', 'vessel-figure-eight', 'vessel-at-rest']);
-  assert.deepEqual(presets.map((p) => p.plant), ['two_link_arm', 'two_link_arm', 'two_link_arm', 'vessel', 'vessel']);
+  assert.deepEqual(presets.map((p) => p.name), ['kappa-c', 'paper-printed', 'gentle-start', 'vessel-figure-eight', 'vessel-at-rest', 'nlink-3', 'nlink-4', 'nlink-6']);
+  assert.deepEqual(presets.map((p) => p.plant), ['two_link_arm', 'two_link_arm', 'two_link_arm', 'vessel', 'vessel', 'nlink_arm_3', 'nlink_arm_4', 'nlink_arm_6']);
   assert.deepEqual(presets[0].overrides.task, { kappa_d: [0, 0] });
   assert.equal(presets[0].overrides.sim.integrator, 'auto');
   assert.deepEqual(presets[0].scenario.task.kappa_d, [0, 0]);

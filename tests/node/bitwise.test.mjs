@@ -7,12 +7,14 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { wasm, repo } from './wasm.mjs';
+import { wasm, explorer, repo } from './wasm.mjs';
 
 const els = join(repo, 'target/release/els');
 const schemes = ['direct', 'indirect', 'smc', 'damwooc', 'iamwooc'];
 
-for (const preset of ['paper-printed', 'kappa-c', 'gentle-start', 'vessel-figure-eight', 'vessel-at-rest']) {
+// The n-link arm runs in the explorer's module (the page's first screen leaves it out).
+for (const preset of ['paper-printed', 'kappa-c', 'gentle-start', 'vessel-figure-eight', 'vessel-at-rest', 'nlink-3', 'nlink-6']) {
+  const module = preset.startsWith('nlink') ? explorer : wasm;
   test(`native and WASM traces are identical: ${preset}`, () => {
     const out = mkdtempSync(join(tmpdir(), 'els-bits-'));
     try {
@@ -20,7 +22,7 @@ for (const preset of ['paper-printed', 'kappa-c', 'gentle-start', 'vessel-figure
       execFileSync(els, ['run', '--config', config, '--out', out], { stdio: 'pipe' });
       const scenario = JSON.parse(readFileSync(config, 'utf8'));
       for (const scheme of schemes) {
-        const run = wasm.runScheme(scenario, scheme);
+        const run = module.runScheme(scenario, scheme);
         const ours = run.csv();
         run.free();
         const native = readFileSync(join(out, `${scheme}.csv`), 'utf8');

@@ -6,3 +6,9 @@ export const repo = fileURLToPath(new URL('../..', import.meta.url));
 const pkg = await import(new URL('../../www/pkg/els_playground.js', import.meta.url));
 pkg.initSync({ module: readFileSync(new URL('../../www/pkg/els_playground_bg.wasm', import.meta.url)) });
 export const wasm = pkg;
+
+// The explorer's module (the crate with every feature: the rate study, the map,
+// the ensembles' members and the n-link arm's runs).
+const explorerPkg = await import(new URL('../../www/pkg/els_explorer.js', import.meta.url));
+explorerPkg.initSync({ module: readFileSync(new URL('../../www/pkg/els_explorer_bg.wasm', import.meta.url)) });
+export const explorer = explorerPkg;

@@ -91,6 +91,16 @@ const GOLDEN: &[(&str, &str, u64, u64)] = &[
         0xaf9861cd0cddb659,
         0x8c759d4c26928641,
     ),
+    ("nlink-3", "direct", 0x3491401f24fe8793, 0x86ff65d453918ffd),
+    ("nlink-3", "indirect", 0xbc68b8b382e597ba, 0xa2c70a036bd927d5),
+    ("nlink-3", "smc", 0x07ea1c6b09e3ca05, 0x3eaa2cdd0caea32f),
+    ("nlink-3", "damwooc", 0xd38656e9d9aba920, 0xa92dc3dac709b767),
+    ("nlink-3", "iamwooc", 0x42b1b570ea8fbd4a, 0x6c257c8bca47fe70),
+    ("nlink-6", "direct", 0xfd40683b35332be6, 0x7bc4cde88e536493),
+    ("nlink-6", "indirect", 0xe7d4ae2945e1d1fc, 0x0875ce9ad3b89ee6),
+    ("nlink-6", "smc", 0x1911655426d36276, 0x5e162f6ad8f564f5),
+    ("nlink-6", "damwooc", 0xac92702709c49519, 0xcdd65257635b7bd9),
+    ("nlink-6", "iamwooc", 0x5f0a94dcd3854d7d, 0xb3ac103891824e62),
 ];
 
 #[test]

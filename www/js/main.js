@@ -15,7 +15,7 @@
 // start when a permalink asks for an ensemble or a map (see LazyPanel, explorer()).
 import init from '../pkg/els_playground.js';
 import { $, fatal, nextTask } from './dom.js';
-import { Runner } from './runner.js';
+import { MainRunners, Runner } from './runner.js';
 import { ScenarioModel } from './model.js';
 import { RunSession } from './session.js';
 import { Toolbar } from './toolbar.js';
@@ -121,8 +121,10 @@ const reveal = () => document.body.classList.remove('booting');
 /** Builds the page's parts on the compiled `module`, wires them and runs the scenario. */
 async function start(module) {
   // The workers first: they compile their instances while the page is built.
-  const runner = new Runner(module, Math.min(navigator.hardwareConcurrency || 2, 5));
+  const first = new Runner(module, Math.min(navigator.hardwareConcurrency || 2, 5));
   const model = new ScenarioModel();
+  // A plant the first screen's module does not simulate runs on the explorer's.
+  const runner = new MainRunners(first, explorer, (scenario) => !model.simulates(scenario.plant.model));
   // A link's ensemble and map run once the first runs are done.
   let linked = null;
   const session = new RunSession(model, runner, {

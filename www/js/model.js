@@ -81,6 +81,12 @@ export class ScenarioModel {
     this.usePlant(name);
   }
 
+  /** Whether the first screen's module simulates the plant called `name` (the
+   *  explorer's module runs the others). */
+  simulates(name) {
+    return this.catalog.get(name)?.plant.simulates ?? true;
+  }
+
   /** The catalog entry of the current plant. */
   entry() {
     return this.catalog.get(this.plant.name);

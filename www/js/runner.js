@@ -6,10 +6,12 @@ const WORKER = new URL('./worker.js', import.meta.url);
 
 export class Runner {
   /** `module` is the compiled WebAssembly.Module every worker instantiates, in
-   *  `script` (a module worker's URL). */
-  constructor(module, size, script = WORKER) {
+   *  `script` (a module worker's URL); `init` joins the workers' init message
+   *  (worker.js's { explorer: true } when `module` is the explorer's). */
+  constructor(module, size, script = WORKER, init = {}) {
     this.module = module;
     this.script = script;
+    this.init = init;
     this.size = Math.max(1, size);
     this.workers = [];
     this.job = 0;
@@ -18,7 +20,7 @@ export class Runner {
 
   spawn() {
     const worker = new Worker(this.script, { type: 'module' });
-    worker.postMessage({ type: 'init', module: this.module });
+    worker.postMessage({ ...this.init, type: 'init', module: this.module });
     const slot = { worker, busy: false };
     worker.onmessage = ({ data }) => this.onMessage(slot, data);
     worker.onerror = (e) => this.onMessage(slot, { type: 'failed', id: slot.job, scheme: slot.scheme, message: `worker error: ${e.message ?? 'unknown'}` });
@@ -100,5 +102,43 @@ export class Runner {
     } else {
       this.feed(slot, data.id);
     }
+  }
+}
+
+/**
+ * The main runs' pools: the first screen's module for the plants it simulates, and
+ * for the others (the n-link arm) a pool on the explorer's module, made when such a
+ * plant is first run. Runs as a Runner does: a new job supersedes the one in
+ * flight, whichever pool it is on.
+ */
+export class MainRunners {
+  /** `first` is the first screen's pool; `explorer()` resolves to the explorer's
+   *  compiled module; `onExplorer(scenario)` says whether a scenario's plant needs it. */
+  constructor(first, explorer, onExplorer) {
+    Object.assign(this, { first, explorer, onExplorer });
+    this.size = first.size;
+    this.asked = 0;
+  }
+
+  async run(scenario, tasks, callbacks, job) {
+    this.asked += 1;
+    if (!this.onExplorer(scenario)) {
+      this.other?.cancel();
+      return this.first.run(scenario, tasks, callbacks, job);
+    }
+    this.first.cancel();
+    const ticket = this.asked;
+    this.making ??= this.explorer().then((module) => new Runner(module, this.size, WORKER, { explorer: true }));
+    const other = await this.making;
+    this.other = other;
+    // A newer job (or a cancel) came while the explorer's module loaded.
+    if (ticket !== this.asked) return { cancelled: true };
+    return other.run(scenario, tasks, callbacks, job);
+  }
+
+  cancel() {
+    this.asked += 1;
+    this.first.cancel();
+    this.other?.cancel();
   }
 }

@@ -1,21 +1,32 @@
 // A simulation worker of the main runs: runs one scheme at a time in its own
-// instance of the first screen's WASM module, so the page never waits on a
+// instance of the first screen's WASM module (or of the explorer's, for a plant
+// only that module simulates: the n-link arm), so the page never waits on a
 // simulation. Traces leave as transferred Float64Arrays. (The rate study's, the
 // ensembles' and the maps' jobs run in explore-worker.js, on the explorer's module.)
-import { initSync, runScheme } from '../pkg/els_playground.js';
-
 const text = (err) => String(err?.message ?? err);
 
-self.onmessage = ({ data: msg }) => {
+/** The module's runScheme once the worker's instance is made. */
+let ready = null;
+
+async function instantiate({ module, explorer }) {
+  try {
+    const glue = await (explorer ? import('../pkg/els_explorer.js') : import('../pkg/els_playground.js'));
+    glue.initSync({ module });
+    return glue.runScheme;
+  } catch (err) {
+    self.postMessage({ type: 'failed', id: -1, message: `the simulator failed to start: ${text(err)}` });
+    return null;
+  }
+}
+
+self.onmessage = async ({ data: msg }) => {
   if (msg.type === 'init') {
-    try {
-      initSync({ module: msg.module });
-    } catch (err) {
-      self.postMessage({ type: 'failed', id: -1, message: `the simulator failed to start: ${text(err)}` });
-    }
+    ready = instantiate(msg);
     return;
   }
   if (msg.type !== 'run') return;
+  const runScheme = await ready;
+  if (!runScheme) return;
   const { id, scheme, scenario } = msg;
   try {
     let reported = 0;
