@@ -18,6 +18,7 @@ pub mod model;
 pub mod plot;
 pub mod rates;
 pub mod report;
+pub mod scale;
 pub mod scenario;
 pub mod scheme;
 pub mod sim;

@@ -1,12 +1,13 @@
 //! The paper's figures as charts over any plotters `DrawingBackend`: the signals a
 //! panel shows and one function per figure, so the CLI draws SVG files and the page
-//! draws the same charts (`panel` draws one; `rates` the rate-study chart;
+//! draws the same charts (`panel` draws one; `rates` the rate-study chart; `scale` the scale study's;
 //! `heatmap` a parameter map; `theme` the colours and text they share; `svg` the
 //! SVG they are drawn on, the same bytes on every target).
 
 mod heatmap;
 mod panel;
 mod rates;
+mod scale;
 mod svg;
 mod theme;
 
@@ -15,6 +16,7 @@ pub use panel::{
     decimate, draw_panel, draw_panels, Band, LegendSpot, Line, Mark, Panel, PlotArea, Rect, Scale, YAxis,
 };
 pub use rates::{draw_rates, rates_svg};
+pub use scale::{draw_scale, scale_svg};
 pub use svg::Svg;
 pub use theme::{color, Theme, REFERENCE};
 

@@ -17,6 +17,7 @@ mod nlink;
 mod physics;
 mod pieces;
 mod properties;
+mod scale;
 mod sweep;
 mod vessel;
 mod wasm_api;

@@ -136,7 +136,7 @@ fn bad_values_are_errors_that_name_the_field_and_the_module_stays_usable() {
 #[test]
 fn presets_and_charts() {
     let list = Array::from(&presets().unwrap());
-    assert_eq!(list.length(), 5);
+    assert_eq!(list.length(), 8);
     let first = list.get(0);
     assert_eq!(
         Reflect::get(&first, &"name".into()).unwrap().as_string().unwrap(),

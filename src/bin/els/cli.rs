@@ -55,6 +55,16 @@ pub enum Command {
     /// Run schemes as sampled-data controllers over a range of sampling rates beside
     /// continuous time; write rates.csv, summary.txt and rates.svg.
     Rates(RatesArgs),
+    /// Run every scheme on the n-link arm of each number of links in a range, with
+    /// its network learning and with its weights held at zero; write scale.csv,
+    /// summary.md and scale.svg.
+    ///
+    /// The config must be an n-link arm's (nlink_arm_N); it is carried to every n:
+    /// a per-joint field at the plant's default takes the default for n, one with
+    /// the same value at every joint keeps it. Runs go one after another, so that
+    /// their wall times (the `seconds` and `step_us` columns, the only ones that
+    /// differ between two runs of the command) are not shared with other runs.
+    Scale(ScaleArgs),
     /// Print the full default scenario as JSON (the shape a config file takes).
     Scenario,
 }
@@ -226,6 +236,21 @@ pub struct RatesArgs {
     /// Fastest sampling rate in Hz.
     #[arg(long, value_name = "HZ", default_value_t = els_playground::rates::RANGE.1)]
     pub to: f64,
+    /// Output folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+}
+
+#[derive(Args)]
+pub struct ScaleArgs {
+    #[command(flatten)]
+    pub setup: Setup,
+    /// Numbers of links: a range `A..B` (both included) or a list `A,B,C`, from 2 to 8.
+    #[arg(long, value_name = "RANGE", default_value = "2..8")]
+    pub links: String,
+    /// Scheme to run (repeatable) [default: all].
+    #[arg(long = "scheme", value_name = "NAME")]
+    pub schemes: Vec<String>,
     /// Output folder.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,

@@ -14,6 +14,7 @@ mod interrupt;
 mod job_array;
 mod rates;
 mod run;
+mod scale;
 mod shard;
 mod study;
 mod sweep;
@@ -60,6 +61,7 @@ fn execute(command: &Command) -> Result<ExitCode, String> {
         Command::Sweep(args) => sweep::sweep(args)?,
         Command::Merge(args) => merge(args)?,
         Command::Rates(args) => rates::rates(args)?,
+        Command::Scale(args) => scale::scale(args)?,
     }
     Ok(ExitCode::SUCCESS)
 }
