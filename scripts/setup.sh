@@ -3,8 +3,10 @@
 # target, the wasm-bindgen CLI at the exact version Cargo.lock pins, wasm-pack,
 # the npm packages (every devDependency at its pinned version), the reference
 # simulator's Python venv (reference/.venv, from reference/requirements.txt via
-# PyPI), with --browser Debian's chromium and with --parallel Debian's GNU parallel
-# (npm test runs docs/sharding.md's job-array line with it). Safe to run again.
+# PyPI), with --browser Debian's chromium, with --parallel Debian's GNU parallel
+# (npm test runs docs/sharding.md's job-array line with it) and with --slurm
+# Debian's slurm-wlm and munge (scripts/slurm-check.sh runs docs/sharding.md's
+# Slurm array script on this machine with them). Safe to run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,11 +15,13 @@ fail() { printf '[setup] ERROR: %s\n' "$*" >&2; exit 1; }
 
 browser=false
 parallel=false
+slurm=false
 for flag in "$@"; do
   case "$flag" in
     --browser) browser=true ;;
     --parallel) parallel=true ;;
-    *) fail "unknown option '$flag': the options are --browser and --parallel" ;;
+    --slurm) slurm=true ;;
+    *) fail "unknown option '$flag': the options are --browser, --parallel and --slurm" ;;
   esac
 done
 
@@ -93,5 +97,12 @@ if $browser && ! command -v chromium >/dev/null; then
 fi
 if $parallel && ! command -v parallel >/dev/null; then
   debian_install parallel "the job-array check (docs/sharding.md)"
+fi
+# slurm-wlm brings slurmctld, slurmd and the client commands; munge authenticates them.
+if $slurm && ! command -v munged >/dev/null; then
+  debian_install munge "the Slurm check (scripts/slurm-check.sh)"
+fi
+if $slurm && ! { command -v slurmctld && command -v slurmd && command -v sbatch; } >/dev/null; then
+  debian_install slurm-wlm "the Slurm check (scripts/slurm-check.sh)"
 fi
 say "toolchain ready"
