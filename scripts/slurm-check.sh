@@ -197,7 +197,7 @@ check_job_states() {
   for id in "$job" "$merge_job"; do
     states=$(scontrol -o show job "$id" | grep -o 'JobState=[A-Z_]* .* ExitCode=[0-9:]*' \
       | sed 's/JobState=\([A-Z_]*\) .* ExitCode=\([0-9:]*\)/\1 \2/' | sort | uniq -c)
-    say "job $id: $(tr -s ' \n' ' ' <<<"$states")"
+    say "job $id: $(awk '{ printf "%s%s task%s %s, exit code %s", sep, $1, ($1 == 1 ? "" : "s"), $2, $3; sep = "; " }' <<<"$states")"
     [ -n "$states" ] && ! grep -qv ' COMPLETED 0:0$' <<<"$states" || fail "job $id did not complete with exit code 0"
   done
 }
@@ -238,7 +238,9 @@ check_job_states
 shards=$(find shards -mindepth 1 -maxdepth 1 -type d | wc -l)
 recorded=$(grep -l '"system": "Slurm job array"' shards/*/shard.json | wc -l)
 [ "$recorded" = "$shards" ] || fail "$recorded of $shards shards' shard.json record a Slurm job array"
-say "array job $job: $shards shards, each shard.json naming the Slurm job array; merge job $merge_job: $(tr -d '\n' <slurm-"$merge_job".out)"
+say "array job $job: $shards shards, each shard.json naming the Slurm job array; the tasks printed:"
+cat els-sweep-"$job"_*.out
+say "merge job $merge_job printed: $(tr -d '\n' <slurm-"$merge_job".out)"
 
 say "the same sweep without --shard: $unsharded --out whole"
 t0=$SECONDS
