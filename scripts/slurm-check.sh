@@ -8,9 +8,8 @@
 # same sweep run without --shard, byte for byte. Prints PASS or FAIL with the
 # figures; the daemons are stopped and the folder removed on exit, whatever happens.
 #
-# Usage: bash scripts/slurm-check.sh   (as root, or as a user who may run the
-# daemons; installs Debian's slurm-wlm and munge through setup.sh --slurm when
-# missing). The daemons listen on ports 6817 and 6818, Slurm's own; set
+# Usage: bash scripts/slurm-check.sh   (tried as root only; installs Debian's
+# slurm-wlm and munge through setup.sh --slurm when missing). The daemons listen on ports 6817 and 6818, Slurm's own; set
 # SLURM_CHECK_CTLD_PORT and SLURM_CHECK_SLURMD_PORT when these are taken.
 set -euo pipefail
 cd "$(dirname "$0")/.."
