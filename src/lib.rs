@@ -12,6 +12,7 @@
 //! boundary module `wasm`.
 
 pub mod catalog;
+pub mod claims;
 pub mod control;
 pub mod ensemble;
 pub mod model;

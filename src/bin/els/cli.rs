@@ -55,6 +55,9 @@ pub enum Command {
     /// Run schemes as sampled-data controllers over a range of sampling rates beside
     /// continuous time; write rates.csv, summary.txt and rates.svg.
     Rates(RatesArgs),
+    /// Run the checks of the paper's claims C1-C8 and write their verdicts with
+    /// the evidence: claims.csv, claims.md and claims.json.
+    Claims(ClaimsArgs),
     /// Print the full default scenario as JSON (the shape a config file takes).
     Scenario,
 }
@@ -226,6 +229,25 @@ pub struct RatesArgs {
     /// Fastest sampling rate in Hz.
     #[arg(long, value_name = "HZ", default_value_t = els_playground::rates::RANGE.1)]
     pub to: f64,
+    /// Output folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+}
+
+#[derive(Args)]
+pub struct ClaimsArgs {
+    #[arg(long, value_name = "N", help = format!(
+        "Noise seeds 1-N for every check, from 1 to {} [default: each check's own]",
+        els_playground::claims::MAX_SEEDS
+    ))]
+    pub seeds: Option<u64>,
+    /// Horizon of every run in s, in place of each check's own (the files name it).
+    #[arg(long, value_name = "S")]
+    pub tf: Option<f64>,
+    #[arg(long, value_name = "FILE.md", help = format!(
+        "Also write claims.md into FILE between the lines {} and {}", crate::claims::BEGIN, crate::claims::END
+    ))]
+    pub doc: Option<PathBuf>,
     /// Output folder.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,

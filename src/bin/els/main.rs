@@ -1,12 +1,13 @@
 //! `els`: the native command line of the playground. Runs the schemes of a
 //! scenario, writes traces and metrics, prints the Table-1 comparison and draws the
 //! paper's figures; runs ensembles, parameter maps and rate studies on every core,
-//! whole or in shards that `els merge` joins.
+//! whole or in shards that `els merge` joins; checks the paper's claims.
 //!
 //! This file is the entry: it parses the arguments, hands each subcommand to its
 //! family's module and turns the outcome into an exit code (2 for a usage or input
 //! error, 130 for an ensemble stopped by Ctrl-C).
 
+mod claims;
 mod cli;
 mod ensemble;
 mod files;
@@ -60,6 +61,7 @@ fn execute(command: &Command) -> Result<ExitCode, String> {
         Command::Sweep(args) => sweep::sweep(args)?,
         Command::Merge(args) => merge(args)?,
         Command::Rates(args) => rates::rates(args)?,
+        Command::Claims(args) => claims::claims(args)?,
     }
     Ok(ExitCode::SUCCESS)
 }
