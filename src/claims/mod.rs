@@ -293,3 +293,37 @@ impl Plan {
         Ok(findings)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_plan_runs_what_several_checks_read_once_and_wants_an_outcome_per_run() {
+        let plan = Plan::new(Some(1), None).unwrap();
+        // paper-printed 2, kappa-c 5 over 40 s and 2 over 400 s, gentle-start 3, tight-bound 4.
+        assert_eq!(plan.runs().len(), 16);
+        assert!(plan
+            .runs()
+            .iter()
+            .all(|(key, s)| s.disturbance.seed == key.seed && s.sim.t_f == key.t_f));
+        let one_horizon = Plan::new(Some(3), Some(1.0)).unwrap();
+        assert_eq!(
+            one_horizon.runs().len(),
+            3 * 14,
+            "the 400-s checks take the 40-s runs"
+        );
+        assert_eq!(plan.judge(&[]).unwrap_err(), ClaimsError::Outcomes(0, 16));
+    }
+
+    #[test]
+    fn a_plan_refuses_a_seed_count_or_horizon_out_of_range() {
+        assert_eq!(Plan::new(Some(0), None).unwrap_err(), ClaimsError::Seeds(0));
+        assert_eq!(
+            Plan::new(Some(MAX_SEEDS + 1), None).unwrap_err(),
+            ClaimsError::Seeds(MAX_SEEDS + 1)
+        );
+        let err = Plan::new(None, Some(f64::NAN)).unwrap_err().to_string();
+        assert!(err.starts_with("--tf NaN: paper-printed: sim.t_f"), "{err}");
+    }
+}

@@ -5,6 +5,7 @@
 
 mod behaviour;
 mod catalog;
+mod claims;
 mod cli;
 mod config;
 mod determinism;
