@@ -172,4 +172,6 @@ for scheme in direct indirect; do
     "$out/map-$scheme/grid.csv"
   cp "$out/map-$scheme/heatmap.svg" "docs/figures/map-$scheme.svg"
 done
+# 10. The claims C1-C8, checked: every check's verdict, into docs/reproduction.md.
+run claims claims --out "$out/claims" --doc docs/reproduction.md
 echo "study outputs in $out, figures in docs/figures"
