@@ -47,7 +47,7 @@ pub fn preset_json(name: &str) -> Option<&'static str> {
 }
 
 /// One claim of the paper.
-#[derive(Debug, Serialize)]
+#[derive(Debug)]
 pub struct Claim {
     /// Its label in the study: "C1" to "C8".
     pub id: &'static str,
@@ -63,7 +63,7 @@ pub struct Claim {
 }
 
 /// One test of a claim: the runs its predicate reads, and how to read them.
-#[derive(Debug, Serialize)]
+#[derive(Debug)]
 pub struct Check {
     /// The preset, by name ([`preset_json`]).
     pub preset: &'static str,
@@ -104,7 +104,7 @@ impl Reading {
 }
 
 /// One run a plan needs: a preset's scenario with its horizon and a seed, and a scheme.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct RunKey {
     pub preset: &'static str,
     pub scheme: Scheme,

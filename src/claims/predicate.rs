@@ -9,8 +9,7 @@ use crate::scheme::Scheme;
 use crate::sim::metrics::SETTLING_BAND;
 
 /// What a predicate found.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Verdict {
     /// The runs did what the claim says.
     Holds,
@@ -40,7 +39,7 @@ pub struct Evidence {
 }
 
 /// A verdict and its evidence.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Judgement {
     pub verdict: Verdict,
     pub evidence: Vec<Evidence>,

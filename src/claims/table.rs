@@ -184,6 +184,8 @@ struct JsonClaim<'a> {
     id: &'static str,
     statement: &'static str,
     short: &'static str,
+    /// The rule and its thresholds, as data.
+    predicate: super::Predicate,
     checks: Vec<JsonCheck<'a>>,
 }
 
@@ -205,6 +207,7 @@ pub fn claims_json(plan: &Plan, findings: &[Finding]) -> String {
                 id: f.claim.id,
                 statement: f.claim.statement,
                 short: f.claim.short,
+                predicate: f.claim.predicate,
                 checks: Vec::new(),
             });
         }
