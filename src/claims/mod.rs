@@ -162,7 +162,7 @@ pub enum ClaimsError {
     Outcomes(usize, usize),
 }
 
-/// A check's runs, each once.
+/// The runs of every check, each once, and which checks read which.
 #[derive(Clone, Debug)]
 pub struct Plan {
     /// The seed count that replaced each check's own, if any.

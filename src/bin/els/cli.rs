@@ -237,7 +237,7 @@ pub struct RatesArgs {
 #[derive(Args)]
 pub struct ClaimsArgs {
     #[arg(long, value_name = "N", help = format!(
-        "Noise seeds 1-N for every check, from 1 to {} [default: each check's own]",
+        "Noise seeds 1-N for every check, from 1 to {} [default: each check's own, 20]",
         els_playground::claims::MAX_SEEDS
     ))]
     pub seeds: Option<u64>,
