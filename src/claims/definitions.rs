@@ -7,7 +7,7 @@ use super::{Check, Claim, Predicate, Reading};
 use crate::scheme::Scheme::{self, Damwooc, Direct, Iamwooc, Indirect, Smc};
 
 /// The seeds every check takes unless a plan sets another count: the study's 20.
-const SEEDS: u64 = 20;
+pub const SEEDS: u64 = 20;
 const LAWS: &[Scheme] = &[Direct, Indirect];
 const WITH_SMC: &[Scheme] = &[Smc, Direct, Indirect];
 const FIG_6: &[Scheme] = &[Direct, Indirect, Damwooc, Iamwooc];

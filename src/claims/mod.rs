@@ -19,7 +19,7 @@ use serde::Serialize;
 use crate::scenario::Scenario;
 use crate::scheme::Scheme;
 use crate::sim::{Metrics, Run, Status};
-pub use definitions::CLAIMS;
+pub use definitions::{CLAIMS, SEEDS};
 pub use predicate::{Judgement, Predicate, Verdict};
 pub use table::{claims_csv, claims_json, claims_markdown};
 

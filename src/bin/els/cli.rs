@@ -237,8 +237,9 @@ pub struct RatesArgs {
 #[derive(Args)]
 pub struct ClaimsArgs {
     #[arg(long, value_name = "N", help = format!(
-        "Noise seeds 1-N for every check, from 1 to {} [default: each check's own, 20]",
-        els_playground::claims::MAX_SEEDS
+        "Noise seeds 1-N for every check, from 1 to {} [default: each check's own, {}]",
+        els_playground::claims::MAX_SEEDS,
+        els_playground::claims::SEEDS
     ))]
     pub seeds: Option<u64>,
     /// Horizon of every run in s, in place of each check's own (the files name it).
