@@ -65,6 +65,9 @@ pub enum Command {
     /// their wall times (the `seconds` and `step_us` columns, the only ones that
     /// differ between two runs of the command) are not shared with other runs.
     Scale(ScaleArgs),
+    /// Run the checks of the paper's claims C1-C8 and write their verdicts with
+    /// the evidence: claims.csv, claims.md and claims.json.
+    Claims(ClaimsArgs),
     /// Print the full default scenario as JSON (the shape a config file takes).
     Scenario,
 }
@@ -251,6 +254,26 @@ pub struct ScaleArgs {
     /// Scheme to run (repeatable) [default: all].
     #[arg(long = "scheme", value_name = "NAME")]
     pub schemes: Vec<String>,
+    /// Output folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+}
+
+#[derive(Args)]
+pub struct ClaimsArgs {
+    #[arg(long, value_name = "N", help = format!(
+        "Noise seeds 1-N for every check, from 1 to {} [default: each check's own, {}]",
+        els_playground::claims::MAX_SEEDS,
+        els_playground::claims::SEEDS
+    ))]
+    pub seeds: Option<u64>,
+    /// Horizon of every run in s, in place of each check's own (the files name it).
+    #[arg(long, value_name = "S")]
+    pub tf: Option<f64>,
+    #[arg(long, value_name = "FILE.md", help = format!(
+        "Also write claims.md into FILE between the lines {} and {}", crate::claims::BEGIN, crate::claims::END
+    ))]
+    pub doc: Option<PathBuf>,
     /// Output folder.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
