@@ -41,7 +41,8 @@ pub fn arm_of(base: &Scenario, links: usize) -> Result<Scenario, ScenarioError> 
     let defaults = |plant: PlantModel| {
         serde_json::to_value(Scenario::default_for(plant)).expect("a scenario always serialises")
     };
-    let (was, will) = (defaults(base.plant.clone()), defaults(target.clone()));
+    let own = PlantModel::from_name(base.plant.name()).expect("a plant's name names it");
+    let (was, will) = (defaults(own), defaults(target.clone()));
     let mut tree = serde_json::to_value(base).expect("a scenario always serialises");
     for spec in base.fields().filter(|f| f.per_joint) {
         let pointer = format!("/{}", spec.path.replace('.', "/"));
@@ -303,7 +304,7 @@ mod tests {
 
     #[test]
     fn a_scenario_is_carried_to_another_number_of_links_field_by_field() {
-        let three = Scenario::from_json(r#"{"plant": {"model": "nlink_arm_3", "g": 9.0}, "task": {"kappa_d": [0, 0, 0]}, "direct": {"k": 8}}"#).unwrap();
+        let three = Scenario::from_json(r#"{"plant": {"model": "nlink_arm_3", "g": 9.0, "viscous": [0, 0, 0]}, "task": {"kappa_d": [0, 0, 0]}, "direct": {"k": 8}}"#).unwrap();
         let six = arm_of(&three, 6).unwrap();
         assert_eq!(six.plant.name(), "nlink_arm_6");
         assert_eq!(
@@ -325,6 +326,7 @@ mod tests {
             (9.0, 6, nlink::MASS / 6.0),
             "the chain of the same mass, its g kept"
         );
+        assert_eq!(arm.viscous, vec![0.0; 6], "a plant's own per-link field, carried");
         let uneven = Scenario::from_json(
             r#"{"plant": {"model": "nlink_arm_3"}, "task": {"kappa_c": [1.2, 1.3, 1.2]}}"#,
         )
