@@ -175,8 +175,8 @@ done
 # 10. The claims C1-C8, checked: every check's verdict, into docs/reproduction.md.
 run claims claims --out "$out/claims" --doc docs/reproduction.md
 # 11. The n-link arm over its number of links, with its joints' damping and without.
-run scale scale --config scenarios/nlink-3.json --out "$out/scale"
+run scale scale --config scenarios/nlink-3.json --repeat 3 --out "$out/scale"
 cp "$out/scale/scale.svg" docs/figures/scale.svg
-run scale-no-damping scale --config docs/readings/nlink-no-damping.json --out "$out/scale-no-damping"
+run scale-no-damping scale --config docs/readings/nlink-no-damping.json --repeat 3 --out "$out/scale-no-damping"
 cp "$out/scale-no-damping/scale.svg" docs/figures/scale-no-damping.svg
 echo "study outputs in $out, figures in docs/figures"

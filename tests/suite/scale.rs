@@ -38,6 +38,8 @@ fn scale_runs_each_scheme_on_each_number_of_links_learning_and_with_its_weights_
             "2..4",
             "--tf",
             "0.5",
+            "--repeat",
+            "2",
             "--scheme",
             "direct",
             "--scheme",
@@ -96,6 +98,16 @@ fn scale_runs_each_scheme_on_each_number_of_links_learning_and_with_its_weights_
             "{err}"
         );
     }
+    let out = els(&[
+        "scale",
+        "--config",
+        "scenarios/nlink-3.json",
+        "--repeat",
+        "0",
+        "--out",
+        dirs[0].to_str().unwrap(),
+    ]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--repeat 0: must be from 1 to 20"));
     let out = els(&[
         "scale",
         "--config",

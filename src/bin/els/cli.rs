@@ -251,6 +251,10 @@ pub struct ScaleArgs {
     /// Numbers of links: a range `A..B` (both included) or a list `A,B,C`, from 2 to 8.
     #[arg(long, value_name = "RANGE", default_value = "2..8")]
     pub links: String,
+    /// Runs of each case whose fastest wall time is kept, from 1 to 20 (the results
+    /// are the same bits each time; only the timing's noise drops).
+    #[arg(long, value_name = "R", default_value_t = 1)]
+    pub repeat: u32,
     /// Scheme to run (repeatable) [default: all].
     #[arg(long = "scheme", value_name = "NAME")]
     pub schemes: Vec<String>,

@@ -1,6 +1,6 @@
 //! `els scale`: every scheme on the n-link arm for each number of links of a range,
 //! with its network learning and with its weights at zero, one run after another
-//! (their wall times are the study's cost figures), written as scale.csv, a
+//! (their wall times, the fastest of `--repeat`, are the study's cost figures), written as scale.csv, a
 //! summary and scale.svg.
 
 use std::time::Instant;
@@ -15,6 +15,9 @@ use crate::files::{create, say, write};
 /// `els scale`: the study over the links of `--links`.
 pub fn scale(args: &ScaleArgs) -> Result<(), String> {
     let links = parse_links(&args.links)?;
+    if !(1..=20).contains(&args.repeat) {
+        return Err(format!("--repeat {}: must be from 1 to 20", args.repeat));
+    }
     let base = args.setup.scenario()?;
     let schemes = parse_schemes(&args.schemes)?;
     let arms = links
@@ -27,9 +30,8 @@ pub fn scale(args: &ScaleArgs) -> Result<(), String> {
     for (&n, arm) in links.iter().zip(&arms) {
         for &scheme in &schemes {
             for (network, scenario) in [(true, arm.clone()), (false, without_network(arm))] {
-                let begun = Instant::now();
-                let run = simulate(&scenario, scheme).map_err(|e| format!("{n} links, {scheme}: {e}"))?;
-                let seconds = begun.elapsed().as_secs_f64();
+                let (run, seconds) = fastest(args.repeat, || simulate(&scenario, scheme))
+                    .map_err(|e| format!("{n} links, {scheme}: {e}"))?;
                 lines.push(ScaleLine::of(&run, n, network, seconds, &scenario.network));
             }
         }
@@ -50,6 +52,20 @@ pub fn scale(args: &ScaleArgs) -> Result<(), String> {
         start.elapsed().as_secs_f64(),
         args.out.display()
     ))
+}
+
+/// The result of `run` with the fastest of `repeat` wall times, in s.
+fn fastest<T, E>(repeat: u32, mut run: impl FnMut() -> Result<T, E>) -> Result<(T, f64), E> {
+    let mut best: Option<(T, f64)> = None;
+    for _ in 0..repeat {
+        let begun = Instant::now();
+        let result = run()?;
+        let seconds = begun.elapsed().as_secs_f64();
+        if best.as_ref().is_none_or(|(_, b)| seconds < *b) {
+            best = Some((result, seconds));
+        }
+    }
+    Ok(best.expect("at least one run"))
 }
 
 /// The numbers of links `A..B` or `A,B,C` names, each from 2 to 8, in the order given.
