@@ -110,7 +110,7 @@ try {
   await changes(page, 'direct.k', (i) => 16 + (i % 2) * 4 + i * 0.01);
   await changes(page, 'plant.m2', (i) => 0.8 + (i % 2) * 0.02 + i * 0.001);
   await explorer(env.context, env.base);
-  for (const [name, what] of [['els_playground', 'the first screen'], ['els_explorer', 'the explorer']]) {
+  for (const [name, what] of [['els_playground', 'the first screen'], ['els_explorer', 'the explorer'], ['els_nlink', 'the n-link arm']]) {
     const wasm = readFileSync(new URL(`../www/pkg/${name}_bg.wasm`, import.meta.url));
     console.log(`WASM module of ${what} (${name}): ${wasm.length} bytes, ${gzipSync(wasm, { level: 9 }).length} bytes gzipped`);
   }

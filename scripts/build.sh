@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # npm run build: the finished static site in dist/ (page, scripts, WASM, presets,
-# docs), ready to copy to any static host. Each of the two modules (the first
-# screen's and the explorer's) is named by its content hash
+# docs), ready to copy to any static host. Each of the three modules (the first
+# screen's, the explorer's and the n-link arm's) is named by its content hash
 # (pkg/els_playground_bg.<16 hex>.wasm, pkg/els_explorer_bg.<16 hex>.wasm, main.js
 # pointed at them), so a host may cache them for good; every compressible file
 # gets a brotli (.br) and a gzip (.gz) copy beside it for hosts that serve those
@@ -18,7 +18,7 @@ cp -r scenarios dist/scenarios
 mkdir -p dist/docs && cp -r docs/. dist/docs/
 # Each module named by its content hash, and main.js pointed at it.
 modules=()
-for name in els_playground els_explorer; do
+for name in els_playground els_explorer els_nlink; do
   hash=$(sha256sum "dist/pkg/${name}_bg.wasm" | cut -c1-16)
   mv "dist/pkg/${name}_bg.wasm" "dist/pkg/${name}_bg.$hash.wasm"
   grep -q "'../pkg/${name}_bg.wasm'" dist/js/main.js \

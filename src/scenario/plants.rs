@@ -217,14 +217,14 @@ fn accept_chain<V: PlantVisitor>(p: &NLinkArm, visitor: V) -> Result<V::Output, 
     })
 }
 
-/// Without the `nlink` feature (the page's first-screen module) the n-link arm has
-/// no simulation: the page runs it with the explorer's module.
+/// Without the `nlink` feature (the page's first-screen and explorer modules) the
+/// n-link arm has no simulation: the page runs it with the n-link module.
 #[cfg(not(feature = "nlink"))]
 fn accept_chain<V: PlantVisitor>(p: &NLinkArm, _visitor: V) -> Result<V::Output, ScenarioError> {
     Err(ScenarioError::Invalid {
         field: "plant.model".into(),
         value: PlantModel::NAMES[p.links].into(),
-        allowed: "is simulated by the explorer's module (this build has no n-link arm simulation)".into(),
+        allowed: "is simulated by the page's n-link module, which it loads when the plant is chosen (this module has no n-link arm simulation)".into(),
     })
 }
 

@@ -119,8 +119,8 @@ pub fn plants() -> Result<JsValue, JsError> {
         in_the_paper: bool,
         /// How the animation draws it, with its default parameters.
         view: crate::scenario::PlantView,
-        /// Whether this module simulates it (the first screen's module leaves the
-        /// n-link arm to the explorer's).
+        /// Whether this module simulates it (the first screen's and the explorer's
+        /// modules leave the n-link arm to its own).
         simulates: bool,
     }
     let shipped: Vec<String> = PRESETS

@@ -13,6 +13,8 @@ const LATER = [
   '/js/explorer.js', '/js/robustness.js', '/js/maps.js', '/js/rates.js', '/js/explore-worker.js',
   '/pkg/els_explorer.js', '/pkg/els_explorer_bg.wasm',
 ];
+/** The n-link arm's module: fetched only when that plant is run, so never here. */
+const NLINK = ['/pkg/els_nlink.js', '/pkg/els_nlink_bg.wasm'];
 
 const kb = (n) => `${(n / 1000).toFixed(1)} KB`;
 const total = (list) => list.reduce((sum, r) => sum + r.bytes, 0);
@@ -82,6 +84,7 @@ describe('first screen', () => {
     await page.waitForFunction(() => document.getElementById('ens-section').dataset.state === 'done', null, { timeout: 120_000 });
     assert.match(await page.locator('#ens-state').innerText(), /^Done: 6 runs/);
     for (const path of LATER) assert.ok(answered.some((r) => r.path === path && !r.plain), `${path} was not loaded after the first screen`);
+    for (const path of NLINK) assert.ok(!answered.some((r) => r.path === path), `${path} was loaded for the two-link arm`);
     assert.deepEqual(page.errors, []);
     await context.close();
   });

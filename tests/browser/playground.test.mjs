@@ -410,7 +410,7 @@ describe('plants', () => {
     await bare.close();
   });
 
-  test('an arm of six links: its runs on the explorer\'s module, charts named joint 1 to joint 6, the chain drawn', async () => {
+  test('an arm of six links: its runs on the n-link module, charts named joint 1 to joint 6, the chain drawn', async () => {
     const page = await openPage(env.context, env.base);
     const armFrame = await page.locator('#arm-canvas').evaluate((c) => c.toDataURL());
     const n = await runs(page);
@@ -428,9 +428,9 @@ describe('plants', () => {
     for (const s of ['direct', 'indirect', 'smc']) {
       assert.match(await page.locator(`#statuses li[data-scheme=${s}]`).innerText(), /ran the 40 s/);
     }
-    // The explorer's module was fetched for these runs.
+    // The n-link module was fetched for these runs.
     const fetched = await page.evaluate(() => performance.getEntriesByType('resource').map((r) => r.name));
-    assert.ok(fetched.some((u) => /els_explorer_bg[.\w]*\.wasm$/.test(u)), 'the explorer\'s module ran them');
+    assert.ok(fetched.some((u) => /els_nlink_bg[.\w]*\.wasm$/.test(u)), 'the n-link module ran them');
     // The chain is drawn and moves with the cursor.
     const first = await page.locator('#arm-canvas').evaluate((c) => c.toDataURL());
     assert.notEqual(first, armFrame, 'six links are drawn instead of two');

@@ -2,7 +2,7 @@
 // the traces, and JS Errors with readable messages for hostile input.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { wasm, explorer } from './wasm.mjs';
+import { wasm, nlink } from './wasm.mjs';
 
 const short = { task: { kappa_d: [0, 0] }, sim: { t_f: 0.2 } };
 
@@ -43,7 +43,7 @@ test('plants, their fields and the metric rows of a run come from the module', (
   assert.match(iae.cells[0].text, /^\d\.\d{4}$/);
 });
 
-test('the n-link arm: its catalog in the first screen\'s module, its runs in the explorer\'s', () => {
+test('the n-link arm: its catalog in the first screen\'s module, its runs in its own', () => {
   const [arm] = wasm.plants().filter((p) => p.name === 'nlink_arm_4');
   assert.deepEqual([arm.label, arm.simulates, arm.view.kind, arm.view.links.length], ['Planar arm, 4 links', false, 'arm', 4]);
   assert.deepEqual(arm.dofs.map((d) => d.name), ['joint 1', 'joint 2', 'joint 3', 'joint 4']);
@@ -52,8 +52,8 @@ test('the n-link arm: its catalog in the first screen\'s module, its runs in the
   assert.deepEqual(fields.find((f) => f.path === 'plant.m').default, [0.6, 0.6, 0.6, 0.6]);
   assert.equal(fields.find((f) => f.path === 'task.q0').default.length, 4);
   const scenario = { plant: { model: 'nlink_arm_4' }, task: { kappa_d: [0, 0, 0, 0] }, sim: { t_f: 0.2 } };
-  assert.throws(() => wasm.runScheme(scenario, 'direct'), (err) => err.field === 'plant.model' && /explorer/.test(err.message), 'the first screen\'s module names where the run is');
-  const run = explorer.runScheme(scenario, 'direct');
+  assert.throws(() => wasm.runScheme(scenario, 'direct'), (err) => err.field === 'plant.model' && /n-link module/.test(err.message), 'the first screen\'s module names where the run is');
+  const run = nlink.runScheme(scenario, 'direct');
   assert.equal(run.columns().q4.length, 21);
   run.free();
 });

@@ -7,14 +7,14 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { wasm, explorer, repo } from './wasm.mjs';
+import { wasm, nlink, repo } from './wasm.mjs';
 
 const els = join(repo, 'target/release/els');
 const schemes = ['direct', 'indirect', 'smc', 'damwooc', 'iamwooc'];
 
-// The n-link arm runs in the explorer's module (the page's first screen leaves it out).
+// The n-link arm runs in its own module (the first screen's and the explorer's leave it out).
 for (const preset of ['paper-printed', 'kappa-c', 'gentle-start', 'vessel-figure-eight', 'vessel-at-rest', 'nlink-3', 'nlink-6']) {
-  const module = preset.startsWith('nlink') ? explorer : wasm;
+  const module = preset.startsWith('nlink') ? nlink : wasm;
   test(`native and WASM traces are identical: ${preset}`, () => {
     const out = mkdtempSync(join(tmpdir(), 'els-bits-'));
     try {

@@ -1,6 +1,7 @@
-// The page's two WASM modules as scripts/build-wasm.sh builds them: the first
+// The page's three WASM modules as scripts/build-wasm.sh builds them: the first
 // screen's (els_playground) leaves out the rate study, the map and the ensembles,
-// which only the explorer's (els_explorer) has, and stays within its size budget.
+// which the explorer's (els_explorer) has, and stays within its size budget; only
+// the n-link module (els_nlink) simulates the n-link arm.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -25,8 +26,24 @@ test('the first screen\'s module has none of the explorer\'s exports; the explor
   for (const name of Object.keys(first)) assert.ok(name in explorer, `the explorer's module lacks ${name}`);
 });
 
+test('only the n-link module simulates the n-link arm, and it has every export of the explorer\'s', async () => {
+  const { readFileSync } = await import('node:fs');
+  const load = async (name) => {
+    const glue = await import(pkg(`${name}.js`));
+    glue.initSync({ module: readFileSync(pkg(`${name}_bg.wasm`)) });
+    return glue;
+  };
+  const [explorer, nlink] = [await load('els_explorer'), await load('els_nlink')];
+  for (const name of Object.keys(explorer)) assert.ok(name in nlink, `the n-link module lacks ${name}`);
+  const scenario = { plant: { model: 'nlink_arm_3' }, task: { kappa_d: [0, 0, 0] }, sim: { t_f: 0.1 } };
+  assert.throws(() => explorer.runScheme(scenario, 'direct'), (err) => err.field === 'plant.model');
+  const run = nlink.runScheme(scenario, 'direct');
+  assert.equal(run.columns().q3.length, 11);
+  run.free();
+});
+
 test('the first screen\'s module is within its size budget, gzipped', () => {
-  const sizes = Object.fromEntries(['els_playground', 'els_explorer'].map((name) => {
+  const sizes = Object.fromEntries(['els_playground', 'els_explorer', 'els_nlink'].map((name) => {
     const file = fileURLToPath(pkg(`${name}_bg.wasm`));
     return [name, { raw: statSync(file).size, gzipped: execFileSync('gzip', ['-9c', file], { maxBuffer: 1 << 24 }).length }];
   }));

@@ -1,12 +1,25 @@
 // A worker of the explorer's pools (the rate study's, the ensemble's and the
 // map's: explorer.js PanelPool): runs one job's part at a time in its own instance
-// of the explorer's WASM module. A rate study's lines, an ensemble member's line
+// of the explorer's WASM module (or of the n-link module, which has the explorer's
+// code and the n-link arm's simulation, for that plant). A rate study's lines, an ensemble member's line
 // and band signals (transferred bytes) and a map cell leave as plain objects. An
 // ensemble's members and a map's cells are run through a handle that reads the
 // job's scenario and definition once.
-import { initSync, rateStudy, EnsembleMembers, MapCells } from '../pkg/els_explorer.js';
-
 const text = (err) => String(err?.message ?? err);
+
+/** The module's exports once the worker's instance is made (null if it failed). */
+let ready = null;
+
+async function instantiate({ module, nlink }) {
+  try {
+    const glue = await (nlink ? import('../pkg/els_nlink.js') : import('../pkg/els_explorer.js'));
+    glue.initSync({ module });
+    return glue;
+  } catch (err) {
+    self.postMessage({ type: 'failed', id: -1, message: `the explorer's simulator failed to start: ${text(err)}` });
+    return null;
+  }
+}
 
 /** The handle of the job in flight: { id, type, handle }. */
 let job = null;
@@ -21,15 +34,14 @@ function jobHandle(msg, make) {
   return job.handle;
 }
 
-self.onmessage = ({ data: msg }) => {
+self.onmessage = async ({ data: msg }) => {
   if (msg.type === 'init') {
-    try {
-      initSync({ module: msg.module });
-    } catch (err) {
-      self.postMessage({ type: 'failed', id: -1, message: `the explorer's simulator failed to start: ${text(err)}` });
-    }
+    ready = instantiate(msg);
     return;
   }
+  const glue = await ready;
+  if (!glue) return;
+  const { rateStudy, EnsembleMembers, MapCells } = glue;
   const { id, scheme, scenario } = msg;
   if (msg.type === 'rates') {
     try {

@@ -2,23 +2,24 @@
 // (so the main runs, a rate study, an ensemble and a map never cancel each other)
 // on the explorer's module, the reading of their form's numbers, and the
 // definition text a permalink keeps.
-import { Runner } from './runner.js';
+import { Runner, RunnersByPlant } from './runner.js';
 
 /** The explorer's worker script. */
 const WORKER = new URL('./explore-worker.js', import.meta.url);
 
 /** A worker pool of its own for one panel, made on first use. */
 export class PanelPool {
-  /** Workers instantiate `module` (the explorer's compiled module); the pool has
-   *  as many as `size`. */
-  constructor(module, size) {
-    this.module = module;
-    this.size = size;
+  /** Workers instantiate `module` (the explorer's compiled module), or for a
+   *  scenario that `needsNlink` the one `nlinkModule()` resolves to; the pool has as
+   *  many as `size`. */
+  constructor(module, size, nlinkModule, needsNlink) {
+    Object.assign(this, { module, size, nlinkModule, needsNlink });
   }
 
   /** The pool, made now if it is not yet. */
   runner() {
-    this.made ??= new Runner(this.module, this.size, WORKER);
+    const nlink = () => this.nlinkModule().then((m) => new Runner(m, this.size, WORKER, { nlink: true }));
+    this.made ??= new RunnersByPlant(new Runner(this.module, this.size, WORKER), nlink, this.needsNlink);
     return this.made;
   }
 

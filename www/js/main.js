@@ -15,7 +15,7 @@
 // start when a permalink asks for an ensemble or a map (see LazyPanel, explorer()).
 import init from '../pkg/els_playground.js';
 import { $, fatal, nextTask } from './dom.js';
-import { MainRunners, Runner } from './runner.js';
+import { Runner, RunnersByPlant } from './runner.js';
 import { ScenarioModel } from './model.js';
 import { RunSession } from './session.js';
 import { Toolbar } from './toolbar.js';
@@ -114,6 +114,11 @@ function explorer() {
   return explorerLoading;
 }
 
+/** The n-link module (the n-link arm's simulation besides the explorer's code),
+ *  compiled on the first call; only workers instantiate it. */
+let nlinkLoading = null;
+const nlinkModule = () => (nlinkLoading ??= compile(new URL('../pkg/els_nlink_bg.wasm', import.meta.url)));
+
 /** Shows the page once its parts are built and the first run has started (or been
  *  refused), so that nothing moves as they arrive (style.css, `booting`). */
 const reveal = () => document.body.classList.remove('booting');
@@ -123,8 +128,9 @@ async function start(module) {
   // The workers first: they compile their instances while the page is built.
   const first = new Runner(module, Math.min(navigator.hardwareConcurrency || 2, 5));
   const model = new ScenarioModel();
-  // A plant the first screen's module does not simulate runs on the explorer's.
-  const runner = new MainRunners(first, explorer, (scenario) => !model.simulates(scenario.plant.model));
+  // A plant the first screen's module does not simulate runs on the n-link module.
+  const needsNlink = (scenario) => !model.simulates(scenario.plant.model);
+  const runner = new RunnersByPlant(first, () => nlinkModule().then((m) => new Runner(m, first.size, undefined, { nlink: true })), needsNlink);
   // A link's ensemble and map run once the first runs are done.
   let linked = null;
   const session = new RunSession(model, runner, {
@@ -182,15 +188,15 @@ async function start(module) {
   // never cancel each other (a change of the page cancels the rate study).
   const rates = new LazyPanel('rate-section', async () => {
     const [explorerModule, { PanelPool }, { RateStudy }] = await Promise.all([explorer(), import('./explorer.js'), import('./rates.js')]);
-    return new RateStudy(session, new PanelPool(explorerModule, runner.size));
+    return new RateStudy(session, new PanelPool(explorerModule, runner.size, nlinkModule, needsNlink));
   });
   const ensemble = new LazyPanel('ens-section', async () => {
     const [explorerModule, { PanelPool }, { EnsemblePanel }] = await Promise.all([explorer(), import('./explorer.js'), import('./robustness.js')]);
-    return new EnsemblePanel(model, session, new PanelPool(explorerModule, runner.size), () => view.draw());
+    return new EnsemblePanel(model, session, new PanelPool(explorerModule, runner.size, nlinkModule, needsNlink), () => view.draw());
   });
   const map = new LazyPanel('map-section', async () => {
     const [explorerModule, { PanelPool }, { MapPanel }] = await Promise.all([explorer(), import('./explorer.js'), import('./maps.js')]);
-    return new MapPanel(model, session, new PanelPool(explorerModule, runner.size));
+    return new MapPanel(model, session, new PanelPool(explorerModule, runner.size, nlinkModule, needsNlink));
   });
   const embed = new EmbedApi(model, session, toolbar);
 

@@ -7,7 +7,8 @@ const WORKER = new URL('./worker.js', import.meta.url);
 export class Runner {
   /** `module` is the compiled WebAssembly.Module every worker instantiates, in
    *  `script` (a module worker's URL); `init` joins the workers' init message
-   *  (worker.js's { explorer: true } when `module` is the explorer's). */
+   *  ({ nlink: true } when `module` is the n-link module, for the worker to load its
+   *  glue). */
   constructor(module, size, script = WORKER, init = {}) {
     this.module = module;
     this.script = script;
@@ -106,29 +107,29 @@ export class Runner {
 }
 
 /**
- * The main runs' pools: the first screen's module for the plants it simulates, and
- * for the others (the n-link arm) a pool on the explorer's module, made when such a
- * plant is first run. Runs as a Runner does: a new job supersedes the one in
- * flight, whichever pool it is on.
+ * Two pools by plant: `first` for the plants its module simulates, and for the
+ * others (the n-link arm) a pool on the n-link module, made when such a plant is
+ * first run. Runs as a Runner does: a new job supersedes the one in flight,
+ * whichever pool it is on.
  */
-export class MainRunners {
-  /** `first` is the first screen's pool; `explorer()` resolves to the explorer's
-   *  compiled module; `onExplorer(scenario)` says whether a scenario's plant needs it. */
-  constructor(first, explorer, onExplorer) {
-    Object.assign(this, { first, explorer, onExplorer });
+export class RunnersByPlant {
+  /** `first` is the usual pool; `makeOther()` resolves to the n-link module's pool;
+   *  `needsOther(scenario)` says whether a scenario's plant needs it. */
+  constructor(first, makeOther, needsOther) {
+    Object.assign(this, { first, makeOther, needsOther });
     this.size = first.size;
     this.asked = 0;
   }
 
   async run(scenario, tasks, callbacks, job) {
     this.asked += 1;
-    if (!this.onExplorer(scenario)) {
+    if (!this.needsOther(scenario)) {
       this.other?.cancel();
       return this.first.run(scenario, tasks, callbacks, job);
     }
     this.first.cancel();
     const ticket = this.asked;
-    this.making ??= this.explorer().then((module) => new Runner(module, this.size, WORKER, { explorer: true }));
+    this.making ??= this.makeOther();
     const other = await this.making;
     this.other = other;
     // A newer job (or a cancel) came while the explorer's module loaded.

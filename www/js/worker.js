@@ -1,6 +1,6 @@
 // A simulation worker of the main runs: runs one scheme at a time in its own
-// instance of the first screen's WASM module (or of the explorer's, for a plant
-// only that module simulates: the n-link arm), so the page never waits on a
+// instance of the first screen's WASM module (or of the n-link module, for the
+// plant only that module simulates), so the page never waits on a
 // simulation. Traces leave as transferred Float64Arrays. (The rate study's, the
 // ensembles' and the maps' jobs run in explore-worker.js, on the explorer's module.)
 const text = (err) => String(err?.message ?? err);
@@ -8,9 +8,9 @@ const text = (err) => String(err?.message ?? err);
 /** The module's runScheme once the worker's instance is made. */
 let ready = null;
 
-async function instantiate({ module, explorer }) {
+async function instantiate({ module, nlink }) {
   try {
-    const glue = await (explorer ? import('../pkg/els_explorer.js') : import('../pkg/els_playground.js'));
+    const glue = await (nlink ? import('../pkg/els_nlink.js') : import('../pkg/els_playground.js'));
     glue.initSync({ module });
     return glue.runScheme;
   } catch (err) {
