@@ -1,7 +1,8 @@
 //! The JS boundary: the only module with `#[wasm_bindgen]`, split by concern —
 //! [`catalog`] (the names, fields, presets and limits the page shows), [`run`] (one
 //! scheme's run, streamed), `rates` (rate studies), [`charts`] (the runs the page
-//! draws, reads and exports), `ensemble`, `members` and `map` (the explorer's work).
+//! draws, reads and exports), `ensemble`, `members`, `map` and `claims` (the
+//! explorer's work).
 //! Scenarios come in as JS objects of the CLI's JSON shape; runs go out as status,
 //! metrics and traces copied into owned `Float64Array`s; charts go out as SVG text
 //! drawn by the same chart functions the CLI uses. Every failure reaches JS as an
@@ -9,9 +10,10 @@
 //! the field's dotted path.
 //!
 //! The page's first screen loads a module built without the `explorer` feature:
-//! it leaves out the rate study (`rates`), the map (`map`, `mapAxes`) and the
-//! ensembles (`ensemble`, `members`), and with them the code only they reach
-//! (sweeps, perturbation draws, the band reducer, the heat map and rate charts);
+//! it leaves out the rate study (`rates`), the map (`map`, `mapAxes`), the
+//! ensembles (`ensemble`, `members`) and the claims (`claims`), and with them
+//! the code only they reach (sweeps, perturbation draws, the band reducer, the
+//! heat map and rate charts, the claims' plan and predicates);
 //! the explorer's panels and workers load the module built with it when first
 //! opened, and the charts draw an ensemble's bands as it gives them.
 
@@ -25,6 +27,8 @@ use crate::scheme::Scheme;
 
 mod catalog;
 mod charts;
+#[cfg(feature = "explorer")]
+mod claims;
 #[cfg(feature = "explorer")]
 mod ensemble;
 #[cfg(feature = "explorer")]
@@ -41,6 +45,8 @@ pub use catalog::{
     default_scenario, fields, forms, plants, presets, schemes, validate_scenario, MAX_SEED, PAGE_MEMBERS,
 };
 pub use charts::{Chart, Charts};
+#[cfg(feature = "explorer")]
+pub use claims::{claim_seeds, ClaimPlan};
 #[cfg(feature = "explorer")]
 pub use ensemble::EnsembleRuns;
 #[cfg(feature = "explorer")]
