@@ -21,7 +21,7 @@ use crate::scheme::Scheme;
 use crate::sim::{Metrics, Run, Status};
 pub use definitions::{CLAIMS, SEEDS};
 pub use predicate::{Judgement, Predicate, Verdict};
-pub use table::{claims_csv, claims_json, claims_markdown};
+pub use table::{claims_csv, claims_json, claims_markdown, evidence};
 
 /// The most noise seeds a check may take (`--seeds`).
 pub const MAX_SEEDS: u64 = 100;

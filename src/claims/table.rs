@@ -44,7 +44,8 @@ fn method(f: &Finding) -> String {
         .unwrap_or_default()
 }
 
-fn evidence(items: &[Evidence]) -> String {
+/// A check's evidence in a line, as claims.csv and claims.md write it.
+pub fn evidence(items: &[Evidence]) -> String {
     let each: Vec<String> = items
         .iter()
         .map(|e| {

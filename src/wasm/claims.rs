@@ -1,14 +1,14 @@
 //! The paper's claims on the page: the plan of `els claims` (src/claims) for a seed
 //! count, each of its runs simulated as the CLI simulates it, and the verdicts of
-//! the runs' outcomes written as the CLI's claims.json, by the library's own
-//! predicates. The main thread holds a plan for the run list and the verdicts; each
+//! the runs' outcomes, by the library's own predicates, written as the CLI's
+//! claims.json (with each check's evidence as its claims.csv words it). The main thread holds a plan for the run list and the verdicts; each
 //! worker holds one to run its share.
 
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::{field_error, scenario_error, to_js};
-use crate::claims::{claims_json, Outcome, Plan, MAX_SEEDS, SEEDS};
+use crate::claims::{claims_json, evidence, Outcome, Plan, MAX_SEEDS, SEEDS};
 use crate::scenario::Scenario;
 
 /// The claims' seed field: its label, range and the library's default count.
@@ -100,15 +100,24 @@ impl ClaimPlan {
         })?)
     }
 
-    /// The verdict of every check from `outcomes` (`run`'s, one per run in order),
-    /// as the text of the claims.json `els claims` writes for the same seeds.
-    pub fn judge(&self, outcomes: JsValue) -> Result<String, JsError> {
+    /// The verdict of every check from `outcomes` (`run`'s, one per run in order):
+    /// { json (the text of the claims.json `els claims` writes for the same seeds),
+    /// evidence (each check's evidence in a line, as its claims.csv writes it) }.
+    pub fn judge(&self, outcomes: JsValue) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        struct Judged {
+            json: String,
+            evidence: Vec<String>,
+        }
         let outcomes: Vec<Outcome> =
             serde_wasm_bindgen::from_value(outcomes).map_err(|e| JsError::new(&format!("outcomes: {e}")))?;
         let findings = self
             .plan
             .judge(&outcomes)
             .map_err(|e| JsError::new(&e.to_string()))?;
-        Ok(claims_json(&self.plan, &findings))
+        to_js(&Judged {
+            json: claims_json(&self.plan, &findings),
+            evidence: findings.iter().map(|f| evidence(&f.judgement.evidence)).collect(),
+        })
     }
 }

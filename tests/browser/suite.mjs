@@ -5,6 +5,7 @@
 import { after } from 'node:test';
 import { holdBrowser } from './harness.mjs';
 import './a11y.test.mjs';
+import './claims.test.mjs';
 import './course.test.mjs';
 import './embed.test.mjs';
 import './explorer.test.mjs';

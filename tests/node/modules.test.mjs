@@ -1,6 +1,7 @@
 // The page's two WASM modules as scripts/build-wasm.sh builds them: the first
-// screen's (els_playground) leaves out the rate study, the map and the ensembles,
-// which only the explorer's (els_explorer) has, and stays within its size budget.
+// screen's (els_playground) leaves out the rate study, the map, the ensembles and
+// the claims, which only the explorer's (els_explorer) has, and stays within its
+// size budget.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -9,7 +10,7 @@ import { fileURLToPath } from 'node:url';
 
 const pkg = (file) => new URL(`../../www/pkg/${file}`, import.meta.url);
 /** What only the explorer's panels and workers use. */
-const EXPLORER = ['rateStudy', 'rateReport', 'mapAxes', 'MapJob', 'MapCells', 'EnsembleMembers', 'EnsembleRuns'];
+const EXPLORER = ['rateStudy', 'rateReport', 'mapAxes', 'MapJob', 'MapCells', 'EnsembleMembers', 'EnsembleRuns', 'claimSeeds', 'ClaimPlan'];
 /** The first screen's module, gzip -9 as build-wasm.sh reports it, at most this many
  *  bytes (the one module that held the explorer too: 469,782; the issue's goal is
  *  250 KB, see docs/performance.md for what the rest weighs). */

@@ -1,10 +1,11 @@
-// A worker of the explorer's pools (the rate study's, the ensemble's and the
-// map's: explorer.js PanelPool): runs one job's part at a time in its own instance
-// of the explorer's WASM module. A rate study's lines, an ensemble member's line
-// and band signals (transferred bytes) and a map cell leave as plain objects. An
-// ensemble's members and a map's cells are run through a handle that reads the
-// job's scenario and definition once.
-import { initSync, rateStudy, EnsembleMembers, MapCells } from '../pkg/els_explorer.js';
+// A worker of the explorer's pools (the rate study's, the ensemble's, the map's
+// and the claims': explorer.js PanelPool): runs one job's part at a time in its
+// own instance of the explorer's WASM module. A rate study's lines, an ensemble
+// member's line and band signals (transferred bytes), a map cell and a claim's run
+// leave as plain objects. An ensemble's members, a map's cells and the claims'
+// runs are run through a handle that reads the job's scenario and definition (the
+// claims' plan) once.
+import { initSync, rateStudy, EnsembleMembers, MapCells, ClaimPlan } from '../pkg/els_explorer.js';
 
 const text = (err) => String(err?.message ?? err);
 
@@ -48,6 +49,15 @@ self.onmessage = ({ data: msg }) => {
       self.postMessage({ type: 'done', id, scheme, k: msg.k, run }, [run.signals.buffer]);
     } catch (err) {
       self.postMessage({ type: 'failed', id, scheme, k: msg.k, message: text(err) });
+    }
+    return;
+  }
+  if (msg.type === 'claim-run') {
+    try {
+      const plan = jobHandle(msg, () => new ClaimPlan(msg.seeds));
+      self.postMessage({ type: 'done', id, scheme, i: msg.i, ran: plan.run(msg.i) });
+    } catch (err) {
+      self.postMessage({ type: 'failed', id, scheme, i: msg.i, message: text(err) });
     }
     return;
   }

@@ -3,10 +3,10 @@
 // handed the parts it talks to: the scenario model (model.js: catalog, state,
 // permalink), the run session (session.js: runs, reuse, workers), the controls
 // (toolbar.js), the run view (view.js: charts, metrics, animation, exports) with
-// the pins (pins.js), the rate study (rates.js), the explorer's ensemble and map
-// panels (robustness.js, maps.js) and the embed API (embed.js). A new panel is one
-// module plus its markup, built and wired here. Nothing from the URL, a file or a
-// run is ever inserted as HTML.
+// the pins (pins.js), the rate study (rates.js), the explorer's ensemble, map and
+// claims panels (robustness.js, maps.js, claims.js) and the embed API (embed.js).
+// A new panel is one module plus its markup, built and wired here. Nothing from
+// the URL, a file or a run is ever inserted as HTML.
 //
 // The rate study and the explorer are not part of the first screen: their scripts
 // and the explorer's WASM module (els_explorer: the first screen's module,
@@ -156,7 +156,7 @@ async function start(module) {
       await pins.simulate();
       pins.render();
       if (!session.done) return;
-      for (const lazy of [rates, ensemble, map]) lazy.prefetch();
+      for (const lazy of [rates, ensemble, map, claims]) lazy.prefetch();
       // The ensemble and the map a permalink defined run once.
       if (!linked) return;
       const { ensemble: runEnsemble, map: runMap } = linked;
@@ -177,9 +177,9 @@ async function start(module) {
     plantChanged: () => map.when((panel) => panel.plantChanged()),
     view: () => view.draw(),
   });
-  // The rate study, the ensemble and the map have a worker pool each on the
-  // explorer's module, so that the main runs, a rate study, an ensemble and a map
-  // never cancel each other (a change of the page cancels the rate study).
+  // The rate study, the ensemble, the map and the claims have a worker pool each
+  // on the explorer's module, so that the main runs and their jobs never cancel
+  // each other (a change of the page cancels the rate study).
   const rates = new LazyPanel('rate-section', async () => {
     const [explorerModule, { PanelPool }, { RateStudy }] = await Promise.all([explorer(), import('./explorer.js'), import('./rates.js')]);
     return new RateStudy(session, new PanelPool(explorerModule, runner.size));
@@ -191,6 +191,10 @@ async function start(module) {
   const map = new LazyPanel('map-section', async () => {
     const [explorerModule, { PanelPool }, { MapPanel }] = await Promise.all([explorer(), import('./explorer.js'), import('./maps.js')]);
     return new MapPanel(model, session, new PanelPool(explorerModule, runner.size));
+  });
+  const claims = new LazyPanel('claims-section', async () => {
+    const [explorerModule, { PanelPool }, { ClaimsPanel }] = await Promise.all([explorer(), import('./explorer.js'), import('./claims.js')]);
+    return new ClaimsPanel(model, new PanelPool(explorerModule, runner.size));
   });
   const embed = new EmbedApi(model, session, toolbar);
 

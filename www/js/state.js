@@ -11,7 +11,7 @@
 // Field values stay text here: they are validated like typed input by the
 // controls, and never inserted as HTML.
 
-export const SECTIONS = ['arm', 'metrics', 'status', 'rates', 'ensemble', 'map'];
+export const SECTIONS = ['arm', 'metrics', 'status', 'rates', 'ensemble', 'map', 'claims'];
 export const MAX_PINS = 6;
 /** Longest value a link (and a typed field) may hold, in characters. */
 export const MAX_PARAM = 200;

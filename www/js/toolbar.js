@@ -299,6 +299,7 @@ export class Toolbar {
       $('rate-section').hidden = !plots.includes('rates');
       $('ens-section').hidden = !plots.includes('ensemble');
       $('map-section').hidden = !plots.includes('map');
+      $('claims-section').hidden = !plots.includes('claims');
     }
   }
 }
