@@ -105,6 +105,7 @@ describe('claims panel', () => {
 
   test('a run\'s link loads it into the main view: its preset, scheme, seed and horizon', async () => {
     const link = page.locator('[data-check="C2.2"] .claim-runs a', { hasText: 'kappa-c, indirect, seed 2, 400 s' });
+    await page.locator('[data-check="C2.2"] summary').click();
     const before = await runs(page);
     await link.click();
     await finished(page, before);
@@ -123,6 +124,7 @@ describe('claims panel', () => {
 
     // A run of a reading the page has no preset for: the nearest preset with its fields changed.
     const tight = page.locator('[data-check="C8.2"] .claim-runs a', { hasText: 'tight-bound, damwooc, seed 2' });
+    await page.locator('[data-check="C8.2"] summary').click();
     const next = await runs(page);
     await tight.click();
     await finished(page, next);

@@ -66,7 +66,7 @@ export class ClaimsPanel {
         if (this.job !== job) return;
         job.finished += 1;
         bar.value = job.finished / runs.length;
-        if (data.type === 'failed') job.failures.push(`${describe(runs[data.i])}: ${data.message}`);
+        if (data.type === 'failed') job.failures.push(`${runs[data.i] ? describe(runs[data.i]) : 'the workers'}: ${data.message}`);
         else job.ran[data.i] = data.ran;
         say(`Ran ${job.finished} of ${runs.length} runs (${seconds(job)} s)…`);
       },
