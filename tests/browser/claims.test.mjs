@@ -1,6 +1,7 @@
 // The claims panel in headless Debian chromium: its verdicts and its claims.json
 // against `els claims` for the same seed count, a seed count out of range refused
-// with the field named, and a run's link loading that run into the main view.
+// with the field named, the results accessible (axe-core, light and dark) and
+// within a phone's width, and a run's link loading that run into the main view.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -10,6 +11,7 @@ import { join } from 'node:path';
 import { start, openPage, finished, runs, repo } from './harness.mjs';
 
 const els = join(repo, 'target/release/els');
+const AXE = readFileSync(join(repo, 'node_modules/axe-core/axe.min.js'), 'utf8');
 /** Two seeds: every check has a run with a seed other than the presets' own. */
 const SEEDS = '2';
 
@@ -79,7 +81,7 @@ describe('claims panel', () => {
     const expected = JSON.parse(cli);
     const want = expected.claims.flatMap((c) => c.checks.map((k) => [c.id, k.check, k.reading_words]));
     const shown = await page.$$eval('#claims-result [data-check]', (items) => items.map((li) => [
-      li.closest('[data-claim]').dataset.claim, li.dataset.check, li.querySelector('.reading').textContent]));
+      li.closest('[data-claim]').dataset.claim, li.dataset.check, li.querySelector('.verdict').textContent]));
     assert.deepEqual(shown, want, 'each check with its verdict, in order');
     assert.ok(want.some(([, , words]) => words === 'refuted') && want.some(([, , words]) => words.startsWith('observed')),
       'the checks have verdicts of more than one kind');
@@ -101,6 +103,23 @@ describe('claims panel', () => {
     await page.locator('#claims-result button', { hasText: 'claims.json' }).click();
     assert.equal(readFileSync(await (await download).path(), 'utf8'), cli, 'claims.json byte for byte as els claims writes it');
     assert.deepEqual(page.errors, []);
+  });
+
+  test('the results have no axe-core violation, light and dark, and fit a phone\'s width', async () => {
+    await page.locator('[data-check="C1.1"] summary').click();
+    await page.evaluate(AXE);
+    for (const colorScheme of ['light', 'dark']) {
+      await page.emulateMedia({ colorScheme });
+      const violations = await page.evaluate(async () => (await window.axe.run('#claims-section')).violations
+        .map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`));
+      assert.deepEqual(violations, [], colorScheme);
+    }
+    await page.emulateMedia({ colorScheme: 'light' });
+    await page.setViewportSize({ width: 390, height: 844 });
+    const wide = await page.$$eval('#claims-section *', (all) => all.filter((e) => e.getBoundingClientRect().right > 391).map((e) => e.tagName + (e.id ? `#${e.id}` : '')));
+    assert.deepEqual(wide.slice(0, 5), [], 'nothing in the panel is wider than the phone');
+    await page.setViewportSize({ width: 1400, height: 1000 });
+    await page.locator('[data-check="C1.1"] summary').click();
   });
 
   test('a run\'s link loads it into the main view: its preset, scheme, seed and horizon', async () => {

@@ -139,10 +139,11 @@ export class ClaimsPanel {
     li.dataset.reading = check.reading;
     const head = document.createElement('p');
     const verdict = document.createElement('strong');
-    verdict.className = `reading reading-${check.reading}`;
+    verdict.className = `verdict verdict-${check.reading}`;
     verdict.textContent = check.reading_words;
     head.append(`${check.check}: `, verdict);
-    const setup = `${check.preset}: ${check.schemes.join(', ')}; noise seeds 1 to ${check.seeds}; ${check.t_f} s, ${check.integrator} at dt = ${check.dt} s.`;
+    const seeds = check.seeds === 1 ? 'noise seed 1' : `noise seeds 1 to ${check.seeds}`;
+    const setup = `${check.preset}: ${check.schemes.join(', ')}; ${seeds}; ${check.t_f} s, ${check.integrator} at dt = ${check.dt} s.`;
     const runs = document.createElement('details');
     const summary = document.createElement('summary');
     summary.textContent = `Its ${check.runs.length} runs: open one in the view above`;
