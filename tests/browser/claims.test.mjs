@@ -67,6 +67,16 @@ describe('claims panel', () => {
     }
   });
 
+  test('Stop stops the check and shows no verdict', async () => {
+    await page.fill('#claims-seeds', '1');
+    await page.click('#claims-run');
+    await page.click('#claims-stop');
+    await settled(page);
+    assert.equal(await page.locator('#claims-section').getAttribute('data-state'), 'stopped');
+    assert.match(await page.locator('#claims-state').innerText(), /^Stopped after \d+ of 16 runs .*none is shown/);
+    assert.equal(await page.locator('#claims-result [data-check]').count(), 0);
+  });
+
   test('the verdicts, evidence and claims.json are those of els claims for the same seeds', async () => {
     await page.fill('#claims-seeds', SEEDS);
     // A second click supersedes the first check (its verdicts are never shown).

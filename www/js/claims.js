@@ -50,15 +50,16 @@ export class ClaimsPanel {
       return;
     }
     const runs = plan.runs();
-    const job = { plan, runs, ran: new Array(runs.length), failures: [], finished: 0, started: performance.now() };
+    const job = { runs, ran: new Array(runs.length), failures: [], finished: 0, started: performance.now() };
     this.job = job;
     $('claims-result').replaceChildren();
+    $('claims-error').textContent = '';
     $('claims-section').dataset.state = 'running';
     $('claims-stop').disabled = false;
     const bar = $('claims-progress');
     bar.hidden = false;
     bar.value = 0;
-    say(`Running the ${runs.length} runs of the claims' checks (noise seeds 1 to ${seeds.value})…`);
+    say(`Running the ${runs.length} runs of the claims' checks (${seedWords(seeds.value)})…`);
     const tasks = runs.map((r, i) => ({ scheme: r.scheme, i }));
     const outcome = await this.pool.runner().run(null, tasks, {
       onProgress: () => {},
@@ -142,8 +143,7 @@ export class ClaimsPanel {
     verdict.className = `verdict verdict-${check.reading}`;
     verdict.textContent = check.reading_words;
     head.append(`${check.check}: `, verdict);
-    const seeds = check.seeds === 1 ? 'noise seed 1' : `noise seeds 1 to ${check.seeds}`;
-    const setup = `${check.preset}: ${check.schemes.join(', ')}; ${seeds}; ${check.t_f} s, ${check.integrator} at dt = ${check.dt} s.`;
+    const setup = `${check.preset}: ${check.schemes.join(', ')}; ${seedWords(check.seeds)}; ${check.t_f} s, ${check.integrator} at dt = ${check.dt} s.`;
     const runs = document.createElement('details');
     const summary = document.createElement('summary');
     summary.textContent = `Its ${check.runs.length} runs: open one in the view above`;
@@ -186,6 +186,9 @@ export class ClaimsPanel {
 
 /** A run's key in the plan and in claims.json. */
 const runKey = (r) => `${r.preset}/${r.scheme}/${r.seed}/${r.t_f}`;
+
+/** "noise seed 1", or "noise seeds 1 to 20". */
+const seedWords = (n) => (n === 1 ? 'noise seed 1' : `noise seeds 1 to ${n}`);
 
 /** "kappa-c, direct, seed 3, 400 s". */
 const describe = (r) => `${r.preset}, ${r.scheme}, seed ${r.seed}, ${r.t_f} s`;
