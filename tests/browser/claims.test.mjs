@@ -154,6 +154,7 @@ describe('claims panel', () => {
     // A run of a reading the page has no preset for: the nearest preset with its fields changed.
     const tight = page.locator('[data-check="C8.2"] .claim-runs a', { hasText: 'tight-bound, damwooc, seed 2' });
     await page.locator('[data-check="C8.2"] summary').click();
+    assert.match(await tight.getAttribute('title'), /^Opens the preset paper-printed with damwooc alone, changing .*κ_c.*; .*noise/);
     const next = await runs(page);
     await tight.click();
     await finished(page, next);

@@ -152,7 +152,9 @@ export class ClaimsPanel {
     for (const r of check.runs) {
       const i = index.get(runKey(r));
       const a = document.createElement('a');
-      a.href = this.hash(job.runs[i]);
+      const link = this.link(job.runs[i]);
+      a.href = link.hash;
+      a.title = link.title;
       a.textContent = describe(r);
       a.addEventListener('click', () => $('plots').scrollIntoView({ block: 'start' }));
       const run = document.createElement('li');
@@ -164,10 +166,11 @@ export class ClaimsPanel {
     return li;
   }
 
-  /** The permalink of planned run `run`: its scheme alone, on the page's preset
-   *  whose fields differ least from the run's scenario, with those fields changed
-   *  (its noise seed and horizon among them when they differ). */
-  hash(run) {
+  /** The permalink of planned run `run` and what it opens in words: { hash,
+   *  title }. It shows the run's scheme alone, on the page's preset whose fields
+   *  differ least from the run's scenario, with those fields changed (its noise
+   *  seed and horizon among them when they differ). */
+  link(run) {
     let best = null;
     for (const preset of this.model.presets) {
       const { fields } = this.model.catalog.get(preset.plant);
@@ -178,9 +181,13 @@ export class ClaimsPanel {
         if (text !== fieldText(f, getPath(preset.scenario, f.path))) overrides[f.path] = text;
       }
       const size = Object.keys(overrides).length - (preset.name === run.preset ? 0.5 : 0);
-      if (!best || size < best.size) best = { size, preset: preset.name, overrides };
+      if (!best || size < best.size) best = { size, preset: preset.name, overrides, fields };
     }
-    return `#${writePin({ preset: best.preset, schemes: [run.scheme], overrides: best.overrides })}`;
+    const changed = Object.keys(best.overrides).map((path) => best.fields.find((f) => f.path === path).label);
+    return {
+      hash: `#${writePin({ preset: best.preset, schemes: [run.scheme], overrides: best.overrides })}`,
+      title: `Opens the preset ${best.preset} with ${run.scheme} alone${changed.length ? `, changing ${changed.join('; ')}` : ''}`,
+    };
   }
 }
 

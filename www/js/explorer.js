@@ -1,6 +1,6 @@
-// What the rate study, the robustness panel and the map share: a worker pool each
-// (so the main runs, a rate study, an ensemble and a map never cancel each other)
-// on the explorer's module, the reading of their form's numbers, and the
+// What the rate study, the robustness panel, the map and the claims share: a
+// worker pool each (so the main runs, a rate study, an ensemble, a map and a check
+// of the claims never cancel each other) on the explorer's module, the reading of their form's numbers, and the
 // definition text a permalink keeps.
 import { Runner } from './runner.js';
 
