@@ -22,6 +22,7 @@ export class ClaimsPanel {
 
   build() {
     $('claims-seeds').value = String(this.field.default);
+    $('claims-seeds-hint').textContent = `(${this.field.min} to ${this.field.max}; the study takes ${this.field.default}, and 1 or 2 is quicker)`;
     $('claims-run').addEventListener('click', () => this.run());
     $('claims-stop').addEventListener('click', () => this.pool.cancel());
     $('claims-seeds').addEventListener('input', () => {
@@ -93,7 +94,9 @@ export class ClaimsPanel {
       const checks = doc.claims.flatMap((c) => c.checks);
       const counts = new Map();
       for (const c of checks) counts.set(c.reading_words, (counts.get(c.reading_words) ?? 0) + 1);
-      say(`Done: ${runs.length} runs in ${seconds(job)} s; ${checks.length} checks: ${[...counts].map(([w, n]) => `${n} ${w}`).join(', ')}.`);
+      const fewer = seeds.value < this.field.default
+        ? ` With fewer seeds than the study's ${this.field.default}, a check may read otherwise than in its table.` : '';
+      say(`Done: ${runs.length} runs in ${seconds(job)} s; ${checks.length} checks: ${[...counts].map(([w, n]) => `${n} ${w}`).join(', ')}.${fewer}`);
       window.__elsClaims = { seeds: seeds.value, runs: runs.length, ms: job.ms };
     } catch (err) {
       $('claims-section').dataset.state = 'failed';
