@@ -95,7 +95,7 @@ export class ClaimsPanel {
       const counts = new Map();
       for (const c of checks) counts.set(c.reading_words, (counts.get(c.reading_words) ?? 0) + 1);
       const fewer = seeds.value < this.field.default
-        ? ` With fewer seeds than the study's ${this.field.default}, a check may read otherwise than in its table.` : '';
+        ? ` With fewer seeds than the study's ${this.field.default}, a check may read otherwise than in the study's table (docs/reproduction.md, section 10).` : '';
       say(`Done: ${runs.length} runs in ${seconds(job)} s; ${checks.length} checks: ${[...counts].map(([w, n]) => `${n} ${w}`).join(', ')}.${fewer}`);
       window.__elsClaims = { seeds: seeds.value, runs: runs.length, ms: job.ms };
     } catch (err) {
