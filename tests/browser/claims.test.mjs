@@ -1,7 +1,8 @@
 // The claims panel in headless Debian chromium: its verdicts and its claims.json
 // against `els claims` for the same seed count, a seed count out of range refused
-// with the field named, the results accessible (axe-core, light and dark) and
-// within a phone's width, and a run's link loading that run into the main view.
+// with the field named, Stop, the results accessible (axe-core, light and dark)
+// and within a phone's width, a run's link loading that run into the main view,
+// and an embed showing the panel only when asked.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -57,6 +58,14 @@ describe('claims panel', () => {
     await openPanel(page);
   });
   after(() => close());
+
+  test('an embed shows the panel only when plots= names it', async () => {
+    for (const [plots, hidden] of [['tracking1', true], ['tracking1,claims', false]]) {
+      const embed = await openPage(context, `${base}?embed=1&plots=${plots}`);
+      assert.equal(await embed.locator('#claims-section').isHidden(), hidden, plots);
+      await embed.close();
+    }
+  });
 
   test('a seed count out of range is refused, naming the field and its range', async () => {
     for (const text of ['0', '2.5', 'many', '101']) {
