@@ -1,10 +1,11 @@
-// A worker of the explorer's pools (the rate study's, the ensemble's and the
-// map's: explorer.js PanelPool): runs one job's part at a time in its own instance
-// of the explorer's WASM module (or of the n-link module, which has the explorer's
-// code and the n-link arm's simulation, for that plant). A rate study's lines, an ensemble member's line
-// and band signals (transferred bytes) and a map cell leave as plain objects. An
-// ensemble's members and a map's cells are run through a handle that reads the
-// job's scenario and definition once.
+// A worker of the explorer's pools (the rate study's, the ensemble's, the map's
+// and the claims': explorer.js PanelPool): runs one job's part at a time in its
+// own instance of the explorer's WASM module (or of the n-link module, which has the
+// explorer's code and the n-link arm's simulation, for that plant). A rate study's
+// lines, an ensemble member's line and band signals (transferred bytes), a map cell
+// and a claim's run leave as plain objects. An ensemble's members, a map's cells
+// and the claims' runs are run through a handle that reads the job's scenario and
+// definition (the claims' plan) once.
 const text = (err) => String(err?.message ?? err);
 
 /** The module's exports once the worker's instance is made (null if it failed). */
@@ -41,7 +42,7 @@ self.onmessage = async ({ data: msg }) => {
   }
   const glue = await ready;
   if (!glue) return;
-  const { rateStudy, EnsembleMembers, MapCells } = glue;
+  const { rateStudy, EnsembleMembers, MapCells, ClaimPlan } = glue;
   const { id, scheme, scenario } = msg;
   if (msg.type === 'rates') {
     try {
@@ -60,6 +61,15 @@ self.onmessage = async ({ data: msg }) => {
       self.postMessage({ type: 'done', id, scheme, k: msg.k, run }, [run.signals.buffer]);
     } catch (err) {
       self.postMessage({ type: 'failed', id, scheme, k: msg.k, message: text(err) });
+    }
+    return;
+  }
+  if (msg.type === 'claim-run') {
+    try {
+      const plan = jobHandle(msg, () => new ClaimPlan(msg.seeds));
+      self.postMessage({ type: 'done', id, scheme, i: msg.i, ran: plan.run(msg.i) });
+    } catch (err) {
+      self.postMessage({ type: 'failed', id, scheme, i: msg.i, message: text(err) });
     }
     return;
   }

@@ -123,7 +123,8 @@ export class RunnersByPlant {
 
   async run(scenario, tasks, callbacks, job) {
     this.asked += 1;
-    if (!this.needsOther(scenario)) {
+    // A job without a scenario (the claims' runs name their own presets) runs on `first`.
+    if (!scenario || !this.needsOther(scenario)) {
       this.other?.cancel();
       return this.first.run(scenario, tasks, callbacks, job);
     }
