@@ -7,6 +7,11 @@ const pkg = await import(new URL('../../www/pkg/els_playground.js', import.meta.
 pkg.initSync({ module: readFileSync(new URL('../../www/pkg/els_playground_bg.wasm', import.meta.url)) });
 export const wasm = pkg;
 
+// The explorer's module (the rate study, the map, the ensembles' members, the claims).
+const explorerPkg = await import(new URL('../../www/pkg/els_explorer.js', import.meta.url));
+explorerPkg.initSync({ module: readFileSync(new URL('../../www/pkg/els_explorer_bg.wasm', import.meta.url)) });
+export const explorer = explorerPkg;
+
 // The n-link module (the crate with every feature: the explorer's code and the
 // n-link arm's runs).
 const nlinkPkg = await import(new URL('../../www/pkg/els_nlink.js', import.meta.url));
