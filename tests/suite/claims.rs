@@ -3,18 +3,8 @@
 //! bad input refused in one line that names the flag.
 #![cfg(not(target_arch = "wasm32"))]
 
+use super::cli::{els, temp_dir};
 use std::path::Path;
-use std::process::Command;
-
-use super::cli::temp_dir;
-
-fn els(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_els"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap()
-}
 
 fn read(dir: &Path, name: &str) -> String {
     std::fs::read_to_string(dir.join(name)).unwrap()

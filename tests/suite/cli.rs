@@ -3,7 +3,7 @@
 
 use std::process::Command;
 
-fn els(args: &[&str]) -> std::process::Output {
+pub(crate) fn els(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_els"))
         .args(args)
         .current_dir(env!("CARGO_MANIFEST_DIR"))

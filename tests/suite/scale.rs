@@ -1,17 +1,7 @@
 //! `els scale`: the n-link arm's study over its number of links, run as a user would.
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::process::Command;
-
-use super::cli::temp_dir;
-
-fn els(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_els"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap()
-}
+use super::cli::{els, temp_dir};
 
 /// scale.csv without its two timing columns (`seconds`, `step_us`), the only ones
 /// that differ between two runs.
