@@ -1,17 +1,11 @@
 // The scenario controls, built from the field metadata the WASM module gives
 // (label, unit, kind, range, default), never from a copy of the defaults.
-import { MAX_PARAM } from './state.js';
-
-/** Longest part of a value a message quotes, in characters. */
-const QUOTED = 24;
+import { MAX_PARAM, excerpt } from './state.js';
 
 /** Least and most width of a number's input, in characters: it widens to show its
  *  whole value (a vessel's -2.256194490192345), up to the most. */
 const INPUT_CHARS = [3, 22];
 const fitInput = (input) => { input.size = Math.min(INPUT_CHARS[1], Math.max(INPUT_CHARS[0], input.value.length + 1)); };
-
-/** `text`, or its start with an ellipsis when it is longer than a message quotes. */
-export const excerpt = (text) => (text.length > QUOTED ? `${text.slice(0, QUOTED - 1)}…` : text);
 
 function describeLimit(limit, below) {
   if (!limit) return '';

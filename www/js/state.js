@@ -17,6 +17,22 @@ export const MAX_PINS = 6;
 export const MAX_PARAM = 200;
 const MAX_PIN = 2000;
 const MAX_PARAMS = 100;
+/** Longest part of a value a message quotes, in characters. */
+const QUOTED = 24;
+
+/** `text`, or its start with an ellipsis when it is longer than a message quotes. */
+export const excerpt = (text) => (text.length > QUOTED ? `${text.slice(0, QUOTED - 1)}…` : text);
+
+/** What is wrong with a time window from `from` to `to` (texts of seconds; an empty
+ *  start is 0, an empty end the run's), or null when it can be read. */
+export function windowProblem(from, to) {
+  const seconds = (t) => (t === '' ? null : Number(t));
+  const a = seconds(from) ?? 0;
+  const b = seconds(to);
+  if (!Number.isFinite(a) || a < 0) return `the start "${excerpt(from)}" must be a number of seconds ≥ 0`;
+  if (b !== null && !(Number.isFinite(b) && b > a)) return `the end "${excerpt(to)}" must be a number of seconds after the start`;
+  return null;
+}
 
 /** Reads the parameters of the query and the hash (the hash wins), and the pins. */
 function params(location) {
@@ -68,15 +84,10 @@ function list(value, allowed) {
   return value.split(',').map((s) => s.trim()).filter((s) => allowed.includes(s));
 }
 
-/**
- * The state a URL asks for. `fieldPaths`, `schemeNames`, `signalNames` and
- * `scaleNames` say what exists; `presetNames` which presets do; `shownAtFirst`
- * which schemes run unless the URL says. Unknown keys are reported in `ignored`.
- */
-export function readState(location, { fieldPaths, schemeNames, presetNames, signalNames, plantNames, shownAtFirst, scaleNames }) {
-  const { values: p, pins } = params(location);
-  const ignored = [];
-  const state = {
+/** The state of a page whose URL asks for nothing: `shownAtFirst` are the schemes
+ *  it runs. */
+export function blankState(shownAtFirst) {
+  return {
     preset: null,
     plant: null,
     overrides: {},
@@ -92,8 +103,19 @@ export function readState(location, { fieldPaths, schemeNames, presetNames, sign
     locked: null,
     ensemble: null,
     map: null,
-    ignored,
+    ignored: [],
   };
+}
+
+/**
+ * The state a URL asks for. `fieldPaths`, `schemeNames`, `signalNames` and
+ * `scaleNames` say what exists; `presetNames` which presets do; `shownAtFirst`
+ * which schemes run unless the URL says. Unknown keys are reported in `ignored`.
+ */
+export function readState(location, { fieldPaths, schemeNames, presetNames, signalNames, plantNames, shownAtFirst, scaleNames }) {
+  const { values: p, pins } = params(location);
+  const state = blankState(shownAtFirst);
+  const { ignored } = state;
   for (const text of pins) {
     const pin = readPin(text, { presetNames, schemeNames, fieldPaths });
     if (pin) state.pins.push(pin);

@@ -1,22 +1,12 @@
 // The toolbar and the controls: plant, preset, view, time window and permalink,
 // the scheme toggles, the field controls with the preset's note and the input
 // errors, the warnings a link gave, and what an embed shows of them.
-import { buildControls, excerpt, fieldText } from './controls.js';
+import { buildControls, fieldText } from './controls.js';
 import { $, note } from './dom.js';
+import { windowProblem } from './state.js';
 
 /** Quiet time after the last keystroke before input errors are announced, in ms. */
 const ANNOUNCE_MS = 900;
-
-/** What is wrong with a time window typed as `from` and `to` (seconds; an empty
- *  start is 0, an empty end the run's), or null when it can be read. */
-function windowProblem(from, to) {
-  const seconds = (t) => (t === '' ? null : Number(t));
-  const a = seconds(from) ?? 0;
-  const b = seconds(to);
-  if (!Number.isFinite(a) || a < 0) return `Time window: the start "${excerpt(from)}" must be a number of seconds ≥ 0; the charts show the whole run.`;
-  if (b !== null && !(Number.isFinite(b) && b > a)) return `Time window: the end "${excerpt(to)}" must be a number of seconds after the start; the charts show the whole run.`;
-  return null;
-}
 
 export class Toolbar {
   /**
@@ -133,7 +123,7 @@ export class Toolbar {
     const problem = windowProblem(from.value.trim(), to.value.trim());
     const error = $('window-error');
     error.hidden = !problem;
-    error.textContent = problem ?? '';
+    error.textContent = problem ? `Time window: ${problem}; the charts show the whole run.` : '';
     for (const input of [from, to]) {
       input.setAttribute('aria-invalid', String(Boolean(problem)));
       input.setAttribute('aria-describedby', error.id);
