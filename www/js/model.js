@@ -1,12 +1,13 @@
 // The scenario model: the module's catalog (plants, presets, fields, schemes and the
 // signals each plant's charts show), which plant and preset the page is on, the
 // fields the user changed (as text, validated like typed input), the scenario they
-// make, and its permalink. It knows nothing of the DOM but the URL. In an embed it
-// also decides, for every path that changes fields, which fields that path may
-// change (`mayChange`, `hold`).
+// make, its permalink and its saved state (saved-state.js). It knows nothing of the
+// DOM but the URL. In an embed it also decides, for every path that changes fields,
+// which fields that path may change (`mayChange`, `hold`).
 import { forms, validateScenario, schemes as schemeList, plants as plantList, fields as fieldList, presets as presetList, Charts } from '../pkg/els_playground.js';
 import { fieldText, parseField, withLabels } from './controls.js';
-import { getPath, setPath, readState, writeHash } from './state.js';
+import { blankState, getPath, setPath, readState, writeHash } from './state.js';
+import { readWholeState } from './saved-state.js';
 
 /** The parts of a link that set up a lesson in an embed: fixed for the frame's life,
  *  whatever Back, Forward or a new hash says. */
@@ -30,7 +31,8 @@ export class ScenarioModel {
       return [plant.name, { plant, fields: fieldList(plant.name), signals, bounded, scales, presets }];
     }));
     const everywhere = (pick) => [...new Set([...this.catalog.values()].flatMap(pick))];
-    // The names a URL may use, to read it now and after Back or Forward.
+    // The names a URL or a saved state may use, to read it now and after Back or
+    // Forward; `byPlant` those of each plant.
     this.stateNames = {
       fieldPaths: everywhere((c) => c.fields.map((f) => f.path)),
       schemeNames: this.schemes.map((s) => s.name),
@@ -39,6 +41,11 @@ export class ScenarioModel {
       plantNames: this.plants.map((p) => p.name),
       shownAtFirst: this.schemes.filter((s) => s.shown_at_first).map((s) => s.name),
       scaleNames: forms().scales,
+      byPlant: new Map([...this.catalog].map(([name, c]) => [name, {
+        presetNames: c.presets.map((p) => p.name),
+        fieldPaths: c.fields.map((f) => f.path),
+        signalNames: c.signals,
+      }])),
     };
     this.state = readState(location, this.stateNames);
     this.resolvePreset();
@@ -173,9 +180,11 @@ export class ScenarioModel {
     }
   }
 
-  /** The note of the last change that dropped changed fields or kept locked ones, once. */
+  /** The note of the last change that dropped changed fields, kept locked ones or
+   *  loaded a saved state, once. */
   takeDroppedNote() {
-    const text = [this.droppedNote, this.heldNote].filter(Boolean).join(' ') || null;
+    const text = [this.loadedNote, this.droppedNote, this.heldNote].filter(Boolean).join(' ') || null;
+    this.loadedNote = null;
     this.droppedNote = null;
     this.heldNote = null;
     return text;
@@ -240,26 +249,68 @@ export class ScenarioModel {
   /** Takes the scenario from the URL again (after Back or Forward), keeping the pins;
    *  true when that changed the plant. */
   restoreFromUrl() {
+    const next = readState(location, this.stateNames);
+    next.pins = this.state.pins;
+    const { plantChanged, kept } = this.adopt(next, 'student');
+    this.keptNote(kept);
+    return plantChanged;
+  }
+
+  /** The saved state `value` read and checked whole: { state } (as readWholeState
+   *  gives it), or { errors } naming each problem, an invalid field value in the
+   *  words the field's control would show. In an embed a state of another plant is
+   *  refused: the lesson's plant stays. */
+  readSaved(value) {
+    const read = readWholeState(value, this.stateNames);
+    if (read.errors) return read;
+    const { state } = read;
+    const errors = [];
+    if (this.state.embed && state.plant !== this.plant.name) {
+      errors.push(`plant ${state.plant}: this frame's lesson keeps its plant, ${this.plant.name}`);
+    }
+    const invalid = (where, preset, overrides) => Object.entries(this.scenarioOf(preset, overrides).errors).map(([path, message]) => `${where}${path}: ${message}`);
+    errors.push(...invalid('', state.preset, state.overrides));
+    state.pins.forEach((pin, i) => errors.push(...invalid(`pin ${i + 1}: `, pin.preset, pin.overrides)));
+    return errors.length ? { errors } : read;
+  }
+
+  /** Makes the saved state `value` the page's state, as a change `by` the student
+   *  (a file: a new history entry, so that Back returns) or the course page
+   *  (`set-state`: in place, as `set` is): { plantChanged, kept } with kept the
+   *  paths of the fields that kept their values (see `hold`), or { errors } when
+   *  it is refused (see `readSaved`), nothing changed. Its pins are the state's, to
+   *  be numbered and simulated by the pins (`Pins.replace`). */
+  restore(value, by) {
+    const read = this.readSaved(value);
+    if (read.errors) return read;
+    const result = this.adopt({ ...blankState(this.stateNames.shownAtFirst), ...read.state }, by);
+    if (by === 'student') this.pushNextUrl = true;
+    return result;
+  }
+
+  /** Makes `next` (a state as readState gives it) the page's state, as a change `by`
+   *  the student or the course page (see `mayChange`): in an embed the lesson's
+   *  settings and plant stay, and so does every field `by` may not change.
+   *  { plantChanged, kept } with kept the paths of the fields that kept their values. */
+  adopt(next, by) {
     const before = this.state;
     const plantBefore = this.plant.name;
     const texts = this.texts();
-    this.state = readState(location, this.stateNames);
-    this.state.pins = before.pins;
+    this.state = next;
     if (before.embed) for (const key of LESSON) this.state[key] = before[key];
     this.resolvePreset();
-    if (!before.embed) return this.plant.name !== plantBefore;
-    // In an embed a new hash changes only what the student may change: the plant
-    // stays, and so do the fields the course page set or locked.
+    if (!before.embed) return { plantChanged: this.plant.name !== plantBefore, kept: [] };
+    // In an embed a new state changes only what `by` may change: the plant stays,
+    // and so do the fields the course page locked (or, for the student, set).
     if (this.plant.name !== plantBefore) {
       this.state = before;
       this.usePlant(plantBefore);
       this.heldNote = `The plant is set by the course page: it stays ${this.plant.label}.`;
-      return false;
+      return { plantChanged: false, kept: [] };
     }
-    const held = this.hold(this.state.preset, this.state.overrides, 'student', texts);
+    const held = this.hold(this.state.preset, this.state.overrides, by, texts);
     this.state.overrides = held.overrides;
-    this.keptNote(held.kept);
-    return false;
+    return { plantChanged: false, kept: held.kept };
   }
 
   /** Puts the state in the URL: in place, or as a new history entry once after a
