@@ -4,7 +4,7 @@
 // one run answered at once; a field's invalid value reaches the parent as an event.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start } from './harness.mjs';
+import { start, openParent } from './harness.mjs';
 
 const MAP = encodeURIComponent('vary=task.kappa_c=0.5:2:2;scheme=direct;metric=status;seeds=1');
 const PIN = encodeURIComponent('preset=kappa-c&schemes=direct&task.kappa_c=0.5,0.5&sim.t_f=2');
@@ -14,47 +14,7 @@ describe('embed API', () => {
   before(async () => { env = await start(); });
   after(async () => { await env.close(); });
 
-  /** A parent page on another origin framing the playground at `query`, with the
-   *  frame's events in `window.events`. */
-  async function parentOf(query) {
-    const parent = await env.context.newPage();
-    // The frame's console errors (the parent's own page is a 404, with no favicon).
-    parent.errors = [];
-    parent.on('console', (m) => { if (m.type() === 'error' && m.location().url.startsWith(env.base)) parent.errors.push(m.text()); });
-    parent.on('pageerror', (e) => parent.errors.push(e.message));
-    await parent.goto(`${env.base.replace('127.0.0.1', 'localhost')}docs/`).catch(() => {});
-    const src = `${env.base}?${query}`;
-    await parent.evaluate((src) => {
-      window.events = [];
-      window.addEventListener('message', (e) => { if (e.data?.type) window.events.push({ origin: e.origin, ...e.data }); });
-      const frame = document.createElement('iframe');
-      Object.assign(frame, { src, width: '1000', height: '800' });
-      document.body.append(frame);
-      window.send = (m) => frame.contentWindow.postMessage(m, new URL(src).origin);
-    }, src);
-    const api = {
-      parent,
-      count: () => parent.evaluate(() => window.events.length),
-      waitFor: (type, after = 0) => parent.waitForFunction(([t, n]) => window.events.slice(n).find((e) => e.type === t), [type, after], { timeout: 120_000 }).then((h) => h.jsonValue()),
-      since: (type, after) => parent.evaluate(([t, n]) => window.events.slice(n).filter((e) => e.type === t), [type, after]),
-      send: (m) => parent.evaluate((m) => window.send(m), m),
-      async state() {
-        const n = await api.count();
-        await api.send({ type: 'els-playground:get-state', id: n });
-        return parent.waitForFunction((k) => window.events.find((e) => e.type === 'els-playground:state' && e.id === k), n).then((h) => h.jsonValue());
-      },
-      /** Does `act` and waits for the run it starts to finish. */
-      async run(act) {
-        const n = await api.count();
-        await act();
-        return api.waitFor('els-playground:run-finished', n);
-      },
-    };
-    await api.waitFor('els-playground:ready');
-    await api.waitFor('els-playground:run-finished');
-    api.frame = parent.frames().find((f) => f.url().startsWith(env.base));
-    return api;
-  }
+  const parentOf = (query) => openParent(env, query);
 
   test('a locked field holds through the map, a pin, a preset, a new hash and set', async () => {
     const api = await parentOf(`embed=1&preset=kappa-c&schemes=direct&plots=tracking1,metrics,map&controls=direct.k&locked=task.kappa_c&task.kappa_c=1.5,1.5&sim.t_f=2&map=${MAP}&pin=${PIN}`);

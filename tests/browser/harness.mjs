@@ -75,6 +75,50 @@ export async function openPage(context, url) {
   return page;
 }
 
+/** A parent page on another origin than the playground's (localhost for
+ *  127.0.0.1) framing it at `query` in the browser context of `env` (a `start()`),
+ *  with the frame's events in `window.events` and its console errors in
+ *  `parent.errors`; resolves once the frame's first run has finished. */
+export async function openParent(env, query) {
+  const parent = await env.context.newPage();
+  // The frame's console errors (the parent's own page is a 404, with no favicon).
+  parent.errors = [];
+  parent.on('console', (m) => { if (m.type() === 'error' && m.location().url.startsWith(env.base)) parent.errors.push(m.text()); });
+  parent.on('pageerror', (e) => parent.errors.push(e.message));
+  await parent.goto(`${env.base.replace('127.0.0.1', 'localhost')}docs/`).catch(() => {});
+  const src = `${env.base}?${query}`;
+  await parent.evaluate((src) => {
+    window.events = [];
+    window.addEventListener('message', (e) => { if (e.data?.type) window.events.push({ origin: e.origin, ...e.data }); });
+    const frame = document.createElement('iframe');
+    Object.assign(frame, { src, width: '1000', height: '800' });
+    document.body.append(frame);
+    window.send = (m) => frame.contentWindow.postMessage(m, new URL(src).origin);
+  }, src);
+  const api = {
+    parent,
+    count: () => parent.evaluate(() => window.events.length),
+    waitFor: (type, after = 0) => parent.waitForFunction(([t, n]) => window.events.slice(n).find((e) => e.type === t), [type, after], { timeout: 120_000 }).then((h) => h.jsonValue()),
+    since: (type, after) => parent.evaluate(([t, n]) => window.events.slice(n).filter((e) => e.type === t), [type, after]),
+    send: (m) => parent.evaluate((m) => window.send(m), m),
+    async state() {
+      const n = await api.count();
+      await api.send({ type: 'els-playground:get-state', id: n });
+      return parent.waitForFunction((k) => window.events.find((e) => e.type === 'els-playground:state' && e.id === k), n).then((h) => h.jsonValue());
+    },
+    /** Does `act` and waits for the run it starts to finish. */
+    async run(act) {
+      const n = await api.count();
+      await act();
+      return api.waitFor('els-playground:run-finished', n);
+    },
+  };
+  await api.waitFor('els-playground:ready');
+  await api.waitFor('els-playground:run-finished');
+  api.frame = parent.frames().find((f) => f.url().startsWith(env.base));
+  return api;
+}
+
 /** Waits until the page has finished more than `after` runs. */
 export async function finished(page, after) {
   await page.waitForFunction((n) => document.body.dataset.state === 'done' && (window.__els?.runs ?? 0) > n, after, { timeout: 120_000 });

@@ -15,5 +15,6 @@ import './live.test.mjs';
 import './look.test.mjs';
 import './playground.test.mjs';
 import './sampled.test.mjs';
+import './saved-state.test.mjs';
 
 after(holdBrowser());

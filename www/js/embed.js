@@ -2,23 +2,29 @@
 // page may ask. Outgoing (to the parent, at the origin `origin=` names, or any):
 // `els-playground:height` (and LMSs' `lti.frameResize`) whenever the content's
 // height changes, `ready`, `run-started`, `run-finished` with the metrics, `state`
-// in answer to `get-state`, and `error` (a request it could not follow, or a field
-// whose invalid value the page shows). Incoming (from the parent only, and only
-// from an allowed origin): `set` (fields, schemes, preset), `run` and `get-state`;
-// `set` and `run` take effect on the next animation frame, so a burst of them is
-// one run of the last state. Nothing received is evaluated or inserted as HTML; a
-// malformed message gets an `error` event, never an exception. Documented in
-// docs/embedding.md.
+// in answer to `get-state` (with `saved`, the page's saved state: saved-state.js),
+// `state-restored` once a `set-state` is applied, and `error` (a request it could
+// not follow, or a field whose invalid value the page shows). Incoming (from the
+// parent only, and only from an allowed origin): `set` (fields, schemes, preset),
+// `set-state` (a whole saved state; the locked fields keep their values), `run` and
+// `get-state`; `set`, `set-state` and `run` take effect on the next animation
+// frame, so a burst of them is one run of the last state. Nothing received is
+// evaluated or inserted as HTML; a malformed message gets an `error` event, never
+// an exception. Documented in docs/embedding.md.
+import { listProblems, wholeState } from './saved-state.js';
 
 const PREFIX = 'els-playground:';
+const REQUESTS = 'set, set-state, run or get-state';
 
 export class EmbedApi {
   /** Answers for `model` and `session`; a `set` of schemes ticks the boxes of
-   *  `toolbar`. */
-  constructor(model, session, toolbar) {
+   *  `toolbar`, and `restore(value, by)` makes a saved state the page's (the
+   *  page's restore: { errors } when it refuses it, else { kept }). */
+  constructor(model, session, toolbar, restore) {
     this.model = model;
     this.session = session;
     this.toolbar = toolbar;
+    this.restore = restore;
   }
 
   build() {
@@ -64,17 +70,18 @@ export class EmbedApi {
 
   onRequest(data) {
     if (typeof data !== 'object' || data === null || typeof data.type !== 'string' || !data.type.startsWith(PREFIX)) {
-      this.emit('error', { message: 'a request is an object whose type is els-playground:set, els-playground:run or els-playground:get-state' });
+      this.emit('error', { message: `a request is an object whose type is els-playground: and one of ${REQUESTS}` });
       return;
     }
     const kind = data.type.slice(PREFIX.length);
     if (kind === 'set') this.applyRequest(data);
+    else if (kind === 'set-state') this.restoreRequest(data);
     else if (kind === 'run') this.schedule(true);
     else if (kind === 'get-state') {
       // A change still waiting for its frame is taken first, so the answer is current.
       this.flush();
-      this.emit('state', { id: data.id ?? null, ...this.session.snapshot() });
-    } else this.emit('error', { message: `unknown request ${JSON.stringify(data.type).slice(0, 80)}; use set, run or get-state` });
+      this.emit('state', { id: data.id ?? null, ...this.session.snapshot(), saved: wholeState(this.model) });
+    } else this.emit('error', { message: `unknown request ${JSON.stringify(data.type).slice(0, 80)}; use ${REQUESTS}` });
   }
 
   /** Runs the scenario (when `run`) and posts the requests' errors on the next
@@ -85,28 +92,55 @@ export class EmbedApi {
     this.frame ??= requestAnimationFrame(() => this.flush());
   }
 
-  /** A request's `message` that could not be followed (about the field at
-   *  `field`, if any), posted with the next frame, with the number of requests it
-   *  stands for when more than one. */
-  refuse(message, field) {
+  /** A request's `message` that could not be followed, posted with the next frame
+   *  with `details` (`field`: the path of the field it is about; `id` and
+   *  `errors` of a set-state), and the number of requests it stands for when more
+   *  than one. */
+  refuse(message, details = {}) {
     this.refusals ??= new Map();
-    const event = this.refusals.get(message) ?? { ...(field && { field }), message, count: 0 };
+    const key = JSON.stringify([message, details.id ?? null, details.field ?? null]);
+    const event = this.refusals.get(key) ?? { ...details, message, count: 0 };
     event.count += 1;
-    this.refusals.set(message, event);
+    this.refusals.set(key, event);
     this.schedule(false);
   }
 
-  /** Takes what waits for its frame now. */
+  /** Takes what waits for its frame now: the refusals are posted, the state the
+   *  requests left is run, and each set-state applied is answered. */
   flush() {
     if (this.frame === undefined || this.frame === null) return;
     cancelAnimationFrame(this.frame);
     this.frame = null;
     for (const { count, ...event } of this.refusals?.values() ?? []) this.emit('error', count > 1 ? { ...event, count } : event);
     this.refusals = null;
-    if (!this.dirty) return;
-    this.dirty = false;
-    this.toolbar.checkSchemeBoxes();
-    this.session.refresh();
+    if (this.dirty) {
+      this.dirty = false;
+      this.toolbar.checkSchemeBoxes();
+      this.session.refresh();
+    }
+    for (const id of this.restored ?? []) this.emit('state-restored', { id, saved: wholeState(this.model) });
+    this.restored = null;
+  }
+
+  /** `set-state`: the saved state `state` becomes the page's, refused whole (an
+   *  `error` event listing the problems, with the request's `id`) when any part of
+   *  it is unknown or invalid; a locked field keeps its value, reported as `set`
+   *  reports it. Answered with `state-restored` once applied. */
+  restoreRequest({ state, id = null }) {
+    const result = this.restore(state, 'course');
+    if (result.errors) {
+      this.refuse(`the set-state request was refused, and nothing changed: ${listProblems(result.errors)}`, { id, errors: result.errors });
+      return;
+    }
+    const texts = this.model.texts();
+    for (const path of result.kept) this.refuse(this.lockedText(path, texts), { field: path });
+    (this.restored ??= []).push(id);
+    this.schedule(true);
+  }
+
+  /** "κ_c, output bound is locked (locked=): it keeps 1.5,1.5", for the field at `path`. */
+  lockedText(path, texts = this.model.texts()) {
+    return `${this.model.fieldByPath.get(path).label} is locked (locked=): it keeps ${texts[path]}`;
   }
 
   /** An `error` event for each field whose invalid value the page now shows (once
@@ -149,7 +183,7 @@ export class EmbedApi {
     for (const [path, value] of Object.entries(fields ?? {})) {
       const spec = model.fieldByPath.get(path);
       if (!spec) problems.push(`unknown field ${JSON.stringify(path).slice(0, 60)}`);
-      else if (!model.mayChange(path, 'course')) this.refuse(`${spec.label} is locked (locked=): it keeps ${model.texts()[path]}`, path);
+      else if (!model.mayChange(path, 'course')) this.refuse(this.lockedText(path), { field: path });
       else {
         const text = Array.isArray(value) ? value.map(String).join(',') : String(value);
         state.overrides[path] = text.slice(0, 200);

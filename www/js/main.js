@@ -4,9 +4,10 @@
 // permalink), the run session (session.js: runs, reuse, workers), the controls
 // (toolbar.js), the run view (view.js: charts, metrics, animation, exports) with
 // the pins (pins.js), the rate study (rates.js), the explorer's ensemble, map and
-// claims panels (robustness.js, maps.js, claims.js) and the embed API (embed.js).
-// A new panel is one module plus its markup, built and wired here. Nothing from
-// the URL, a file or a run is ever inserted as HTML.
+// claims panels (robustness.js, maps.js, claims.js) and the embed API (embed.js);
+// a saved state (saved-state.js), from the embed API, is restored through
+// `restore`. A new panel is one module plus its markup, built and wired
+// here. Nothing from the URL, a file or a run is ever inserted as HTML.
 //
 // The rate study and the explorer are not part of the first screen: their scripts
 // and the explorer's WASM module (els_explorer: the first screen's module,
@@ -202,7 +203,24 @@ async function start(module) {
     const [explorerModule, { PanelPool }, { ClaimsPanel }] = await Promise.all([explorer(), import('./explorer.js'), import('./claims.js')]);
     return new ClaimsPanel(model, new PanelPool(explorerModule, runner.size, nlinkModule, needsNlink));
   });
-  const embed = new EmbedApi(model, session, toolbar);
+  const embed = new EmbedApi(model, session, toolbar, (value, by) => restore(value, by));
+
+  /** Makes the saved state `value` the page's, as a change `by` the course page
+   *  (set-state), the way Back and Forward take a URL's,
+   *  with the state's pins, ensemble and map, which run again once the next runs
+   *  are done; the caller runs it. The model's answer: { errors } when it refused
+   *  the state (nothing changed), else { plantChanged, kept }. */
+  function restore(value, by) {
+    const before = pins.all();
+    const result = model.restore(value, by);
+    if (result.errors) return result;
+    pins.replace(before, by);
+    toolbar.showState(result.plantChanged);
+    ensemble.when((panel) => panel.restore());
+    map.when((panel) => panel.fillChoices());
+    linked = { ensemble: Boolean(model.state.ensemble), map: Boolean(model.state.map) };
+    return result;
+  }
 
   // The page is built in a few tasks, so that no one of them holds the main thread
   // long (the page is hidden until the first run starts: `reveal`).

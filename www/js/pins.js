@@ -3,7 +3,8 @@
 // column per scheme in the metrics table. A pin's label says what differs from the
 // current scenario ("k = 16"), so it changes as the reader edits. Pins survive a
 // preset or plant change (a pin of another plant is listed, not drawn) and live in
-// the permalink as scenario differences; a pin from a link is simulated again.
+// the permalink and the saved state as scenario differences; a pin from a link or
+// a saved state is simulated again.
 import { $, note } from './dom.js';
 import { fieldText } from './controls.js';
 import { MAX_PINS, getPath } from './state.js';
@@ -33,15 +34,30 @@ export class Pins {
   }
 
   build() {
+    this.number('student');
+    $('pin').addEventListener('click', () => this.pinCurrent());
+    this.render();
+  }
+
+  /** Numbers the pins of the state (a link's or a saved state's: each its preset,
+   *  schemes and changed fields) from 1, each to be simulated after the next run.
+   *  In an embed a pin of this plant differs only in what `by` may change (the
+   *  student, or the course page: see the scenario model's `mayChange`). */
+  number(by) {
     this.nextId = 1;
     for (const pin of this.all()) {
       pin.id = this.nextId++;
       pin.plant = this.model.presets.find((p) => p.name === pin.preset).plant;
-      pin.results = null; // simulated after the first run
-      // In an embed a link's pin differs only in what the student may change.
-      if (pin.plant === this.model.plant.name) pin.overrides = this.model.hold(pin.preset, pin.overrides, 'student').overrides;
+      pin.results = null;
+      if (pin.plant === this.model.plant.name) pin.overrides = this.model.hold(pin.preset, pin.overrides, by).overrides;
     }
-    $('pin').addEventListener('click', () => this.pinCurrent());
+  }
+
+  /** After the model took a saved state: takes the charts' pins `old` off and the
+   *  state's pins in their place (see `number`). */
+  replace(old, by) {
+    for (const pin of old) this.session.charts?.unpin(pin.id);
+    this.number(by);
     this.render();
   }
 
@@ -136,11 +152,14 @@ export class Pins {
     $('pin').disabled = !this.session.done || this.session.enabledWithResults().length === 0;
   }
 
-  /** Simulates the pins of this plant that came from a link, one after another;
-   *  a newer run cancels this, and the next finished run takes it up again. */
+  /** Simulates the pins of this plant not yet simulated (a link's or a saved
+   *  state's), one after another; a newer run cancels this, and the next finished
+   *  run takes it up again. */
   async simulate() {
     const { model, session } = this;
     for (const pin of this.all().filter((p) => p.plant === model.plant.name && !p.results)) {
+      // A pin removed or replaced (by a saved state) meanwhile is not simulated.
+      if (!this.all().includes(pin)) continue;
       const { scenario, errors } = model.scenarioOf(pin.preset, pin.overrides);
       if (!scenario) {
         model.state.pins = this.all().filter((p) => p !== pin);
@@ -158,6 +177,7 @@ export class Pins {
         },
       });
       if (outcome.cancelled) return;
+      if (!this.all().includes(pin)) continue;
       pin.scenario = scenario;
       pin.results = new Map(pin.schemes.filter((s) => results.has(s)).map((s) => [s, results.get(s)]));
       this.show(pin);

@@ -38,7 +38,7 @@ export class EnsemblePanel {
       label.htmlFor = `ens-${g.name}`;
       label.textContent = g.label;
       const level = document.createElement('input');
-      Object.assign(level, { id: `ens-${g.name}`, type: 'text', inputMode: 'decimal', value: '0', size: 4 });
+      Object.assign(level, { id: `ens-${g.name}`, type: 'text', inputMode: 'decimal', defaultValue: '0', size: 4 });
       const law = document.createElement('select');
       law.id = `ens-${g.name}-law`;
       law.setAttribute('aria-label', `${g.label}: distribution`);
@@ -52,6 +52,20 @@ export class EnsemblePanel {
     $('ens-form').addEventListener('input', () => {
       $('ens-error').textContent = '';
     });
+    if (this.model.state.ensemble) this.fillForm(this.model.state.ensemble);
+  }
+
+  /** After the page took a saved state: drops the ensemble and fills the form with
+   *  the state's definition, the form's defaults where it says nothing (the page
+   *  runs it once the main runs are done). */
+  restore() {
+    this.clear();
+    $('ens-error').textContent = '';
+    for (const input of $('ens-form').querySelectorAll('input')) {
+      if (input.type === 'checkbox') input.checked = input.defaultChecked;
+      else input.value = input.defaultValue;
+    }
+    for (const select of $('ens-form').querySelectorAll('select')) select.selectedIndex = 0;
     if (this.model.state.ensemble) this.fillForm(this.model.state.ensemble);
   }
 

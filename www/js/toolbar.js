@@ -48,7 +48,6 @@ export class Toolbar {
     // switch dropped come back.
     window.addEventListener('popstate', () => this.restoreFromUrl());
     for (const radio of document.querySelectorAll('input[name=view]')) {
-      radio.checked = radio.value === model.state.view;
       radio.addEventListener('change', () => {
         this.dismissLinkWarning();
         model.state.view = radio.value;
@@ -58,10 +57,7 @@ export class Toolbar {
     }
     const from = $('t-from');
     const to = $('t-to');
-    if (model.state.window) {
-      [from.value = '', to.value = ''] = model.state.window.split(',');
-      this.checkWindow();
-    }
+    this.showView();
     const applyWindow = () => {
       this.dismissLinkWarning();
       model.state.window = from.value.trim() || to.value.trim() ? `${from.value.trim() || '0'},${to.value.trim()}` : null;
@@ -133,12 +129,28 @@ export class Toolbar {
 
   /** Takes the scenario from the URL again (after Back or Forward), keeping the pins. */
   restoreFromUrl() {
-    if (this.model.restoreFromUrl()) this.buildFieldControls();
+    this.showState(this.model.restoreFromUrl());
+    this.session.refresh();
+  }
+
+  /** Shows the model's state after it was replaced (by Back, Forward or a saved
+   *  state): the plant's field controls when `plantChanged`, else its presets, and
+   *  the scheme boxes, the view, the time window and what the page ignored. */
+  showState(plantChanged) {
+    if (plantChanged) this.buildFieldControls();
     else this.fillPresets();
     this.limitControls();
     this.checkSchemeBoxes();
+    this.showView();
     this.showLinkWarning();
-    this.session.refresh();
+  }
+
+  /** Ticks the state's view and fills the time window's inputs with its window. */
+  showView() {
+    const { view, window } = this.model.state;
+    for (const radio of document.querySelectorAll('input[name=view]')) radio.checked = radio.value === view;
+    [$('t-from').value = '', $('t-to').value = ''] = window?.split(',') ?? [];
+    this.checkWindow();
   }
 
   buildFieldControls() {
