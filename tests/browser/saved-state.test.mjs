@@ -1,9 +1,13 @@
 // The saved state: get-state's `saved` restored by set-state in a fresh frame is
 // the same state, run to the same metrics bytes; a malformed state is refused by
-// name and changes nothing; a locked field keeps its value through set-state.
+// name and changes nothing; a locked field keeps its value through set-state; and
+// the page's Save state and Load state… buttons round-trip the file, a bad file's
+// problems shown in words.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, openParent } from './harness.mjs';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { start, openParent, openPage, finished, artifacts } from './harness.mjs';
 
 const PIN = encodeURIComponent('preset=kappa-c&schemes=direct&direct.k=4&sim.t_f=1');
 const ENSEMBLE = encodeURIComponent('seeds=2;first=1;draw=1;plant=10%');
@@ -136,5 +140,75 @@ describe('saved state', () => {
     assert.equal(JSON.stringify((await api.state()).saved), JSON.stringify(state.saved));
     assert.deepEqual(api.parent.errors, []);
     await api.parent.close();
+  });
+
+  test('Save state downloads the state, Load state… restores it exactly; a bad file is refused in words and changes nothing', async () => {
+    const saveState = async (page) => {
+      const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#save-state').click()]);
+      return { name: download.suggestedFilename(), text: readFileSync(await download.path(), 'utf8') };
+    };
+    const loadState = async (page, path) => {
+      const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.locator('#state-file').click()]);
+      await chooser.setFiles(path);
+    };
+    const pinned = (page) => page.waitForFunction(() => document.querySelector('#pins li')?.dataset.ready === 'true', null, { timeout: 120_000 });
+    const source = await openPage(env.context, `${env.base}#${RICH.replace(/&ensemble=[^&]*&map=[^&]*/, '')}`);
+    await pinned(source);
+    const saved = await saveState(source);
+    assert.equal(saved.name, 'els-state-kappa-c.json');
+    assert.ok(saved.text.endsWith('}\n'));
+    const value = JSON.parse(saved.text);
+    assert.equal(saved.text, `${JSON.stringify(value, null, 2)}\n`);
+    assert.deepEqual(value.fields, { 'direct.k': '12', 'task.kappa_c': '1.3,1.3', 'sim.t_f': '1' });
+    const file = join(artifacts, 'els-state-kappa-c.json');
+    writeFileSync(file, saved.text);
+
+    const page = await openPage(env.context, `${env.base}?preset=gentle-start&sim.t_f=1`);
+    const runs = (await finished(page, 0)).runs;
+    // The file input, drawn as a button, comes after Save state by Tab.
+    await page.focus('#save-state');
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'state-file');
+    assert.equal(await page.locator('#state-file').evaluate((x) => x.labels[0].textContent), 'Load state…');
+    await loadState(page, file);
+    await finished(page, runs);
+    await pinned(page);
+    assert.match(await page.locator('#run-state').innerText(), /^Up to date\. Loaded els-state-kappa-c\.json; Back returns to the scenario before\.$/);
+    assert.equal((await saveState(page)).text, saved.text);
+    assert.equal(await page.locator('#preset').inputValue(), 'kappa-c');
+    assert.equal(await page.locator('input[name=view][value=side]').isChecked(), true);
+    assert.deepEqual([await page.locator('#t-from').inputValue(), await page.locator('#t-to').inputValue()], ['0.1', '0.9']);
+    assert.deepEqual(await page.locator('#scheme-toggles input:checked').evaluateAll((xs) => xs.map((x) => x.value)), ['direct', 'smc']);
+    assert.equal(await page.locator('.field[data-path="direct.k"] input').inputValue(), '12');
+    assert.equal(await page.locator('#metrics').innerText(), await source.locator('#metrics').innerText());
+
+    // A file of a later version and with an unknown field, then one that is not JSON.
+    const hash = await page.evaluate(() => location.hash);
+    const done = (await page.evaluate(() => window.__els.runs));
+    const bad = join(artifacts, 'els-state-bad.json');
+    writeFileSync(bad, JSON.stringify({ ...value, version: 2 }));
+    await loadState(page, bad);
+    const warning = page.locator('#link-warning');
+    await warning.waitFor({ state: 'visible' });
+    assert.equal(await warning.locator('#link-warning-text').innerText(), 'els-state-bad.json was not loaded, and nothing changed: version 2 is not known: this page reads version 1.');
+    writeFileSync(bad, JSON.stringify({ ...value, fields: { 'direct.k': 'abc', 'plant.bogus': '1' } }));
+    await loadState(page, bad);
+    await page.waitForFunction(() => document.getElementById('link-warning-text').textContent.includes('bogus'));
+    assert.match(await warning.innerText(), /unknown field "plant\.bogus"/);
+    writeFileSync(bad, JSON.stringify({ ...value, fields: { 'direct.k': 'abc' } }));
+    await loadState(page, bad);
+    await page.waitForFunction(() => document.getElementById('link-warning-text').textContent.includes('abc'));
+    assert.match(await warning.innerText(), /direct\.k: k, .*: "abc" is not a number/);
+    writeFileSync(bad, '{ "format": ');
+    await loadState(page, bad);
+    await page.waitForFunction(() => document.getElementById('link-warning-text').textContent.includes('not JSON'));
+    await page.waitForTimeout(300);
+    assert.equal(await page.evaluate(() => location.hash), hash);
+    assert.equal(await page.evaluate(() => window.__els.runs), done);
+    assert.equal((await saveState(page)).text, saved.text);
+    assert.deepEqual(page.errors, []);
+    assert.deepEqual(source.errors, []);
+    await page.close();
+    await source.close();
   });
 });

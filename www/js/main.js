@@ -5,8 +5,8 @@
 // (toolbar.js), the run view (view.js: charts, metrics, animation, exports) with
 // the pins (pins.js), the rate study (rates.js), the explorer's ensemble, map and
 // claims panels (robustness.js, maps.js, claims.js) and the embed API (embed.js);
-// a saved state (saved-state.js), from the embed API, is restored through
-// `restore`. A new panel is one module plus its markup, built and wired
+// a saved state (saved-state.js), from a file or the embed API, is restored
+// through `restore`. A new panel is one module plus its markup, built and wired
 // here. Nothing from the URL, a file or a run is ever inserted as HTML.
 //
 // The rate study and the explorer are not part of the first screen: their scripts
@@ -183,6 +183,7 @@ async function start(module) {
     plantShown: (plant) => view.player.showPlant(plant),
     plantChanged: () => map.when((panel) => panel.plantChanged()),
     view: () => view.draw(),
+    restore: (value, by) => restore(value, by),
   });
   // The rate study, the ensemble, the map and the claims have a worker pool each
   // on the explorer's module, so that the main runs and their jobs never cancel
@@ -205,8 +206,8 @@ async function start(module) {
   });
   const embed = new EmbedApi(model, session, toolbar, (value, by) => restore(value, by));
 
-  /** Makes the saved state `value` the page's, as a change `by` the course page
-   *  (set-state), the way Back and Forward take a URL's,
+  /** Makes the saved state `value` the page's, as a change `by` the student (a
+   *  file) or the course page (set-state), the way Back and Forward take a URL's,
    *  with the state's pins, ensemble and map, which run again once the next runs
    *  are done; the caller runs it. The model's answer: { errors } when it refused
    *  the state (nothing changed), else { plantChanged, kept }. */

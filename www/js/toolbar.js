@@ -1,9 +1,12 @@
-// The toolbar and the controls: plant, preset, view, time window and permalink,
-// the scheme toggles, the field controls with the preset's note and the input
-// errors, the warnings a link gave, and what an embed shows of them.
+// The toolbar and the controls: plant, preset, view, time window, permalink and the
+// saved state's file (save, load), the scheme toggles, the field controls with the
+// preset's note and the input errors, the warnings a link or a file gave, and what
+// an embed shows of them.
 import { buildControls, fieldText } from './controls.js';
 import { $, note } from './dom.js';
-import { windowProblem } from './state.js';
+import { download } from './plots.js';
+import { excerpt, windowProblem } from './state.js';
+import { MAX_FILE_BYTES, listProblems, wholeState } from './saved-state.js';
 
 /** Quiet time after the last keystroke before input errors are announced, in ms. */
 const ANNOUNCE_MS = 900;
@@ -13,7 +16,8 @@ export class Toolbar {
    * Edits `model` and runs its scenario in `session`. `on` holds the handlers of
    * the parts that follow the controls: plantShown(plant) once the controls show a
    * plant, plantChanged() when the reader picks another one, view() when the chart
-   * layout or the time window changes.
+   * layout or the time window changes, and restore(value, by) to make a saved
+   * state the page's (the page's restore: { errors } when it refuses it).
    */
   constructor(model, session, on) {
     this.model = model;
@@ -97,14 +101,50 @@ export class Toolbar {
         note(`Permalink: ${location.href}`);
       }
     });
+    $('save-state').addEventListener('click', () => {
+      const name = `els-state-${model.state.preset}.json`;
+      download(new Blob([`${JSON.stringify(wholeState(model), null, 2)}\n`], { type: 'application/json' }), name);
+      note(`Saved the page's state as ${name}; Load state… restores it.`);
+    });
+    const file = $('state-file');
+    file.addEventListener('change', () => {
+      const [chosen] = file.files;
+      // Cleared, so that choosing the same file again loads it again.
+      file.value = '';
+      if (chosen) this.loadState(chosen);
+    });
+  }
+
+  /** Makes the saved state in `file` the page's and runs it, or says in the warning
+   *  line why the file was not loaded (and then nothing changed). */
+  async loadState(file) {
+    const name = excerpt(file.name);
+    const refuse = (why) => this.showWarning(`${name} was not loaded, and nothing changed: ${why}.`);
+    if (file.size > MAX_FILE_BYTES) return refuse(`it holds ${file.size} bytes, and a saved state is at most ${MAX_FILE_BYTES}`);
+    let value;
+    try {
+      value = JSON.parse(await file.text());
+    } catch (err) {
+      return refuse(`it is not JSON (${err.message ?? err})`);
+    }
+    const result = this.on.restore(value, 'student');
+    if (result.errors) return refuse(listProblems(result.errors));
+    this.model.loadedNote = `Loaded ${name}; Back returns to the scenario before.`;
+    this.session.refresh();
   }
 
   /** Says what the link asked for that the page ignored, until it is dismissed or
    *  the reader changes something. */
   showLinkWarning() {
     const { ignored } = this.model.state;
-    $('link-warning-text').textContent = `Ignored unknown link parameters: ${ignored.join(', ')}`;
-    $('link-warning').hidden = ignored.length === 0;
+    this.showWarning(ignored.length ? `Ignored unknown link parameters: ${ignored.join(', ')}` : null);
+  }
+
+  /** Shows `text` in the warning line until it is dismissed or the reader changes
+   *  something; null hides the line. */
+  showWarning(text) {
+    $('link-warning-text').textContent = text ?? '';
+    $('link-warning').hidden = text === null;
   }
 
   dismissLinkWarning() {
