@@ -275,11 +275,13 @@ export class RunSession {
     return this.model.schemes.filter((s) => this.results.has(s.name) || this.partial?.has(s.name));
   }
 
-  /** The session as a course page reads it: the scenario, the statuses and the metrics. */
+  /** The session as a course page reads it: the scenario, the statuses and the
+   *  metrics, the schemes in the page's order (not the order their runs came in). */
   snapshot() {
     const { state, plant } = this.model;
-    const metrics = Object.fromEntries([...this.results].map(([name, run]) => [name, run.metrics]));
-    const statuses = Object.fromEntries([...this.results].map(([name, run]) => [name, run.metrics.plain]));
+    const runs = this.enabledWithResults().map((s) => [s.name, this.results.get(s.name)]);
+    const metrics = Object.fromEntries(runs.map(([name, run]) => [name, run.metrics]));
+    const statuses = Object.fromEntries(runs.map(([name, run]) => [name, run.metrics.plain]));
     return {
       state: document.body.dataset.state,
       preset: state.preset,
