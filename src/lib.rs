@@ -15,6 +15,7 @@ pub mod catalog;
 pub mod claims;
 pub mod control;
 pub mod ensemble;
+pub mod lesson;
 pub mod model;
 pub mod plot;
 pub mod rates;

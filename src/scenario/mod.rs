@@ -9,6 +9,7 @@ use thiserror::Error;
 
 pub mod digital;
 mod plants;
+pub mod presets;
 mod validate;
 
 use crate::control::neuroadaptive::{DirectGains, IndirectGains};

@@ -13,6 +13,7 @@ mod digital;
 mod ensemble;
 mod golden;
 mod job_array;
+mod lesson;
 mod look_for;
 mod nlink;
 mod physics;

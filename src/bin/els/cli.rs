@@ -68,8 +68,31 @@ pub enum Command {
     /// Run the checks of the paper's claims C1-C8 and write their verdicts with
     /// the evidence: claims.csv, claims.md and claims.json.
     Claims(ClaimsArgs),
+    /// Lessons (files in lessons/): `els lesson check FILE…` validates each one and
+    /// runs its steps' set-ups.
+    Lesson(LessonArgs),
     /// Print the full default scenario as JSON (the shape a config file takes).
     Scenario,
+}
+
+#[derive(Args)]
+pub struct LessonArgs {
+    #[command(subcommand)]
+    pub command: LessonCommand,
+}
+
+#[derive(Subcommand)]
+pub enum LessonCommand {
+    /// Validate each lesson against the catalog (every field, value, scheme, chart
+    /// and metric it names), then run every step's set-up as the page shows it
+    /// (the student having changed nothing) and print, per step, how each run
+    /// ended, the answer of its question and whether its check passes as set up.
+    /// Exits with 2, naming the step and the key, when a lesson is invalid.
+    Check {
+        /// Lesson files (JSON).
+        #[arg(value_name = "FILE", required = true)]
+        files: Vec<PathBuf>,
+    },
 }
 
 #[derive(Args)]

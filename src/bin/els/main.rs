@@ -1,7 +1,8 @@
 //! `els`: the native command line of the playground. Runs the schemes of a
 //! scenario, writes traces and metrics, prints the Table-1 comparison and draws the
 //! paper's figures; runs ensembles, parameter maps and rate studies on every core,
-//! whole or in shards that `els merge` joins; checks the paper's claims.
+//! whole or in shards that `els merge` joins; checks the paper's claims and
+//! the lessons an instructor writes.
 //!
 //! This file is the entry: it parses the arguments, hands each subcommand to its
 //! family's module and turns the outcome into an exit code (2 for a usage or input
@@ -13,6 +14,7 @@ mod ensemble;
 mod files;
 mod interrupt;
 mod job_array;
+mod lesson;
 mod rates;
 mod run;
 mod scale;
@@ -64,6 +66,7 @@ fn execute(command: &Command) -> Result<ExitCode, String> {
         Command::Rates(args) => rates::rates(args)?,
         Command::Scale(args) => scale::scale(args)?,
         Command::Claims(args) => claims::claims(args)?,
+        Command::Lesson(args) => lesson::lesson(args)?,
     }
     Ok(ExitCode::SUCCESS)
 }
