@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # npm run build: the finished static site in dist/ (page, scripts, WASM, presets,
-# docs), ready to copy to any static host. Each of the three modules (the first
+# lessons, docs), ready to copy to any static host. Each of the three modules (the first
 # screen's, the explorer's and the n-link arm's) is named by its content hash
 # (pkg/els_playground_bg.<16 hex>.wasm, pkg/els_explorer_bg.<16 hex>.wasm, main.js
 # pointed at them), so a host may cache them for good; every compressible file
@@ -15,6 +15,7 @@ mkdir -p dist
 cp -r www/. dist/
 rm -f dist/pkg/.gitignore
 cp -r scenarios dist/scenarios
+cp -r lessons dist/lessons
 mkdir -p dist/docs && cp -r docs/. dist/docs/
 # Each module named by its content hash, and main.js pointed at it.
 modules=()

@@ -1,5 +1,5 @@
 // A small static server for the playground: www/ at the root, plus the presets
-// (/scenarios/) and the docs (/docs/) from the repository. Used by `npm start` and
+// (/scenarios/), the lessons (/lessons/) and the docs (/docs/) from the repository. Used by `npm start` and
 // by the browser tests; `serve(root, port)` is importable.
 //
 // Text and WASM go out gzip- or brotli-compressed when the client accepts it
@@ -68,7 +68,7 @@ export function negotiate(header) {
 
 /** Maps a URL path to a file under one of the served folders, or null. */
 function locate(root, urlPath) {
-  const mounts = [['/scenarios/', join(repo, 'scenarios')], ['/docs/', join(repo, 'docs')], ['/', root]];
+  const mounts = [['/scenarios/', join(repo, 'scenarios')], ['/lessons/', join(repo, 'lessons')], ['/docs/', join(repo, 'docs')], ['/', root]];
   for (const [prefix, dir] of mounts) {
     if (urlPath.startsWith(prefix)) {
       const rel = normalize(decodeURIComponent(urlPath.slice(prefix.length)) || 'index.html');

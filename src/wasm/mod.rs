@@ -2,7 +2,8 @@
 //! [`catalog`] (the names, fields, presets and limits the page shows), [`run`] (one
 //! scheme's run, streamed), `rates` (rate studies), [`charts`] (the runs the page
 //! draws, reads and exports), `ensemble`, `members`, `map` and `claims` (the
-//! explorer's work).
+//! explorer's work) and `lesson` (a lesson read, its checks and questions judged:
+//! the page loads the explorer's module for it in lesson mode only).
 //! Scenarios come in as JS objects of the CLI's JSON shape; runs go out as status,
 //! metrics and traces copied into owned `Float64Array`s; charts go out as SVG text
 //! drawn by the same chart functions the CLI uses. Every failure reaches JS as an
@@ -11,7 +12,8 @@
 //!
 //! The page's first screen loads a module built without the `explorer` feature:
 //! it leaves out the rate study (`rates`), the map (`map`, `mapAxes`), the
-//! ensembles (`ensemble`, `members`) and the claims (`claims`), and with them
+//! ensembles (`ensemble`, `members`), the claims (`claims`) and the lessons
+//! (`lesson`, about 59 KB gzipped of reading and judging), and with them
 //! the code only they reach (sweeps, perturbation draws, the band reducer, the
 //! heat map and rate charts, the claims' plan and predicates);
 //! the explorer's panels and workers load the module built with it when first
@@ -32,6 +34,8 @@ mod claims;
 #[cfg(feature = "explorer")]
 mod ensemble;
 #[cfg(feature = "explorer")]
+mod lesson;
+#[cfg(feature = "explorer")]
 mod map;
 #[cfg(feature = "explorer")]
 mod members;
@@ -49,6 +53,8 @@ pub use charts::{Chart, Charts};
 pub use claims::{claim_seeds, ClaimPlan};
 #[cfg(feature = "explorer")]
 pub use ensemble::EnsembleRuns;
+#[cfg(feature = "explorer")]
+pub use lesson::LessonPlan;
 #[cfg(feature = "explorer")]
 pub use map::{MapCells, MapJob};
 #[cfg(feature = "explorer")]

@@ -110,6 +110,23 @@ describe('first screen', () => {
     await page.close();
   });
 
+  test('on a 390 × 844 phone a lesson\'s panel fits the width, its targets at least 24 × 24 px and none overlapping', async () => {
+    const page = await open(PHONE, '?lesson=barrier-or-gain');
+    // Step 2: a choice question's four options.
+    await page.locator('#lesson-next').click();
+    const fits = await page.locator('#lesson').evaluate((s) => s.scrollWidth <= s.clientWidth && document.documentElement.scrollWidth <= innerWidth);
+    assert.ok(fits, 'nothing of the lesson panel sticks out at 390 px');
+    const targets = await page.locator('#lesson').evaluate((s) => [...s.querySelectorAll('button, input')]
+      .filter((e) => e.checkVisibility({ visibilityProperty: true }))
+      .map((e) => ({ name: e.id || e.value || e.textContent.trim().slice(0, 24), r: e.getBoundingClientRect().toJSON() })));
+    assert.equal(targets.length, 7, 'four options, check the answer, previous, next');
+    assert.deepEqual(targets.filter(({ r }) => r.width < 24 || r.height < 24).map(({ name }) => name), []);
+    const overlaps = targets.flatMap((a, i) => targets.slice(i + 1).filter((b) => Math.min(a.r.right, b.r.right) > Math.max(a.r.left, b.r.left) && Math.min(a.r.bottom, b.r.bottom) > Math.max(a.r.top, b.r.top)).map((b) => `${a.name} / ${b.name}`));
+    assert.deepEqual(overlaps, []);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+
   test('on a 390 × 844 phone every entry of the preset menu fits, its full title as a tooltip', async () => {
     const page = await open(PHONE);
     const cut = () => page.locator('#preset').evaluate((select) => {

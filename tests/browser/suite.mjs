@@ -11,6 +11,7 @@ import './embed.test.mjs';
 import './explorer.test.mjs';
 import './first-load.test.mjs';
 import './hardening.test.mjs';
+import './lesson.test.mjs';
 import './live.test.mjs';
 import './look.test.mjs';
 import './playground.test.mjs';

@@ -10,7 +10,7 @@ import { fileURLToPath } from 'node:url';
 
 const pkg = (file) => new URL(`../../www/pkg/${file}`, import.meta.url);
 /** What only the explorer's panels and workers use. */
-const EXPLORER = ['rateStudy', 'rateReport', 'mapAxes', 'MapJob', 'MapCells', 'EnsembleMembers', 'EnsembleRuns', 'claimSeeds', 'ClaimPlan'];
+const EXPLORER = ['rateStudy', 'rateReport', 'mapAxes', 'MapJob', 'MapCells', 'EnsembleMembers', 'EnsembleRuns', 'claimSeeds', 'ClaimPlan', 'LessonPlan'];
 /** The first screen's module, gzip -9 as build-wasm.sh reports it, at most this many
  *  bytes (the one module that held the explorer too: 469,782; the issue's goal is
  *  250 KB, see docs/performance.md for what the rest weighs). */

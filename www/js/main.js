@@ -4,7 +4,8 @@
 // permalink), the run session (session.js: runs, reuse, workers), the controls
 // (toolbar.js), the run view (view.js: charts, metrics, animation, exports) with
 // the pins (pins.js), the rate study (rates.js), the explorer's ensemble, map and
-// claims panels (robustness.js, maps.js, claims.js) and the embed API (embed.js).
+// claims panels (robustness.js, maps.js, claims.js), the embed API (embed.js) and
+// the lesson mode (lesson.js, when the URL names a lesson).
 // A new panel is one module plus its markup, built and wired here. Nothing from
 // the URL, a file or a run is ever inserted as HTML.
 //
@@ -22,6 +23,7 @@ import { Toolbar } from './toolbar.js';
 import { Pins } from './pins.js';
 import { RunView } from './view.js';
 import { EmbedApi } from './embed.js';
+import { LessonPanel } from './lesson.js';
 
 /** How close to the viewport a lazy panel's section may come before its script is
  *  imported, and how long an idle page may wait before importing it anyway. */
@@ -158,6 +160,7 @@ async function start(module) {
     finished: async () => {
       const { metrics, statuses } = session.snapshot();
       embed.emit('run-finished', { metrics, statuses });
+      lesson.runFinished();
       pins.render();
       await pins.simulate();
       pins.render();
@@ -203,6 +206,10 @@ async function start(module) {
     return new ClaimsPanel(model, new PanelPool(explorerModule, runner.size, nlinkModule, needsNlink));
   });
   const embed = new EmbedApi(model, session, toolbar);
+  const lesson = new LessonPanel(model, session, toolbar, embed, async () => {
+    await explorer();
+    return (await import('../pkg/els_explorer.js')).LessonPlan;
+  });
 
   // The page is built in a few tasks, so that no one of them holds the main thread
   // long (the page is hidden until the first run starts: `reveal`).
@@ -217,7 +224,10 @@ async function start(module) {
   // A link's ensemble or map: its panel is part of this first screen.
   linked = { ensemble: Boolean(model.state.ensemble), map: Boolean(model.state.map) };
   await Promise.all([linked.ensemble && ensemble.load(), linked.map && map.load()]);
+  // A lesson's first step sets the page up before the first run.
+  await lesson.open();
   embed.build();
+  lesson.begin();
   session.refresh();
   new ResizeObserver((entries) => view.onResize(entries.at(-1).target.clientWidth)).observe($('plots'));
 }

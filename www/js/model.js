@@ -10,7 +10,7 @@ import { getPath, setPath, readState, writeHash } from './state.js';
 
 /** The parts of a link that set up a lesson in an embed: fixed for the frame's life,
  *  whatever Back, Forward or a new hash says. */
-const LESSON = ['embed', 'plots', 'controls', 'locked', 'origins'];
+const LESSON = ['embed', 'plots', 'controls', 'locked', 'origins', 'lesson'];
 
 export class ScenarioModel {
   /** Reads the catalog from the module and the state from the page's URL. */
@@ -41,6 +41,8 @@ export class ScenarioModel {
       scaleNames: forms().scales,
     };
     this.state = readState(location, this.stateNames);
+    // The fields the current step of a lesson (lesson.js) locks.
+    this.lessonLocked = [];
     this.resolvePreset();
   }
 
@@ -194,16 +196,18 @@ export class ScenarioModel {
 
   /** True when a change made `by` the student (the controls, a map cell, a pin,
    *  Back or Forward) or `by` the course page (the embed API's `set`) may change the
-   *  field at `path` (an element `task.q0[1]` is its field's). Outside an embed
-   *  anything may change; in one, nothing may change a field `locked=` names, the
-   *  student may change only the fields `controls=` names, and the course page any
-   *  other field. */
+   *  field at `path` (an element `task.q0[1]` is its field's). The student may
+   *  not change a field the lesson's step locks. Outside an embed anything else may
+   *  change; in one, nothing may change a field `locked=` names, the student may
+   *  change only the fields `controls=` names (in a lesson without `controls=`,
+   *  any), and the course page any other field. */
   mayChange(path, by) {
-    const { embed, controls, locked } = this.state;
-    if (!embed) return true;
+    const { embed, controls, locked, lesson } = this.state;
     const field = path.replace(/\[\d+\]$/, '');
+    if (by === 'student' && this.lessonLocked.includes(field)) return false;
+    if (!embed) return true;
     if (locked?.includes(field)) return false;
-    return by === 'course' || Boolean(controls?.includes(field));
+    return by === 'course' || (Boolean(lesson) && !controls) || Boolean(controls?.includes(field));
   }
 
   /** `overrides` on the preset `name` (of this plant) as a change `by` (see

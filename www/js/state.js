@@ -8,6 +8,7 @@
 // ensemble's and a map's definitions (`ensemble=seeds=20;plant=20%`,
 // `map=vary=direct.k=4:64:16:log;scheme=direct;metric=status;seeds=1`) are kept,
 // not their results: they run again on load.
+// `lesson=NAME` opens the lesson lessons/NAME.json (NAME of a-z, 0-9 and -).
 // Field values stay text here: they are validated like typed input by the
 // controls, and never inserted as HTML.
 
@@ -92,6 +93,7 @@ export function readState(location, { fieldPaths, schemeNames, presetNames, sign
     locked: null,
     ensemble: null,
     map: null,
+    lesson: null,
     ignored,
   };
   for (const text of pins) {
@@ -130,6 +132,9 @@ export function readState(location, { fieldPaths, schemeNames, presetNames, sign
         }
       });
       if (!state.origins.length) ignored.push(`origin=${value.slice(0, 40)}`);
+    } else if (key === 'lesson') {
+      if (/^[a-z0-9-]+$/.test(value)) state.lesson = value;
+      else ignored.push(`lesson=${value.slice(0, 40)}`);
     } else if (key === 'ensemble' || key === 'map') {
       state[key] = value;
     } else if (key === 'scales') {
@@ -163,6 +168,7 @@ export function writeHash(state) {
   if (scales.length) p.set('scales', scales.join(','));
   if (state.ensemble) p.set('ensemble', state.ensemble);
   if (state.map) p.set('map', state.map);
+  if (state.lesson) p.set('lesson', state.lesson);
   for (const [k, v] of Object.entries(state.overrides)) p.set(k, v);
   for (const pin of state.pins) p.append('pin', writePin(pin));
   return '#' + p.toString();

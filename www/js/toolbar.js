@@ -68,10 +68,7 @@ export class Toolbar {
     }
     const from = $('t-from');
     const to = $('t-to');
-    if (model.state.window) {
-      [from.value = '', to.value = ''] = model.state.window.split(',');
-      this.checkWindow();
-    }
+    this.showWindow();
     const applyWindow = () => {
       this.dismissLinkWarning();
       model.state.window = from.value.trim() || to.value.trim() ? `${from.value.trim() || '0'},${to.value.trim()}` : null;
@@ -123,6 +120,13 @@ export class Toolbar {
 
   dismissLinkWarning() {
     $('link-warning').hidden = true;
+  }
+
+  /** Shows the state's time window in its inputs (a lesson's step sets it). */
+  showWindow() {
+    const { window: range } = this.model.state;
+    [$('t-from').value = '', $('t-to').value = ''] = range ? range.split(',') : [];
+    if (range) this.checkWindow();
   }
 
   /** Shows at the time window what is wrong with its texts; a window that cannot
@@ -276,30 +280,36 @@ export class Toolbar {
   }
 
   /** In an embed, shows only the fields `controls=` names (editable) and `locked=`
-   *  names (shown, read-only). */
+   *  names (shown, read-only), all of them in a lesson without `controls=`; the
+   *  fields a lesson's step locks are read-only. */
   limitControls() {
-    const { embed, controls, locked } = this.model.state;
-    if (!embed) return;
+    const { embed, controls, locked, lesson } = this.model.state;
+    const held = [...(locked ?? []), ...this.model.lessonLocked];
+    if (!embed) {
+      if (lesson) this.controls.lock(held);
+      return;
+    }
     const editable = controls ? controls.filter((c) => c !== 'schemes') : [];
-    this.controls.only([...editable, ...(locked ?? [])]);
-    this.controls.lock(locked ?? []);
+    this.controls.only(lesson && !controls ? null : [...editable, ...held]);
+    this.controls.lock(held);
+  }
+
+  /** Shows only the sections `plots=` (or a lesson's step) names, when it names any. */
+  showSections() {
+    const { plots } = this.model.state;
+    const sections = { arm: 'arm-section', metrics: 'metrics-section', status: 'statuses', rates: 'rate-section', ensemble: 'ens-section', map: 'map-section', claims: 'claims-section' };
+    for (const [name, id] of Object.entries(sections)) $(id).hidden = Boolean(plots) && !plots.includes(name);
   }
 
   applyEmbed() {
-    const { embed, controls, plots, locked } = this.model.state;
+    const { embed, controls, locked, lesson } = this.model.state;
     document.body.classList.toggle('embed', embed);
     if (!embed) return;
-    $('controls').hidden = !controls && !locked;
-    $('scheme-toggles').hidden = !(controls ?? []).includes('schemes');
+    // A lesson without controls= lets the student change every field and scheme.
+    const open = Boolean(lesson) && !controls;
+    $('controls').hidden = !controls && !locked && !open;
+    $('scheme-toggles').hidden = !open && !(controls ?? []).includes('schemes');
     this.limitControls();
-    if (plots) {
-      $('arm-section').hidden = !plots.includes('arm');
-      $('metrics-section').hidden = !plots.includes('metrics');
-      $('statuses').hidden = !plots.includes('status');
-      $('rate-section').hidden = !plots.includes('rates');
-      $('ens-section').hidden = !plots.includes('ensemble');
-      $('map-section').hidden = !plots.includes('map');
-      $('claims-section').hidden = !plots.includes('claims');
-    }
+    this.showSections();
   }
 }

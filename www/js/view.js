@@ -57,7 +57,7 @@ export class RunView {
     let shown = session.enabledWithResults();
     // Curves include the runs still in progress, drawn as far as they have got.
     const names = session.enabledWithCurves().map((s) => s.name);
-    const signals = state.embed && state.plots ? state.plots.filter((p) => model.signals.includes(p)) : model.signals;
+    const signals = (state.embed || state.lesson) && state.plots ? state.plots.filter((p) => model.signals.includes(p)) : model.signals;
     const partial = names.length > shown.length;
     // While runs stream in, the axis spans the horizon and the curves grow along it.
     const window = this.timeWindow() ?? (partial ? [0, session.scenarioUsed.sim.t_f] : null);

@@ -1,0 +1,118 @@
+// The lesson mode, embedded in a parent page on another origin: the lesson
+// barrier-or-gain walked end to end (its step events, a wrong then a right answer
+// of a number and of a choice question, a check that fails as set up and passes
+// once the student changes δ, the score events up to the lesson complete), and a
+// missing lesson said in words while the page opens as usual.
+import { describe, test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, openPage, setField } from './harness.mjs';
+
+describe('lesson mode', () => {
+  let env;
+  before(async () => { env = await start(); });
+  after(async () => { await env.close(); });
+
+  /** A parent page on another origin framing the playground at `query`, with the
+   *  frame's events in `window.events`. */
+  async function parentOf(query) {
+    const parent = await env.context.newPage();
+    parent.errors = [];
+    parent.on('console', (m) => { if (m.type() === 'error' && m.location().url.startsWith(env.base)) parent.errors.push(m.text()); });
+    parent.on('pageerror', (e) => parent.errors.push(e.message));
+    await parent.goto(`${env.base.replace('127.0.0.1', 'localhost')}docs/`).catch(() => {});
+    const src = `${env.base}?${query}`;
+    await parent.evaluate((src) => {
+      window.events = [];
+      window.addEventListener('message', (e) => { if (e.data?.type) window.events.push(e.data); });
+      const frame = document.createElement('iframe');
+      Object.assign(frame, { src, width: '1000', height: '900' });
+      document.body.append(frame);
+    }, src);
+    const count = () => parent.evaluate(() => window.events.length);
+    const waitFor = (type, after = 0) => parent
+      .waitForFunction(([t, n]) => window.events.slice(n).find((e) => e.type === t), [type, after], { timeout: 120_000 })
+      .then((h) => h.jsonValue());
+    await waitFor('els-playground:run-finished');
+    return { parent, count, waitFor, frame: parent.frames().find((f) => f.url().startsWith(env.base)) };
+  }
+
+  test('a lesson walked end to end: steps, answers, a check failing then passing, the score', async () => {
+    const api = await parentOf('embed=1&lesson=barrier-or-gain');
+    const { frame, waitFor, count } = api;
+    assert.deepEqual(await waitFor('els-playground:lesson-step'), { type: 'els-playground:lesson-step', index: 0, title: 'Two laws, one difference' });
+    assert.deepEqual(await waitFor('els-playground:lesson-score'), { type: 'els-playground:lesson-score', score: 0, max: 4, completed: false });
+    assert.equal(await frame.locator('#lesson-title').innerText(), 'Barrier or gain? The matched-gain control');
+    assert.equal(await frame.locator('#lesson-count').innerText(), 'Step 1 of 4');
+    // The step's set-up: kappa-c with the direct law and DAMWOOC, two error charts.
+    assert.deepEqual(await frame.locator('#scheme-toggles input:checked').evaluateAll((xs) => xs.map((x) => x.value)), ['direct', 'damwooc']);
+    assert.equal(await frame.locator('figure.plot').count(), 2);
+
+    // A number question: wrong, then right.
+    let n = await count();
+    await frame.locator('#lesson-number').fill('2');
+    await frame.locator('#lesson-question button[type=submit]').click();
+    assert.deepEqual(await waitFor('els-playground:lesson-answer', n), { type: 'els-playground:lesson-answer', step: 0, correct: false, answer: '2' });
+    assert.match(await frame.locator('#lesson-feedback').innerText(), /^Not quite: 2 rad·s is not within 3 % of what the run shows\. Hint: /);
+    n = await count();
+    await frame.locator('#lesson-number').fill('2.95');
+    await frame.locator('#lesson-question button[type=submit]').click();
+    assert.equal((await waitFor('els-playground:lesson-answer', n)).correct, true);
+    assert.deepEqual(await waitFor('els-playground:lesson-score', n), { type: 'els-playground:lesson-score', score: 1, max: 4, completed: false });
+    assert.match(await frame.locator('#lesson-feedback').innerText(), /^Right: the run shows 2\.95 rad·s\. Keep this number/);
+
+    // A choice question: wrong, then right.
+    n = await count();
+    await frame.locator('#lesson-next').click();
+    assert.equal((await waitFor('els-playground:lesson-step', n)).index, 1);
+    await frame.locator('.lesson-option input').nth(0).check();
+    await frame.locator('#lesson-question button[type=submit]').click();
+    assert.equal((await waitFor('els-playground:lesson-answer', n)).correct, false);
+    n = await count();
+    await frame.locator('.lesson-option input').nth(1).check();
+    await frame.locator('#lesson-question button[type=submit]').click();
+    assert.deepEqual(await waitFor('els-playground:lesson-answer', n), { type: 'els-playground:lesson-answer', step: 1, correct: true, answer: '1' });
+
+    // The check fails as set up (DAMWOOC alone, δ = 0.3) and passes once δ is matched.
+    n = await count();
+    await frame.locator('#lesson-next').click();
+    assert.equal((await waitFor('els-playground:lesson-step', n)).index, 2);
+    const failing = await waitFor('els-playground:lesson-check', n);
+    assert.equal(failing.passed, false);
+    assert.match(failing.words, /^DAMWOOC's IAE \(integrated absolute error\) of joint 1 is 2\.03 rad·s; the goal asks between 2\.86 and 3\.04 rad·s\./);
+    assert.match(await frame.locator('#lesson-result').innerText(), /^Not yet: .* Hint: A lower δ/);
+    n = await count();
+    await setField(frame, 'task.delta', '0.2071,0.2029');
+    const passing = await api.parent.waitForFunction((k) => window.events.slice(k).find((e) => e.type === 'els-playground:lesson-check' && e.passed), n, { timeout: 120_000 }).then((h) => h.jsonValue());
+    assert.match(passing.words, /^DAMWOOC ran the 40 s\. DAMWOOC's IAE \(integrated absolute error\) of joint 1 is 2\.92 rad·s, between 2\.86 and 3\.04 rad·s as the goal asks\./);
+    assert.match(await frame.locator('#lesson-result').innerText(), /^Done: /);
+    assert.equal((await waitFor('els-playground:lesson-score', n)).score, 3);
+
+    // The last step keeps the page as the student left it; its answer completes the lesson.
+    n = await count();
+    await frame.locator('#lesson-next').click();
+    assert.deepEqual(await waitFor('els-playground:lesson-step', n), { type: 'els-playground:lesson-step', index: 3, title: 'What the control shows' });
+    assert.equal(await frame.locator('#lesson-next').isDisabled(), true);
+    await frame.locator('.lesson-option input').nth(0).check();
+    await frame.locator('#lesson-question button[type=submit]').click();
+    assert.deepEqual(await waitFor('els-playground:lesson-score', n), { type: 'els-playground:lesson-score', score: 4, max: 4, completed: true });
+    assert.match(await frame.locator('#lesson-score').innerText(), /Score: 4 of 4/);
+    assert.deepEqual(api.parent.errors, []);
+    await api.parent.close();
+  });
+
+  test('a locked field holds, and a missing lesson is said in words while the page opens', async () => {
+    const page = await openPage(env.context, `${env.base}?lesson=printed-parameters`);
+    await page.locator('#lesson-next').click();
+    await page.locator('#lesson-next').click();
+    await page.waitForFunction(() => document.body.dataset.state === 'done');
+    const kappa = page.locator('.field[data-path="task.kappa_c"]');
+    assert.equal(await kappa.getAttribute('class'), 'field locked');
+    assert.equal(await kappa.locator('input').first().isDisabled(), true);
+    assert.deepEqual(page.errors, []);
+    await page.close();
+    const missing = await openPage(env.context, `${env.base}?lesson=no-such-lesson`);
+    assert.match(await missing.locator('#lesson').innerText(), /^The lesson “no-such-lesson” could not be fetched \(the server answered 404\); the playground opens as usual\.$/);
+    assert.equal(await missing.locator('#statuses li').count(), 3, 'the page runs its opening preset');
+    await missing.close();
+  });
+});
