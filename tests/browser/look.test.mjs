@@ -74,9 +74,10 @@ describe('first screen', () => {
     await more.click();
     assert.equal(await more.getAttribute('aria-expanded'), 'true');
     assert.match(await note.locator('.note-text').innerText(), /ROS2/);
-    // The current run's results together, the explorers after them.
+    // A lesson's panel first (hidden without one), the current run's results
+    // together, the explorers after them.
     const order = await page.locator('#results > section, #results > #plots').evaluateAll((xs) => xs.map((x) => x.id));
-    assert.deepEqual(order, ['plots', 'arm-section', 'metrics-section', 'ens-section', 'map-section', 'rate-section', 'claims-section']);
+    assert.deepEqual(order, ['lesson', 'plots', 'arm-section', 'metrics-section', 'ens-section', 'map-section', 'rate-section', 'claims-section']);
     // The numbers in the scheme labels are explained on first sight, and the metrics
     // heading names nothing the page does not ship.
     assert.match(await page.locator('#controls .key').innerText(), /\(n\) is the paper's equation n, \[n\] its reference n/);
