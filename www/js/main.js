@@ -4,10 +4,11 @@
 // permalink), the run session (session.js: runs, reuse, workers), the controls
 // (toolbar.js), the run view (view.js: charts, metrics, animation, exports) with
 // the pins (pins.js), the rate study (rates.js), the explorer's ensemble, map and
-// claims panels (robustness.js, maps.js, claims.js) and the embed API (embed.js);
-// a saved state (saved-state.js), from a file or the embed API, is restored
-// through `restore`. A new panel is one module plus its markup, built and wired
-// here. Nothing from the URL, a file or a run is ever inserted as HTML.
+// claims panels (robustness.js, maps.js, claims.js), the embed API (embed.js) and
+// the lesson mode (lesson.js, when the URL names a lesson); a saved state
+// (saved-state.js), from a file or the embed API, is restored through `restore`.
+// A new panel is one module plus its markup, built and wired here. Nothing from
+// the URL, a file or a run is ever inserted as HTML.
 //
 // The rate study and the explorer are not part of the first screen: their scripts
 // and the explorer's WASM module (els_explorer: the first screen's module,
@@ -23,6 +24,7 @@ import { Toolbar } from './toolbar.js';
 import { Pins } from './pins.js';
 import { RunView } from './view.js';
 import { EmbedApi } from './embed.js';
+import { LessonPanel } from './lesson.js';
 
 /** How close to the viewport a lazy panel's section may come before its script is
  *  imported, and how long an idle page may wait before importing it anyway. */
@@ -159,6 +161,7 @@ async function start(module) {
     finished: async () => {
       const { metrics, statuses } = session.snapshot();
       embed.emit('run-finished', { metrics, statuses });
+      lesson.runFinished();
       pins.render();
       await pins.simulate();
       pins.render();
@@ -222,6 +225,10 @@ async function start(module) {
     linked = { ensemble: Boolean(model.state.ensemble), map: Boolean(model.state.map) };
     return result;
   }
+  const lesson = new LessonPanel(model, session, toolbar, embed, async () => {
+    await explorer();
+    return (await import('../pkg/els_explorer.js')).LessonPlan;
+  });
 
   // The page is built in a few tasks, so that no one of them holds the main thread
   // long (the page is hidden until the first run starts: `reveal`).
@@ -236,7 +243,10 @@ async function start(module) {
   // A link's ensemble or map: its panel is part of this first screen.
   linked = { ensemble: Boolean(model.state.ensemble), map: Boolean(model.state.map) };
   await Promise.all([linked.ensemble && ensemble.load(), linked.map && map.load()]);
+  // A lesson's first step sets the page up before the first run.
+  await lesson.open();
   embed.build();
+  lesson.begin();
   session.refresh();
   new ResizeObserver((entries) => view.onResize(entries.at(-1).target.clientWidth)).observe($('plots'));
 }

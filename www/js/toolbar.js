@@ -185,7 +185,8 @@ export class Toolbar {
     this.showLinkWarning();
   }
 
-  /** Ticks the state's view and fills the time window's inputs with its window. */
+  /** Ticks the state's view and fills the time window's inputs with its window
+   *  (after Back, Forward, a saved state or a lesson's step). */
   showView() {
     const { view, window } = this.model.state;
     for (const radio of document.querySelectorAll('input[name=view]')) radio.checked = radio.value === view;
@@ -318,30 +319,36 @@ export class Toolbar {
   }
 
   /** In an embed, shows only the fields `controls=` names (editable) and `locked=`
-   *  names (shown, read-only). */
+   *  names (shown, read-only), all of them in a lesson without `controls=`; the
+   *  fields a lesson's step locks are read-only. */
   limitControls() {
-    const { embed, controls, locked } = this.model.state;
-    if (!embed) return;
+    const { embed, controls, locked, lesson } = this.model.state;
+    const held = [...(locked ?? []), ...this.model.lessonLocked];
+    if (!embed) {
+      if (lesson) this.controls.lock(held);
+      return;
+    }
     const editable = controls ? controls.filter((c) => c !== 'schemes') : [];
-    this.controls.only([...editable, ...(locked ?? [])]);
-    this.controls.lock(locked ?? []);
+    this.controls.only(lesson && !controls ? null : [...editable, ...held]);
+    this.controls.lock(held);
+  }
+
+  /** Shows only the sections `plots=` (or a lesson's step) names, when it names any. */
+  showSections() {
+    const { plots } = this.model.state;
+    const sections = { arm: 'arm-section', metrics: 'metrics-section', status: 'statuses', rates: 'rate-section', ensemble: 'ens-section', map: 'map-section', claims: 'claims-section' };
+    for (const [name, id] of Object.entries(sections)) $(id).hidden = Boolean(plots) && !plots.includes(name);
   }
 
   applyEmbed() {
-    const { embed, controls, plots, locked } = this.model.state;
+    const { embed, controls, locked, lesson } = this.model.state;
     document.body.classList.toggle('embed', embed);
     if (!embed) return;
-    $('controls').hidden = !controls && !locked;
-    $('scheme-toggles').hidden = !(controls ?? []).includes('schemes');
+    // A lesson without controls= lets the student change every field and scheme.
+    const open = Boolean(lesson) && !controls;
+    $('controls').hidden = !controls && !locked && !open;
+    $('scheme-toggles').hidden = !open && !(controls ?? []).includes('schemes');
     this.limitControls();
-    if (plots) {
-      $('arm-section').hidden = !plots.includes('arm');
-      $('metrics-section').hidden = !plots.includes('metrics');
-      $('statuses').hidden = !plots.includes('status');
-      $('rate-section').hidden = !plots.includes('rates');
-      $('ens-section').hidden = !plots.includes('ensemble');
-      $('map-section').hidden = !plots.includes('map');
-      $('claims-section').hidden = !plots.includes('claims');
-    }
+    this.showSections();
   }
 }
