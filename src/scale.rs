@@ -222,10 +222,10 @@ pub fn summary(lines: &[ScaleLine]) -> String {
     let mut out = String::from(
         "| scheme | links | Z dim | status | IAE mean, learning | IAE mean, weights at 0 | distance to centres [widths] | µs per step |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n",
     );
-    let mut schemes: Vec<Scheme> = lines.iter().map(|l| l.scheme).collect();
-    schemes.dedup();
-    schemes.sort_by_key(|s| Scheme::ALL.iter().position(|a| a == s));
-    schemes.dedup();
+    let schemes: Vec<Scheme> = Scheme::ALL
+        .into_iter()
+        .filter(|s| lines.iter().any(|l| l.scheme == *s))
+        .collect();
     let status = |l: &ScaleLine| match l.status.stop_time() {
         None => "ran".to_string(),
         Some(t) => format!("{} at {} s", l.status.name(), crate::text::sig3(t)),

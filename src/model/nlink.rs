@@ -150,15 +150,15 @@ impl NLinkArm {
     }
 
     /// Recursive Newton-Euler: the joint torques that give the accelerations `ddq` at
-    /// (q, q̇) under gravity `g` (entering as an upward acceleration of the base).
+    /// (q, q̇), the links along `u`, under gravity `g` (entering as an upward
+    /// acceleration of the base).
     fn inverse_dynamics<const N: usize>(
         &self,
-        q: &Vector<N>,
+        u: &[Planar; N],
         dq: &Vector<N>,
         ddq: &Vector<N>,
         g: f64,
     ) -> Vector<N> {
-        let u = Self::directions(q);
         let (mut omega, mut alpha) = (0.0, 0.0);
         let mut joint_acc: Planar = [0.0, g];
         let mut com_acc = [[0.0; 2]; N];
@@ -294,11 +294,11 @@ impl<const N: usize> Plant<N> for NLinkArm {
     }
 
     fn coriolis_forces(&self, q: &Vector<N>, dq: &Vector<N>) -> Vector<N> {
-        self.inverse_dynamics(q, dq, &Vector::zeros(), 0.0)
+        self.inverse_dynamics(&Self::directions(q), dq, &Vector::zeros(), 0.0)
     }
 
     fn gravity(&self, q: &Vector<N>) -> Vector<N> {
-        self.inverse_dynamics(q, &Vector::zeros(), &Vector::zeros(), self.g)
+        self.inverse_dynamics(&Self::directions(q), &Vector::zeros(), &Vector::zeros(), self.g)
     }
 
     fn friction(&self, _q: &Vector<N>, dq: &Vector<N>) -> Vector<N> {
@@ -306,10 +306,9 @@ impl<const N: usize> Plant<N> for NLinkArm {
     }
 
     fn acceleration(&self, q: &Vector<N>, dq: &Vector<N>, force: &Vector<N>) -> Option<Vector<N>> {
-        let rhs = force - self.inverse_dynamics(q, dq, &Vector::zeros(), self.g) - self.friction(q, dq);
-        self.mass_of(&Self::directions(q))
-            .cholesky()
-            .map(|m| m.solve(&rhs))
+        let u = Self::directions(q);
+        let rhs = force - self.inverse_dynamics(&u, dq, &Vector::zeros(), self.g) - self.friction(q, dq);
+        self.mass_of(&u).cholesky().map(|m| m.solve(&rhs))
     }
 
     fn reference(&self, t: f64) -> Reference<N> {
