@@ -45,7 +45,9 @@ describe('first screen', () => {
     return { total: shifts.reduce((sum, s) => sum + s.value, 0), shifts };
   };
 
-  for (const [name, viewport] of [['1400 × 1000', DESKTOP], ['390 × 844', PHONE]]) {
+  // 1350 × 940 is Lighthouse's desktop: there the downloads, which appear with the
+  // first run, once pushed the toolbar's last row onto a new line.
+  for (const [name, viewport] of [['1400 × 1000', DESKTOP], ['1350 × 940', { width: 1350, height: 940 }], ['390 × 844', PHONE]]) {
     test(`at ${name} nothing moves while the page opens and draws the default charts`, async () => {
       const page = await open(viewport);
       const { total, shifts } = await layoutShift(page);
