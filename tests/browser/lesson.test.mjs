@@ -5,40 +5,22 @@
 // missing lesson said in words while the page opens as usual.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, openPage, setField } from './harness.mjs';
+import { start, openPage, openParent, setField } from './harness.mjs';
 
 describe('lesson mode', () => {
   let env;
   before(async () => { env = await start(); });
   after(async () => { await env.close(); });
 
-  /** A parent page on another origin framing the playground at `query`, with the
-   *  frame's events in `window.events`. */
-  async function parentOf(query) {
-    const parent = await env.context.newPage();
-    parent.errors = [];
-    parent.on('console', (m) => { if (m.type() === 'error' && m.location().url.startsWith(env.base)) parent.errors.push(m.text()); });
-    parent.on('pageerror', (e) => parent.errors.push(e.message));
-    await parent.goto(`${env.base.replace('127.0.0.1', 'localhost')}docs/`).catch(() => {});
-    const src = `${env.base}?${query}`;
-    await parent.evaluate((src) => {
-      window.events = [];
-      window.addEventListener('message', (e) => { if (e.data?.type) window.events.push(e.data); });
-      const frame = document.createElement('iframe');
-      Object.assign(frame, { src, width: '1000', height: '900' });
-      document.body.append(frame);
-    }, src);
-    const count = () => parent.evaluate(() => window.events.length);
-    const waitFor = (type, after = 0) => parent
-      .waitForFunction(([t, n]) => window.events.slice(n).find((e) => e.type === t), [type, after], { timeout: 120_000 })
-      .then((h) => h.jsonValue());
-    await waitFor('els-playground:run-finished');
-    return { parent, count, waitFor, frame: parent.frames().find((f) => f.url().startsWith(env.base)) };
-  }
-
   test('a lesson walked end to end: steps, answers, a check failing then passing, the score', async () => {
-    const api = await parentOf('embed=1&lesson=barrier-or-gain');
-    const { frame, waitFor, count } = api;
+    const api = await openParent(env, 'embed=1&lesson=barrier-or-gain');
+    const { frame, count } = api;
+    // An event as the frame posted it, without the origin the parent received it from.
+    const waitFor = async (type, after) => {
+      const { origin, ...event } = await api.waitFor(type, after);
+      assert.equal(origin, new URL(env.base).origin);
+      return event;
+    };
     assert.deepEqual(await waitFor('els-playground:lesson-step'), { type: 'els-playground:lesson-step', index: 0, title: 'Two laws, one difference' });
     assert.deepEqual(await waitFor('els-playground:lesson-score'), { type: 'els-playground:lesson-score', score: 0, max: 4, completed: false });
     assert.equal(await frame.locator('#lesson-title').innerText(), 'Barrier or gain? The matched-gain control');
