@@ -1,8 +1,9 @@
 // The lesson mode, embedded in a parent page on another origin: the lesson
 // barrier-or-gain walked end to end (its step events, a wrong then a right answer
 // of a number and of a choice question, a check that fails as set up and passes
-// once the student changes δ, the score events up to the lesson complete), and a
-// missing lesson said in words while the page opens as usual.
+// once the student changes δ, the score events up to the lesson complete), its
+// progress in the saved state and resumed from it in a fresh frame, and a missing
+// lesson said in words while the page opens as usual.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, openPage, openParent, setField } from './harness.mjs';
@@ -78,8 +79,30 @@ describe('lesson mode', () => {
     await frame.locator('#lesson-question button[type=submit]').click();
     assert.deepEqual(await waitFor('els-playground:lesson-score', n), { type: 'els-playground:lesson-score', score: 4, max: 4, completed: true });
     assert.match(await frame.locator('#lesson-score').innerText(), /Score: 4 of 4/);
+
+    // The saved state holds the lesson's progress; a fresh frame resumes from it.
+    const { saved, metrics } = await api.state();
+    assert.deepEqual(saved.lesson, { name: 'barrier-or-gain', step: 3, answered: [0, 1, 3], passed: [2] });
+    assert.equal(saved.fields['task.delta'], '0.2071,0.2029');
+    const fresh = await openParent(env, 'embed=1&lesson=barrier-or-gain');
+    const k = await fresh.count();
+    await fresh.send({ type: 'els-playground:set-state', state: saved, id: 'resume' });
+    assert.equal((await fresh.waitFor('els-playground:state-restored', k)).id, 'resume');
+    assert.deepEqual((await fresh.waitFor('els-playground:lesson-step', k)).index, 3);
+    const resumed = await fresh.waitFor('els-playground:lesson-score', k);
+    assert.deepEqual([resumed.score, resumed.max, resumed.completed], [4, 4, true]);
+    const finished = await fresh.waitFor('els-playground:run-finished', k);
+    assert.equal(JSON.stringify(finished.metrics), JSON.stringify(metrics));
+    assert.equal(await fresh.frame.locator('#lesson-count').innerText(), 'Step 4 of 4');
+    assert.match(await fresh.frame.locator('#lesson-score').innerText(), /Score: 4 of 4/);
+    assert.deepEqual((await fresh.state()).saved, saved);
+    // Progress of another lesson is refused by name.
+    const j = await fresh.count();
+    await fresh.send({ type: 'els-playground:set-state', state: { ...saved, lesson: { ...saved.lesson, name: 'sampling' } } });
+    assert.match((await fresh.waitFor('els-playground:error', j)).message, /lesson "sampling": this page shows the lesson "barrier-or-gain"$/);
     assert.deepEqual(api.parent.errors, []);
-    await api.parent.close();
+    assert.deepEqual(fresh.parent.errors, []);
+    await Promise.all([api.parent.close(), fresh.parent.close()]);
   });
 
   test('a locked field holds, and a missing lesson is said in words while the page opens', async () => {

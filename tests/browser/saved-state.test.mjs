@@ -33,8 +33,8 @@ describe('saved state', () => {
     await source.frame.waitForFunction(() => document.querySelector('#pins li')?.dataset.ready === 'true', null, { timeout: 120_000 });
     const { saved, metrics } = await source.state();
     assert.equal(saved.format, 'els-playground-state');
-    assert.equal(saved.version, 1);
-    assert.deepEqual(Object.keys(saved), ['format', 'version', 'plant', 'preset', 'fields', 'schemes', 'view', 'window', 'scales', 'pins', 'ensemble', 'map']);
+    assert.equal(saved.version, 2);
+    assert.deepEqual(Object.keys(saved), ['format', 'version', 'plant', 'preset', 'fields', 'schemes', 'view', 'window', 'scales', 'pins', 'ensemble', 'map', 'lesson']);
     assert.deepEqual(saved.fields, { 'direct.k': '12', 'task.kappa_c': '1.3,1.3', 'sim.t_f': '1' });
     assert.deepEqual(saved.schemes, ['direct', 'smc']);
     assert.equal(saved.view, 'side');
@@ -86,8 +86,8 @@ describe('saved state', () => {
     const { saved } = await api.state();
     const n = await api.count();
     const cases = [
-      [{ ...saved, version: 2 }, /^the set-state request was refused, and nothing changed: version 2 is not known: this page reads version 1$/],
-      [{ ...saved, lesson: { step: 1 } }, /: unknown key "lesson"$/],
+      [{ ...saved, version: 3 }, /^the set-state request was refused, and nothing changed: version 3 is not known: this page reads versions 1 and 2$/],
+      [{ ...saved, score: 1 }, /: unknown key "score"$/],
       [{ ...saved, fields: { ...saved.fields, 'plant.bogus': 1 } }, /: unknown field "plant\.bogus"$/],
       [{ ...saved, fields: { ...saved.fields, 'direct.k': -1 } }, /: direct\.k: k, .* = -1: must be /],
       [{ ...saved, schemes: ['direct', 'bogus'] }, /: schemes: unknown scheme "bogus" \(the schemes: /],
@@ -186,11 +186,11 @@ describe('saved state', () => {
     const hash = await page.evaluate(() => location.hash);
     const done = (await page.evaluate(() => window.__els.runs));
     const bad = join(artifacts, 'els-state-bad.json');
-    writeFileSync(bad, JSON.stringify({ ...value, version: 2 }));
+    writeFileSync(bad, JSON.stringify({ ...value, version: 3 }));
     await loadState(page, bad);
     const warning = page.locator('#link-warning');
     await warning.waitFor({ state: 'visible' });
-    assert.equal(await warning.locator('#link-warning-text').innerText(), 'els-state-bad.json was not loaded, and nothing changed: version 2 is not known: this page reads version 1.');
+    assert.equal(await warning.locator('#link-warning-text').innerText(), 'els-state-bad.json was not loaded, and nothing changed: version 3 is not known: this page reads versions 1 and 2.');
     writeFileSync(bad, JSON.stringify({ ...value, fields: { 'direct.k': 'abc', 'plant.bogus': '1' } }));
     await loadState(page, bad);
     await page.waitForFunction(() => document.getElementById('link-warning-text').textContent.includes('bogus'));

@@ -18,9 +18,10 @@ const LINK = `#preset=kappa-c&schemes=smc,direct&sim.t_f=1&direct.k=12&task.kapp
 
 test('one state is one set of bytes, whatever order the link gave it in, and it reads back to itself', () => {
   const saved = wholeState(modelAt(LINK));
-  assert.deepEqual(Object.keys(saved), ['format', 'version', 'plant', 'preset', 'fields', 'schemes', 'view', 'window', 'scales', 'pins', 'ensemble', 'map']);
+  assert.deepEqual(Object.keys(saved), ['format', 'version', 'plant', 'preset', 'fields', 'schemes', 'view', 'window', 'scales', 'pins', 'ensemble', 'map', 'lesson']);
   assert.equal(saved.format, 'els-playground-state');
-  assert.equal(saved.version, 1);
+  assert.equal(saved.version, 2);
+  assert.equal(saved.lesson, null);
   assert.deepEqual(saved.schemes, ['direct', 'smc']);
   assert.deepEqual(saved.pins, [{ preset: 'kappa-c', schemes: ['direct', 'smc'], fields: { 'direct.k': '4', 'sim.t_f': '1' } }]);
   assert.equal(saved.ensemble, 'seeds=2');
@@ -45,9 +46,11 @@ test('a malformed state is refused whole, every problem named, and the page\'s s
   const cases = [
     [[1, 2], /^a saved state is a JSON object whose format is "els-playground-state"; this is a list$/],
     [{ ...saved, format: 'other' }, /^format must be "els-playground-state" \(it is "other"\)$/],
-    [{ ...saved, version: 2, lesson: {} }, /^version 2 is not known: this page reads version 1$/],
-    [(({ version, ...rest }) => rest)(saved), /^version is missing: this page reads version 1$/],
-    [{ ...saved, lesson: {}, embed: true }, /^unknown key "lesson"; unknown key "embed"$/],
+    [{ ...saved, version: 3 }, /^version 3 is not known: this page reads versions 1 and 2$/],
+    [(({ version, ...rest }) => rest)(saved), /^version is missing: this page reads versions 1 and 2$/],
+    [{ ...saved, version: 1, embed: true }, /^unknown key "lesson"; unknown key "embed"$/],
+    [(({ lesson, ...rest }) => rest)(saved), /^the key "lesson" is missing$/],
+    [{ ...saved, lesson: { name: 'sampling', step: 0, answered: [], passed: [] } }, /^lesson "sampling": this page shows no lesson/],
     [(({ view, ...rest }) => rest)(saved), /^the key "view" is missing$/],
     [{ ...saved, plant: 'zeppelin' }, /^plant must be one of .* \(it is "zeppelin"\)$/],
     [{ ...saved, preset: 'nonsense' }, /^preset: unknown preset "nonsense"$/],
@@ -81,6 +84,52 @@ test('a malformed state is refused whole, every problem named, and the page\'s s
   assert.equal(JSON.stringify(wholeState(model)), before);
   // The reader alone, without the model's field checks.
   assert.equal(readWholeState({ ...saved, fields: { 'direct.k': '-1' } }, model.stateNames).errors, undefined);
+});
+
+test('a version 1 state (before lessons) is read as one without a lesson\'s progress', () => {
+  const model = modelAt(LINK);
+  const { lesson, ...v1 } = { ...wholeState(model), version: 1 };
+  const other = modelAt('?plant=vessel');
+  const result = other.restore(v1, 'student');
+  assert.equal(result.errors, undefined);
+  assert.equal(result.lesson, null);
+  assert.equal(JSON.stringify(wholeState(other)), JSON.stringify(wholeState(model)));
+});
+
+test('a lesson\'s progress is checked against the lesson the page shows, and written in one order', () => {
+  const model = modelAt('?lesson=demo&preset=kappa-c');
+  // The lesson panel's part: the lesson's name, its steps (what each has) and its progress.
+  const steps = [{ question: null, check: null }, { question: { kind: 'choice' }, check: null }, { question: { kind: 'number' }, check: { goal: 'g' } }];
+  let progress = { name: 'demo', step: 2, answered: [2, 1], passed: [2] };
+  model.lesson = { name: 'demo', steps, progress: () => progress };
+  const saved = wholeState(model);
+  assert.deepEqual(saved.lesson, progress);
+  const read = readWholeState(saved, model.stateNames, model.lesson);
+  assert.deepEqual(read.lesson, { name: 'demo', step: 2, answered: [1, 2], passed: [2] });
+  // Restoring keeps the page's lesson (the URL's lesson=) and hands the progress on.
+  const result = model.restore(saved, 'student');
+  assert.deepEqual(result.lesson, read.lesson);
+  assert.equal(model.state.lesson, 'demo');
+  const cases = [
+    [{ name: 'other', step: 0, answered: [], passed: [] }, /^lesson "other": this page shows the lesson "demo"$/],
+    ['demo', /^lesson must be null or \{ "name", "step", "answered", "passed" \} \(it is "demo"\)$/],
+    [{ name: 'demo', step: 0, answered: [], passed: [], score: 3 }, /^lesson: unknown key "score"$/],
+    [{ name: 'demo', step: 0, answered: [] }, /^lesson: the key "passed" is missing$/],
+    [{ name: 'demo', step: 3, answered: [], passed: [] }, /^lesson: step must be a step of "demo", from 0 to 2 \(it is 3\)$/],
+    [{ name: 'demo', step: 1.5, answered: [], passed: [] }, /^lesson: step must be a step of "demo", from 0 to 2 \(it is 1\.5\)$/],
+    [{ name: 'demo', step: 0, answered: [1, 1], passed: [] }, /^lesson: answered must be a list of distinct steps from 0 to 2 \(it is a list\)$/],
+    [{ name: 'demo', step: 0, answered: [0], passed: [] }, /^lesson: answered: step 0 has no question$/],
+    [{ name: 'demo', step: 0, answered: [], passed: [1] }, /^lesson: passed: step 1 has no check$/],
+    [{ name: 'demo', step: 0, answered: '1', passed: [] }, /^lesson: answered must be a list of distinct steps/],
+  ];
+  for (const [lesson, says] of cases) {
+    const before = JSON.stringify(wholeState(model));
+    const refused = model.restore({ ...saved, lesson }, 'student');
+    assert.match(refused.errors?.join('; ') ?? '', says, JSON.stringify(lesson));
+    assert.equal(JSON.stringify(wholeState(model)), before);
+  }
+  progress = null;
+  assert.equal(model.restore({ ...saved, lesson: null }, 'student').lesson, null);
 });
 
 test('in an embed a locked field keeps its value and the lesson\'s plant stays', () => {

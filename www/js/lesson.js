@@ -9,8 +9,11 @@
 // fields, schemes, charts, window, locked fields), so locks hold. In an embed the
 // panel's events go to the parent: `lesson-step` { index, title }, `lesson-answer`
 // { step, correct, answer }, `lesson-check` { step, passed, words } and
-// `lesson-score` { score, max, completed } (steps counted from 0). A lesson that
-// cannot be fetched or read says why in words, and the page opens as usual.
+// `lesson-score` { score, max, completed } (steps counted from 0). The lesson's
+// progress (the step, the questions answered right, the checks passed) is part of
+// the page's saved state (saved-state.js) and is taken back from one (`resume`). A
+// lesson that cannot be fetched or read says why in words, and the page opens as
+// usual.
 // Documented in docs/embedding.md, "Lessons".
 import { $ } from './dom.js';
 
@@ -78,8 +81,32 @@ export class LessonPanel {
     this.right = new Set();
     this.passed = new Set();
     this.max = this.lesson.steps.filter((s) => s.question).length + this.lesson.steps.filter((s) => s.check).length;
+    const ascending = (set) => [...set].sort((a, b) => a - b);
+    this.model.lesson = {
+      name,
+      steps: this.lesson.steps,
+      progress: () => ({ name, step: this.index, answered: ascending(this.right), passed: ascending(this.passed) }),
+    };
     this.build();
     this.show(0, false);
+  }
+
+  /** Takes the lesson's `progress` from a saved state the page has just restored
+   *  (checked against this lesson: saved-state.js): its step is shown with the
+   *  restored state as it is (the charts and locks of the step's set-up, not its
+   *  fields), its answers and checks count, and the step and the score are posted.
+   *  Null (a state without a lesson's progress) leaves the lesson where it is. */
+  resume(progress) {
+    if (!progress || !this.lesson) return;
+    this.right = new Set(progress.answered);
+    this.passed = new Set(progress.passed);
+    this.render(progress.step);
+    const scene = this.lesson.steps.slice(0, progress.step + 1).findLast((s) => s.sets_up)?.scene;
+    this.model.state.plots = scene?.charts ?? this.linkPlots;
+    this.model.lessonLocked = [...(scene?.locked ?? [])];
+    this.toolbar.limitControls();
+    this.toolbar.showSections();
+    this.begin();
   }
 
   /** Says why there is no lesson, in the panel. */
@@ -122,6 +149,17 @@ export class LessonPanel {
 
   /** Shows step `index`, applying its set-up (and running it when `run`). */
   show(index, run) {
+    const step = this.render(index);
+    if (step.sets_up) {
+      this.apply(step.scene);
+      if (run) this.session.refresh();
+    } else if (step.check && this.session.done) {
+      this.runFinished();
+    }
+  }
+
+  /** Shows step `index` in the panel (its text, question and check) and returns it. */
+  render(index) {
     this.index = index;
     const step = this.step();
     const n = this.lesson.steps.length;
@@ -134,12 +172,7 @@ export class LessonPanel {
     $('lesson-check').hidden = !step.check;
     $('lesson-goal').textContent = step.check?.goal ?? '';
     $('lesson-result').textContent = step.check ? 'The check runs when the runs are done.' : '';
-    if (step.sets_up) {
-      this.apply(step.scene);
-      if (run) this.session.refresh();
-    } else if (step.check && this.session.done) {
-      this.runFinished();
-    }
+    return step;
   }
 
   /** Sets the page up as `scene` says, as the course page may (the URL's locked

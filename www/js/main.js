@@ -212,8 +212,9 @@ async function start(module) {
   /** Makes the saved state `value` the page's, as a change `by` the student (a
    *  file) or the course page (set-state), the way Back and Forward take a URL's,
    *  with the state's pins, ensemble and map, which run again once the next runs
-   *  are done; the caller runs it. The model's answer: { errors } when it refused
-   *  the state (nothing changed), else { plantChanged, kept }. */
+   *  are done, and with its lesson progress; the caller runs it. The model's
+   *  answer: { errors } when it refused the state (nothing changed), else
+   *  { plantChanged, kept, lesson }. */
   function restore(value, by) {
     const before = pins.all();
     const result = model.restore(value, by);
@@ -222,6 +223,7 @@ async function start(module) {
     toolbar.showState(result.plantChanged);
     ensemble.when((panel) => panel.restore());
     map.when((panel) => panel.fillChoices());
+    lesson.resume(result.lesson);
     linked = { ensemble: Boolean(model.state.ensemble), map: Boolean(model.state.map) };
     return result;
   }

@@ -50,6 +50,8 @@ export class ScenarioModel {
     this.state = readState(location, this.stateNames);
     // The fields the current step of a lesson (lesson.js) locks.
     this.lessonLocked = [];
+    // The lesson shown, once lesson.js has read it: { name, steps, progress() }.
+    this.lesson = null;
     this.resolvePreset();
   }
 
@@ -265,7 +267,7 @@ export class ScenarioModel {
    *  words the field's control would show. In an embed a state of another plant is
    *  refused: the lesson's plant stays. */
   readSaved(value) {
-    const read = readWholeState(value, this.stateNames);
+    const read = readWholeState(value, this.stateNames, this.lesson);
     if (read.errors) return read;
     const { state } = read;
     const errors = [];
@@ -280,16 +282,18 @@ export class ScenarioModel {
 
   /** Makes the saved state `value` the page's state, as a change `by` the student
    *  (a file: a new history entry, so that Back returns) or the course page
-   *  (`set-state`: in place, as `set` is): { plantChanged, kept } with kept the
-   *  paths of the fields that kept their values (see `hold`), or { errors } when
-   *  it is refused (see `readSaved`), nothing changed. Its pins are the state's, to
-   *  be numbered and simulated by the pins (`Pins.replace`). */
+   *  (`set-state`: in place, as `set` is): { plantChanged, kept, lesson } with kept
+   *  the paths of the fields that kept their values (see `hold`) and lesson the
+   *  state's lesson progress, for the lesson panel to take (null: none), or
+   *  { errors } when it is refused (see `readSaved`), nothing changed. The page's
+   *  lesson (`lesson=`) stays. Its pins are the state's, to be numbered and
+   *  simulated by the pins (`Pins.replace`). */
   restore(value, by) {
     const read = this.readSaved(value);
     if (read.errors) return read;
-    const result = this.adopt({ ...blankState(this.stateNames.shownAtFirst), ...read.state }, by);
+    const result = this.adopt({ ...blankState(this.stateNames.shownAtFirst), ...read.state, lesson: this.state.lesson }, by);
     if (by === 'student') this.pushNextUrl = true;
-    return result;
+    return { ...result, lesson: read.lesson };
   }
 
   /** Makes `next` (a state as readState gives it) the page's state, as a change `by`

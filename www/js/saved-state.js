@@ -1,17 +1,21 @@
 // A saved state: the page's whole state as one versioned JSON object (the plant,
 // the preset, the changed fields, the schemes, the view, the time window, the
-// charts' scales, the pins and the ensemble's and the map's definitions), which the
-// embed API's `get-state` returns and `set-state` restores, and which the page
-// saves and loads as a file. It holds what a permalink holds and never an embed's
+// charts' scales, the pins, the ensemble's and the map's definitions and the
+// lesson's progress), which the embed API's `get-state` returns and `set-state`
+// restores, and which the page saves and loads as a file (and a course package
+// keeps as its suspend data). It holds what a permalink holds and never an embed's
 // own settings (embed=, plots=, controls=, locked=, origin=). Reading one checks
 // every part of it by name, and a state with any problem is refused whole.
 // Documented in docs/embedding.md.
 import { MAX_PARAM, MAX_PINS, excerpt, windowProblem } from './state.js';
 
 export const FORMAT = 'els-playground-state';
-export const VERSION = 1;
-/** The keys of a saved state, in the order it is written. */
-const KEYS = ['format', 'version', 'plant', 'preset', 'fields', 'schemes', 'view', 'window', 'scales', 'pins', 'ensemble', 'map'];
+/** The version written; version 1 (before lessons) had no `lesson` key. */
+export const VERSION = 2;
+/** The keys of a saved state of each version read, in the order it is written. */
+const KEYS_V1 = ['format', 'version', 'plant', 'preset', 'fields', 'schemes', 'view', 'window', 'scales', 'pins', 'ensemble', 'map'];
+const KEYS_BY_VERSION = new Map([[1, KEYS_V1], [2, [...KEYS_V1, 'lesson']]]);
+const LESSON_KEYS = ['name', 'step', 'answered', 'passed'];
 const PIN_KEYS = ['preset', 'schemes', 'fields'];
 const VIEWS = ['overlay', 'side'];
 /** Largest file the page reads as a saved state, in bytes (one is a few kB). */
@@ -35,12 +39,14 @@ function shown(v) {
 const plantOfPreset = (byPlant) => (name) => [...byPlant].find(([, c]) => c.presetNames.includes(name))?.[0];
 
 /**
- * The saved state of `model` (a ScenarioModel, or anything with its `state` and
- * `stateNames`): a plain JSON object whose keys, and the fields, schemes and
- * signals in it, come in a fixed order (the catalog's), so that one state is
- * always written as the same bytes.
+ * The saved state of `model` (a ScenarioModel, or anything with its `state`,
+ * `stateNames` and `lesson`): a plain JSON object whose keys, and the fields,
+ * schemes and signals in it, come in a fixed order (the catalog's), so that one
+ * state is always written as the same bytes. `lesson` is the shown lesson's
+ * progress, { name, step, answered, passed } (steps counted from 0, the steps whose
+ * question was answered right and whose check passed, ascending), or null.
  */
-export function wholeState({ state, stateNames: names }) {
+export function wholeState({ state, stateNames: names, lesson }) {
   const plantOf = plantOfPreset(names.byPlant);
   const inOrder = (order, values) => Object.fromEntries(order.filter((k) => Object.hasOwn(values, k)).map((k) => [k, values[k]]));
   const schemes = (list) => names.schemeNames.filter((n) => list.includes(n));
@@ -62,24 +68,30 @@ export function wholeState({ state, stateNames: names }) {
     })),
     ensemble: state.ensemble,
     map: state.map,
+    lesson: lesson ? lesson.progress() : null,
   };
 }
 
 /**
  * Reads the saved state `value` against the catalog's `names` (a ScenarioModel's
- * `stateNames`): { state } with the parts of a page's state it sets (`overrides`
- * the changed fields as text, each pin { preset, schemes, overrides }), or
- * { errors } naming every part that is unknown, missing or not of its form. The
- * field values are text here: the scenario model validates them as typed input.
+ * `stateNames`) and the lesson the page shows (`shownLesson`: { name, steps } with
+ * each step's { question, check } as booleans, or null): { state, lesson } with the
+ * parts of a page's state it sets (`overrides` the changed fields as text, each pin
+ * { preset, schemes, overrides }) and the lesson's progress (as wholeState writes
+ * it, or null), or { errors } naming every part that is unknown, missing or not of
+ * its form. The field values are text here: the scenario model validates them as
+ * typed input.
  */
-export function readWholeState(value, names) {
+export function readWholeState(value, names, shownLesson = null) {
+  const reads = [...KEYS_BY_VERSION.keys()].join(' and ');
   if (!isPlainObject(value)) return { errors: [`a saved state is a JSON object whose format is "${FORMAT}"; this is ${shown(value)}`] };
   if (value.format !== FORMAT) return { errors: [`format must be "${FORMAT}" (it is ${shown(value.format)})`] };
-  if (!Object.hasOwn(value, 'version')) return { errors: [`version is missing: this page reads version ${VERSION}`] };
-  if (value.version !== VERSION) return { errors: [`version ${shown(value.version)} is not known: this page reads version ${VERSION}`] };
+  if (!Object.hasOwn(value, 'version')) return { errors: [`version is missing: this page reads versions ${reads}`] };
+  const keys = KEYS_BY_VERSION.get(value.version);
+  if (!keys) return { errors: [`version ${shown(value.version)} is not known: this page reads versions ${reads}`] };
   const errors = [];
-  for (const key of Object.keys(value)) if (!KEYS.includes(key)) errors.push(`unknown key ${shown(key)}`);
-  for (const key of KEYS) if (!Object.hasOwn(value, key)) errors.push(`the key "${key}" is missing`);
+  for (const key of Object.keys(value)) if (!keys.includes(key)) errors.push(`unknown key ${shown(key)}`);
+  for (const key of keys) if (!Object.hasOwn(value, key)) errors.push(`the key "${key}" is missing`);
   const plantOf = plantOfPreset(names.byPlant);
 
   const { plant } = value;
@@ -136,7 +148,40 @@ export function readWholeState(value, names) {
     if (typeof text !== 'string') errors.push(`${key} must be null or a definition's text, as a permalink's ${key}= holds it (it is ${shown(text)})`);
     else if (text.length > MAX_PARAM) errors.push(`${key} is longer than ${MAX_PARAM} characters`);
   }
-  return errors.length ? { errors } : { state };
+  const lesson = readLesson(value.lesson ?? null, shownLesson, errors);
+  return errors.length ? { errors } : { state, lesson };
+}
+
+/** The lesson's progress `progress` (null: none), checked against the lesson the
+ *  page shows (`page`, as readWholeState takes it): its name, a step of it, and
+ *  steps that have a question (`answered`) and a check (`passed`). */
+function readLesson(progress, page, errors) {
+  if (progress === null) return null;
+  const form = 'lesson must be null or { "name", "step", "answered", "passed" }';
+  if (!isPlainObject(progress)) {
+    errors.push(`${form} (it is ${shown(progress)})`);
+    return null;
+  }
+  const before = errors.length;
+  for (const key of Object.keys(progress)) if (!LESSON_KEYS.includes(key)) errors.push(`lesson: unknown key ${shown(key)}`);
+  for (const key of LESSON_KEYS) if (!Object.hasOwn(progress, key)) errors.push(`lesson: the key "${key}" is missing`);
+  const { name, step, answered, passed } = progress;
+  if (!page) errors.push(`lesson ${shown(name)}: this page shows no lesson (a lesson's progress is restored on its page, ?lesson=NAME)`);
+  else if (name !== page.name) errors.push(`lesson ${shown(name)}: this page shows the lesson "${page.name}"`);
+  if (errors.length > before) return null;
+  const last = page.steps.length - 1;
+  const isStep = (i) => Number.isInteger(i) && i >= 0 && i <= last;
+  if (!isStep(step)) errors.push(`lesson: step must be a step of "${page.name}", from 0 to ${last} (it is ${shown(step)})`);
+  const steps = (list, key, has) => {
+    if (!Array.isArray(list) || !list.every(isStep) || new Set(list).size !== list.length) {
+      errors.push(`lesson: ${key} must be a list of distinct steps from 0 to ${last} (it is ${shown(list)})`);
+      return [];
+    }
+    for (const i of list) if (!page.steps[i][has]) errors.push(`lesson: ${key}: step ${i} has no ${has}`);
+    return [...list].sort((a, b) => a - b);
+  };
+  const read = { name, step, answered: steps(answered, 'answered', 'question'), passed: steps(passed, 'passed', 'check') };
+  return errors.length > before ? null : read;
 }
 
 /** The preset named by `name` (at `where`), which must be of `plant` when that is a
