@@ -29,6 +29,9 @@ describe('lesson mode', () => {
     // The step's set-up: kappa-c with the direct law and DAMWOOC, two error charts.
     assert.deepEqual(await frame.locator('#scheme-toggles input:checked').evaluateAll((xs) => xs.map((x) => x.value)), ['direct', 'damwooc']);
     assert.equal(await frame.locator('figure.plot').count(), 2);
+    // Every control is the student's here: they sit beside the lesson, as on the page.
+    const [controls, panel] = await Promise.all(['#controls', '#lesson'].map((s) => frame.locator(s).boundingBox()));
+    assert.ok(controls.x + controls.width <= panel.x, `the controls (${JSON.stringify(controls)}) beside the lesson (${JSON.stringify(panel)})`);
 
     // A number question: wrong, then right.
     let n = await count();

@@ -346,6 +346,7 @@ export class Toolbar {
     if (!embed) return;
     // A lesson without controls= lets the student change every field and scheme.
     const open = Boolean(lesson) && !controls;
+    document.body.classList.toggle('all-controls', open);
     $('controls').hidden = !controls && !locked && !open;
     $('scheme-toggles').hidden = !open && !(controls ?? []).includes('schemes');
     this.limitControls();
