@@ -5,7 +5,8 @@
 # (pkg/els_playground_bg.<16 hex>.wasm, pkg/els_explorer_bg.<16 hex>.wasm, main.js
 # pointed at them), so a host may cache them for good; every compressible file
 # gets a brotli (.br) and a gzip (.gz) copy beside it for hosts that serve those
-# (scripts/serve.mjs does).
+# (scripts/serve.mjs does). Last, dist/packages/ gets each lesson's course packages
+# (SCORM 1.2, SCORM 2004 and cmi5 zips of the site: scripts/course-packages.mjs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -45,4 +46,5 @@ for (const file of walk(process.argv[2]).filter((f) => COMPRESSIBLE.has(extname(
 }
 console.log(`[build] .br and .gz beside every compressible file: ${raw} B raw, ${br} B brotli, ${gz} B gzip`);
 JS
+node scripts/course-packages.mjs dist dist/packages
 echo "[build] static site written to dist/ ($(du -sh dist | cut -f1)); modules ${modules[*]}; serve it with: node scripts/serve.mjs dist"

@@ -66,10 +66,12 @@ export function negotiate(header) {
   return best;
 }
 
+/** The repository's folders served beside the root, by URL prefix. */
+const REPO_FOLDERS = [['/scenarios/', join(repo, 'scenarios')], ['/lessons/', join(repo, 'lessons')], ['/docs/', join(repo, 'docs')]];
+
 /** Maps a URL path to a file under one of the served folders, or null. */
-function locate(root, urlPath) {
-  const mounts = [['/scenarios/', join(repo, 'scenarios')], ['/lessons/', join(repo, 'lessons')], ['/docs/', join(repo, 'docs')], ['/', root]];
-  for (const [prefix, dir] of mounts) {
+function locate(root, urlPath, folders) {
+  for (const [prefix, dir] of [...folders, ['/', root]]) {
     if (urlPath.startsWith(prefix)) {
       const rel = normalize(decodeURIComponent(urlPath.slice(prefix.length)) || 'index.html');
       if (rel.startsWith('..')) return null;
@@ -97,11 +99,14 @@ function encodedBody(file, info, encoding) {
   return compressed.get(key);
 }
 
-export function serve(root = join(repo, 'www'), port = 8080, host = '127.0.0.1') {
+/** Serves `root` on `port`, with the repository's presets, lessons and docs beside
+ *  it unless `folders` is false (a built site, such as a course package's, holds its
+ *  own). */
+export function serve(root = join(repo, 'www'), port = 8080, host = '127.0.0.1', folders = true) {
   const server = createServer(async (req, res) => {
     try {
       const url = new URL(req.url, 'http://localhost');
-      let file = locate(root, url.pathname);
+      let file = locate(root, url.pathname, folders ? REPO_FOLDERS : []);
       let info = await stat(file);
       if (info.isDirectory()) {
         file = join(file, 'index.html');

@@ -14,6 +14,7 @@ import './hardening.test.mjs';
 import './lesson.test.mjs';
 import './live.test.mjs';
 import './look.test.mjs';
+import './packages.test.mjs';
 import './playground.test.mjs';
 import './sampled.test.mjs';
 import './saved-state.test.mjs';

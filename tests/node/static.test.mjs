@@ -5,12 +5,12 @@ import assert from 'node:assert/strict';
 import { readFileSync, readdirSync } from 'node:fs';
 import { repo } from './wasm.mjs';
 
-test('no HTML sinks in the page scripts', () => {
-  const dir = `${repo}www/js/`;
-  for (const file of readdirSync(dir)) {
-    const text = readFileSync(dir + file, 'utf8');
-    for (const sink of ['innerHTML', 'outerHTML', 'insertAdjacentHTML', 'document.write', 'eval(', 'new Function', 'setAttribute(\'on', 'srcdoc']) {
-      assert.ok(!text.includes(sink), `${file} uses ${sink}`);
+test('no HTML sinks in the page scripts and the course packages\' launchers', () => {
+  const sinks = ['innerHTML', 'outerHTML', 'insertAdjacentHTML', 'document.write', 'eval(', 'new Function', 'setAttribute(\'on', 'srcdoc'];
+  for (const dir of [`${repo}www/js/`, `${repo}course/`]) {
+    for (const file of readdirSync(dir).filter((f) => f.endsWith('.js'))) {
+      const text = readFileSync(dir + file, 'utf8');
+      for (const sink of sinks) assert.ok(!text.includes(sink), `${file} uses ${sink}`);
     }
   }
 });
