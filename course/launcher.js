@@ -51,11 +51,14 @@ export function frameLesson(on) {
   window.addEventListener('message', (e) => {
     if (e.source !== frame.contentWindow || typeof e.data?.type !== 'string' || !e.data.type.startsWith(PREFIX)) return;
     const kind = e.data.type.slice(PREFIX.length);
-    if (restoring && (kind === 'state-restored' || (kind === 'error' && e.data.id === 'resume'))) {
+    // A restore ends with its answer, or with any error (a request the page could
+    // not handle has no id); an error may also be a get-state's.
+    if (restoring && (kind === 'state-restored' || kind === 'error')) {
       restoring = false;
       if (held) on.score(held);
       held = null;
     }
+    if (kind === 'error') asked = false;
     if (kind === 'height') frame.style.height = `${e.data.height}px`;
     else if (kind === 'ready') on.ready();
     else if (kind === 'lesson-score' && restoring) held = e.data;

@@ -24,31 +24,30 @@ const RUNTIMES = {
 };
 const rt = RUNTIMES[VERSION];
 
-/** The LMS's API object: searched up the frames above this one, then above the
- *  window that opened it (a frame of another origin is passed over). */
+/** The LMS's API object: searched up the frames above this one, then up those above
+ *  the window that opened the top one (a window of another origin is passed over). */
 function findApi() {
-  for (let start = window; start; start = start.opener) {
-    let win = start;
-    for (let hops = 0; win && hops < 10; hops += 1) {
+  const upFrom = (start) => {
+    for (let win = start, hops = 0; win && hops < 10; win = win.parent, hops += 1) {
       try {
         if (win[rt.api]) return win[rt.api];
       } catch { /* another origin */ }
       if (win.parent === win) break;
-      win = win.parent;
     }
-    if (start.opener === start) break;
-  }
-  return null;
+    return null;
+  };
+  const opener = window.top.opener;
+  return upFrom(window) ?? (opener ? upFrom(opener) : null);
 }
 
 /** Session time in the version's format: 1.2 HHHH:MM:SS.SS, 2004 ISO 8601 (PT…S). */
 function sessionTime(ms) {
-  const s = ms / 1000;
-  const h = Math.floor(s / 3600);
-  const m = Math.floor((s % 3600) / 60);
-  const sec = s % 60;
-  if (VERSION === '1.2') return `${String(h).padStart(4, '0')}:${String(m).padStart(2, '0')}:${sec.toFixed(2).padStart(5, '0')}`;
-  return `PT${h}H${m}M${sec.toFixed(2)}S`;
+  const cs = Math.round(ms / 10);
+  const h = Math.floor(cs / 360000);
+  const m = Math.floor(cs / 6000) % 60;
+  const sec = ((cs % 6000) / 100).toFixed(2);
+  if (VERSION === '1.2') return `${String(h).padStart(4, '0')}:${String(m).padStart(2, '0')}:${sec.padStart(5, '0')}`;
+  return `PT${h}H${m}M${sec}S`;
 }
 
 /** The saved state as suspend data: its JSON, without the pins, then without the
@@ -80,6 +79,8 @@ if (api) {
     const status = VERSION === '1.2' ? call('get', 'cmi.core.lesson_status') : call('get', 'cmi.completion_status');
     completed = ['completed', 'passed'].includes(status);
     if (!completed) call('set', VERSION === '1.2' ? 'cmi.core.lesson_status' : 'cmi.completion_status', 'incomplete');
+    // Suspended from the start: a session whose leaving is not seen still resumes.
+    call('set', rt.exit, 'suspend');
     call('commit', '');
   }
 } else {
@@ -111,7 +112,10 @@ const lesson = frameLesson({
   saved(state) {
     if (!live) return;
     const text = suspendData(state);
-    if (text === null) return;
+    if (text === null) {
+      say(`The state is too long for the LMS to keep (SCORM ${VERSION} keeps ${rt.limit} characters): a later session resumes from an earlier one.`);
+      return;
+    }
     call('set', 'cmi.suspend_data', text);
     call('set', rt.location, String(state.lesson?.step ?? 0));
     call('commit', '');

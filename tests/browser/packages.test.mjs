@@ -57,9 +57,15 @@ async function answer(frame, { number, option }) {
   await frame.waitForFunction(() => /^Right/.test(document.getElementById('lesson-feedback').textContent));
 }
 
+/** The lesson's first step: its question answered right, then on to the next step. */
+async function firstStep(frame) {
+  await answer(frame, { number: '2.95' });
+  await frame.locator('#lesson-next').click();
+  await frame.waitForFunction(() => document.getElementById('lesson-count').textContent === 'Step 2 of 4');
+}
+
 /** The lesson's second to last steps: a choice, δ matched for the check, a choice. */
 async function finishLesson(frame) {
-  await frame.locator('#lesson-next').click();
   await answer(frame, { option: 1 });
   await frame.locator('#lesson-next').click();
   await setField(frame, 'task.delta', '0.2071,0.2029');
@@ -144,9 +150,9 @@ describe('course packages', () => {
         await page.evaluate(({ apiName, resume, src }) => {
           const api = apiName === 'API' ? new window.Scorm12API({ logLevel: 5 }) : new window.Scorm2004API({ logLevel: 5 });
           if (resume) api.loadFromFlattenedJSON(resume, '');
-          // What the SCO sets, write-only elements (exit, session time) included.
-          window.sets = {};
-          api.on(`${apiName === 'API' ? 'LMSSetValue' : 'SetValue'}.cmi.*`, (element, v) => { window.sets[element] = v; });
+          // What the SCO sets, in order, write-only elements (exit, session time) included.
+          window.sets = [];
+          api.on(`${apiName === 'API' ? 'LMSSetValue' : 'SetValue'}.cmi.*`, (element, v) => { window.sets.push([element, v]); });
           window[apiName] = api;
           const frame = document.createElement('iframe');
           Object.assign(frame, { src, width: '1200', height: '900' });
@@ -158,41 +164,45 @@ describe('course packages', () => {
       const value = (page, path) => page.evaluate(([name, p]) => String(p.split('.').slice(1).reduce((o, k) => o?.[k], window[name].cmi) ?? ''), [apiName, path]);
       const waitValue = (page, path, test) => page.waitForFunction(([name, p, re]) => new RegExp(re).test(String(p.split('.').slice(1).reduce((o, k) => o?.[k], window[name].cmi) ?? '')), [apiName, path, test.source], { timeout: 120_000 });
 
-      // First session: one question answered right, then the student leaves.
+      /** The values the SCO set for `element`, in order. */
+      const setsOf = (page, element) => page.evaluate((e) => window.sets.filter(([k]) => k === e).map(([, v]) => v), element);
+
+      // First session: one question answered right, the next step shown, then the student leaves.
       const first = await openLms(null);
       let frame = await playground(first);
       assert.equal(await frame.locator('#lesson-count').innerText(), 'Step 1 of 4');
       await waitValue(first, cmi.status, /^incomplete$/);
-      await answer(frame, { number: '2.95' });
+      await firstStep(frame);
       await waitValue(first, cmi.raw, /^25$/);
-      await waitValue(first, 'cmi.suspend_data', /"answered":\[0\]/);
+      await waitValue(first, 'cmi.suspend_data', /"step":1,"answered":\[0\]/);
       const suspended = await value(first, 'cmi.suspend_data');
       t.diagnostic(`suspend data: ${suspended.length} characters`);
       const state = JSON.parse(suspended);
       assert.equal(state.format, 'els-playground-state');
-      assert.deepEqual(state.lesson, { name: LESSON, step: 0, answered: [0], passed: [] });
-      assert.equal(await value(first, cmi.location), '0');
+      assert.deepEqual(state.lesson, { name: LESSON, step: 1, answered: [0], passed: [] });
+      assert.equal(await value(first, cmi.location), '1');
       assert.equal(await first.locator('iframe').contentFrame().locator('#course-status').innerText(), `Your course records this lesson (SCORM ${version}): score 1 of 4.`);
       // Leaving the SCO: the session is suspended, timed and finished.
       await first.evaluate(() => document.querySelector('iframe').remove());
       await first.waitForFunction((name) => window[name].isTerminated(), apiName);
-      const sets = await first.evaluate(() => window.sets);
-      assert.equal(sets[cmi.exit], 'suspend');
-      assert.match(sets[cmi.time], version === '1.2' ? /^\d{4}:\d{2}:\d{2}\.\d{2}$/ : /^PT\d+H\d+M\d+(\.\d+)?S$/);
+      assert.deepEqual(await setsOf(first, cmi.exit), ['suspend', 'suspend'], 'suspended from the start, and on leaving');
+      assert.match((await setsOf(first, cmi.time)).at(-1), version === '1.2' ? /^\d{4}:\d{2}:\d{2}\.\d{2}$/ : /^PT\d+H\d+M\d+(\.\d+)?S$/);
       assert.deepEqual(first.errors, []);
       await first.close();
 
       // Second session, from the suspend data the runtime kept: the student is back
-      // at step 1 with the question answered, and completes the lesson.
-      const second = await openLms({ [cmi.entry]: 'resume', 'cmi.suspend_data': suspended, [cmi.status]: 'incomplete' });
+      // at step 2 with the first question answered, and completes the lesson.
+      const second = await openLms({ [cmi.entry]: 'resume', 'cmi.suspend_data': suspended, [cmi.status]: 'incomplete', [cmi.raw]: '25' });
       frame = await playground(second);
       await frame.waitForFunction(() => /^Score: 1 of 4/.test(document.getElementById('lesson-score').textContent));
-      assert.equal(await frame.locator('#lesson-count').innerText(), 'Step 1 of 4');
-      // The state after the resume is the one kept, byte for byte.
-      await waitValue(second, 'cmi.suspend_data', /./);
-      assert.equal(await value(second, 'cmi.suspend_data'), suspended);
+      assert.equal(await frame.locator('#lesson-count').innerText(), 'Step 2 of 4');
+      // The state the SCO keeps after the resume is the one kept, byte for byte.
+      await second.waitForFunction(() => window.sets.some(([k]) => k === 'cmi.suspend_data'));
+      assert.equal((await setsOf(second, 'cmi.suspend_data'))[0], suspended);
       await finishLesson(frame);
       await waitValue(second, cmi.raw, /^100$/);
+      // The fresh page's score (0) was never reported over the kept one.
+      assert.deepEqual(await setsOf(second, cmi.raw), ['25', '50', '75', '100']);
       assert.equal(await value(second, cmi.status), 'completed');
       assert.equal(await second.locator('iframe').contentFrame().locator('#course-status').innerText(), `Your course records this lesson (SCORM ${version}): score 4 of 4, lesson complete.`);
       if (version === '2004') {
@@ -207,7 +217,7 @@ describe('course packages', () => {
     });
   }
 
-  test('cmi5: launched as an LMS launches it, the statements are valid xAPI and cmi5, and a second launch resumes', async () => {
+  test('cmi5: launched as an LMS launches it, the statements are valid xAPI and cmi5, a second launch resumes and completes, a third sends no completion again', async () => {
     const root = join(work, 'cmi5');
     extract(join(work, 'packages', `${LESSON}-cmi5.zip`), root);
     const xml = readFileSync(join(root, 'cmi5.xml'), 'utf8');
@@ -216,12 +226,15 @@ describe('course packages', () => {
     const server = await serve(root, 0, '127.0.0.1', false);
     const base = `http://127.0.0.1:${server.address().port}/`;
 
-    // The record store, on another origin: a fetch URL handing out one token per
-    // launch, the launch data, the state resource and the statements, each checked.
+    // The record store, on another origin: a fetch URL per launch handing out its
+    // token once, the launch data, the state resource (by agent, registration and
+    // activity) and the statements, each checked; none may follow a terminated.
     const statements = [];
     const invalid = [];
     const states = new Map();
     const tokens = new Set();
+    const fetched = new Set();
+    const ended = new Set();
     const launchData = {
       contextTemplate: { extensions: { 'https://w3id.org/xapi/cmi5/context/extensions/sessionid': 'session-1' } },
       launchMode: 'Normal',
@@ -240,14 +253,17 @@ describe('course packages', () => {
         const url = new URL(req.url, 'http://lrs');
         if (req.method === 'OPTIONS') return reply(204);
         if (url.pathname === '/fetch' && req.method === 'POST') {
-          const token = Buffer.from(`launch:${tokens.size + 1}`).toString('base64');
+          const launchNo = url.searchParams.get('launch');
+          if (fetched.has(launchNo)) return reply(200, { 'error-code': '1', 'error-text': 'this fetch URL was used' });
+          fetched.add(launchNo);
+          const token = Buffer.from(`launch:${launchNo}`).toString('base64');
           tokens.add(token);
           return reply(200, { 'auth-token': token });
         }
         const auth = req.headers.authorization?.replace(/^Basic /, '');
         if (!tokens.has(auth) || req.headers['x-experience-api-version'] !== '1.0.3') return reply(401, { message: 'no token or no xAPI version' });
         if (url.pathname === '/xapi/activities/state') {
-          const key = `${url.searchParams.get('stateId')} ${url.searchParams.get('registration')} ${url.searchParams.get('activityId')}`;
+          const key = ['stateId', 'registration', 'activityId', 'agent'].map((k) => url.searchParams.get(k)).join(' ');
           if (url.searchParams.get('stateId') === 'LMS.LaunchData') return reply(200, launchData);
           if (req.method === 'PUT') {
             states.set(key, Buffer.concat(chunks).toString());
@@ -257,10 +273,12 @@ describe('course packages', () => {
         }
         if (url.pathname === '/xapi/statements' && req.method === 'POST') {
           const statement = JSON.parse(Buffer.concat(chunks).toString());
-          const warnings = validateStatement(statement);
-          if (warnings.length) invalid.push({ statement, warnings: warnings.map((w) => `${w.path.join('.')}: ${w.message}`) });
+          const warnings = validateStatement(statement).map((w) => `${w.path.join('.')}: ${w.message}`);
+          if (ended.has(auth)) warnings.push('a statement after terminated');
+          if (warnings.length) invalid.push({ statement, warnings });
+          if (statement.verb.id === 'http://adlnet.gov/expapi/verbs/terminated') ended.add(auth);
           statements.push(statement);
-          return reply(200, [statement.id]);
+          return reply(200, [`stored-${statements.length}`]);
         }
         return reply(404, { message: 'not here' });
       });
@@ -269,7 +287,8 @@ describe('course packages', () => {
     const lrsBase = `http://127.0.0.1:${lrs.address().port}`;
     const actor = { objectType: 'Agent', name: 'A student', account: { homePage: 'http://lms.test', name: 'student-1' } };
     const registration = '6b0e3b7e-2c5c-4e3a-9d3e-8f1f5c2a7d10';
-    const launch = () => `${base}${auUrl}?${new URLSearchParams({ endpoint: `${lrsBase}/xapi/`, fetch: `${lrsBase}/fetch`, actor: JSON.stringify(actor), registration, activityId })}`;
+    let launches = 0;
+    const launch = () => `${base}${auUrl}?${new URLSearchParams({ endpoint: `${lrsBase}/xapi/`, fetch: `${lrsBase}/fetch?launch=${++launches}`, actor: JSON.stringify(actor), registration, activityId })}`;
     const open = async () => {
       const page = await env.context.newPage();
       page.errors = [];
@@ -280,29 +299,42 @@ describe('course packages', () => {
       return page;
     };
     const verbs = () => statements.map((s) => s.verb.display['en-US']);
-    const kept = () => JSON.parse(states.get(`https://w3id.org/xapi/els-playground/state ${registration} ${activityId}`) ?? 'null');
+    const kept = () => JSON.parse(states.get(['https://w3id.org/xapi/els-playground/state', registration, activityId, JSON.stringify(actor)].join(' ')) ?? 'null');
 
-    // First launch: one question answered right, then the student leaves.
+    // First launch: one question answered right, the next step shown, then the student leaves.
     const first = await open();
     let frame = await playground(first);
-    await answer(frame, { number: '2.95' });
-    await until('the kept state with the answer', () => kept()?.lesson?.answered?.length === 1);
-    assert.deepEqual(kept().lesson, { name: LESSON, step: 0, answered: [0], passed: [] });
+    await firstStep(frame);
+    await until('the kept state with the answer', () => kept()?.saved?.lesson?.step === 1);
+    assert.deepEqual(kept(), { saved: kept().saved, completed: false });
+    assert.deepEqual(kept().saved.lesson, { name: LESSON, step: 1, answered: [0], passed: [] });
     await first.goto('about:blank');
     await until('terminated', () => verbs().includes('terminated'));
     assert.deepEqual(verbs(), ['initialized', 'terminated']);
     assert.deepEqual(first.errors, []);
     await first.close();
 
-    // Second launch of the same registration: resumed, then completed.
+    // Second launch of the same registration: resumed at step 2, then completed.
     const second = await open();
     frame = await playground(second);
     await frame.waitForFunction(() => /^Score: 1 of 4/.test(document.getElementById('lesson-score').textContent));
+    assert.equal(await frame.locator('#lesson-count').innerText(), 'Step 2 of 4');
     await finishLesson(frame);
     await until('passed', () => verbs().includes('passed'));
+    await until('the kept state, completed', () => kept()?.completed && kept().saved.lesson.step === 3);
+    assert.deepEqual(kept().saved.lesson, { name: LESSON, step: 3, answered: [0, 1, 3], passed: [2] });
     await second.goto('about:blank');
     await until('the second terminated', () => verbs().length === 6);
     assert.deepEqual(verbs(), ['initialized', 'terminated', 'initialized', 'completed', 'passed', 'terminated']);
+
+    // Third launch: the lesson as completed, and no second completed or passed.
+    const third = await open();
+    frame = await playground(third);
+    await frame.waitForFunction(() => /^Score: 4 of 4 — lesson complete/.test(document.getElementById('lesson-score').textContent));
+    await third.goto('about:blank');
+    await until('the third terminated', () => verbs().length === 8);
+    assert.deepEqual(verbs().slice(6), ['initialized', 'terminated']);
+
     assert.deepEqual(invalid, []);
     for (const s of statements) {
       assert.deepEqual(s.actor, actor);
@@ -319,11 +351,15 @@ describe('course packages', () => {
     const completed = statements.find((s) => s.verb.id === 'http://adlnet.gov/expapi/verbs/completed');
     assert.equal(completed.result.completion, true);
     assert.match(completed.result.duration, /^PT\d+(\.\d+)?S$/);
-    assert.deepEqual(kept().lesson, { name: LESSON, step: 3, answered: [0, 1, 3], passed: [2] });
+    // A launch whose fetch URL was used already records nothing.
+    const reused = await env.context.newPage();
+    await reused.goto(`${base}${auUrl}?${new URLSearchParams({ endpoint: `${lrsBase}/xapi/`, fetch: `${lrsBase}/fetch?launch=1`, actor: JSON.stringify(actor), registration, activityId })}`);
+    await reused.waitForFunction(() => /could not start \(the fetch URL gave no token/.test(document.getElementById('course-status').textContent));
+    await reused.close();
     // A statement the validator refuses is caught: the check can fail.
     assert.notDeepEqual(validateStatement({ ...passed, verb: { id: 'passed' } }), []);
-    assert.deepEqual(second.errors, []);
-    await second.close();
+    assert.deepEqual([...second.errors, ...third.errors], []);
+    await Promise.all([second.close(), third.close()]);
     lrs.close();
     server.close();
   });
