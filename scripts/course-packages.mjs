@@ -93,7 +93,7 @@ function scormManifest(lesson, scorm, paths) {
   const ns = v12
     ? 'xmlns="http://www.imsproject.org/xsd/imscp_rootv1p1p2" xmlns:adlcp="http://www.adlnet.org/xsd/adlcp_rootv1p2"'
     : 'xmlns="http://www.imsglobal.org/xsd/imscp_v1p1" xmlns:adlcp="http://www.adlnet.org/xsd/adlcp_v1p3"';
-  const files = paths.map((p) => `      <file href="${xml(p)}"/>`).join('\n');
+  const files = paths.map((p) => `      <file href="${xml(encodeURI(p))}"/>`).join('\n');
   return `<?xml version="1.0" encoding="UTF-8"?>
 <manifest identifier="els-playground-${xml(lesson.name)}" version="1" ${ns}>
   <metadata>
