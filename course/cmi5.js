@@ -97,7 +97,6 @@ async function connect(launch) {
     send(verb, { result, moveOn = false } = {}) {
       const body = JSON.stringify(statement(verb, result, moveOn));
       statements = statements.then(() => post(verb, body));
-      return statements;
     },
     /** Sends `verb`'s statement now, not waiting for those before it: as the page
      *  is left, when a chained call might never run. */

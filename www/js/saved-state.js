@@ -74,8 +74,8 @@ export function wholeState({ state, stateNames: names, lesson }) {
 
 /**
  * Reads the saved state `value` against the catalog's `names` (a ScenarioModel's
- * `stateNames`) and the lesson the page shows (`shownLesson`: { name, steps } with
- * each step's { question, check } as booleans, or null): { state, lesson } with the
+ * `stateNames`) and the lesson the page shows (`shownLesson`: { name, steps }, each
+ * step with its `question` and `check` or without them, or null): { state, lesson } with the
  * parts of a page's state it sets (`overrides` the changed fields as text, each pin
  * { preset, schemes, overrides }) and the lesson's progress (as wholeState writes
  * it, or null), or { errors } naming every part that is unknown, missing or not of
